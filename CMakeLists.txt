@@ -38,6 +38,7 @@ include(cmake/MaicPhysicsPlugin.cmake)
 
 add_subdirectory(core)
 add_subdirectory(schemas)
+add_subdirectory(libs)
 add_subdirectory(plugins)
 
 if(MAIC_BUILD_TESTS)

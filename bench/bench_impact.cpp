@@ -14,8 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/contact.hpp"
-#include "engine/elastic.hpp"
+#include "engine/contact_mechanics.hpp"
 #include "engine/maugis_dugdale_table.hpp"
 #include "maic/invoke.hpp"
 

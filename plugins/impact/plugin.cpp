@@ -10,8 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/contact.hpp"
-#include "engine/elastic.hpp"
+#include "engine/contact_mechanics.hpp"
 #include "engine/rogers_reed.hpp"
 #include "engine/vdw.hpp"
 #include "maic/plugin.hpp"

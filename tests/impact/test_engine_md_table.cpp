@@ -10,8 +10,7 @@
 #include <random>
 #include <stdexcept>
 
-#include "engine/contact.hpp"
-#include "engine/elastic.hpp"
+#include "engine/contact_mechanics.hpp"
 #include "engine/maugis_dugdale_table.hpp"
 
 namespace maic::impact {

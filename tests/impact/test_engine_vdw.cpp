@@ -7,7 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "engine/elastic.hpp"
+#include "engine/contact_mechanics.hpp"
 #include "engine/vdw.hpp"
 
 namespace maic::impact {

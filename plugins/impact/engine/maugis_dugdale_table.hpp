@@ -1,11 +1,11 @@
 // The Maugis–Dugdale contact radius tabulated over a load range, for evaluating it at many loads
 // with the same materials, radii and Maugis parameter lambda (a collision log: lambda depends on
 // w, R_eff, K and z0 only, which do not change from row to row). The direct solve
-// (maugis_dugdale_contact_radius in contact.hpp) costs ~17 us per call: it locates the pull-off
-// and bisects Maugis's equations every time; a table lookup costs tens of ns.
+// (maugis_dugdale_contact_radius in maic/contact/spheres.hpp) costs ~17 us per call: it locates the
+// pull-off and bisects Maugis's equations every time; a table lookup costs tens of ns.
 //
 // What is tabulated: the non-dimensional radius A(Pbar) = maugis_dugdale_radius_coefficient
-// (Maugis 1992 notation, see contact.hpp) on the load-stable branch, as a function of
+// (Maugis 1992 notation, see maic/contact/spheres.hpp) on the load-stable branch, as a function of
 //   v = asinh(sqrt(Pbar + Pbar_c)),   Pbar_c = maugis_dugdale_pull_off_coefficient(lambda).
 // Near the pull-off Pbar - (-Pbar_c) grows as (A - A_c)^2, so A is smooth in sqrt(Pbar + Pbar_c);
 // for large loads A ~ Pbar^(1/3) (Hertz), i.e. exponential in v, so a uniform grid in v has a
@@ -21,7 +21,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "engine/contact.hpp"
+#include "engine/contact_mechanics.hpp"
 
 namespace maic::impact {
 

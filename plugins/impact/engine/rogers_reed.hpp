@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/elastic.hpp"
+#include "engine/contact_mechanics.hpp"
 
 namespace maic::impact {
 

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "engine/elastic.hpp"
+#include "engine/contact_mechanics.hpp"
 
 namespace maic::impact {
 namespace {

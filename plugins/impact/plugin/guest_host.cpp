@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "engine/elastic.hpp"
+#include "engine/contact_mechanics.hpp"
 #include "engine/vdw.hpp"
 #include "maic/errors.hpp"
 #include "plugin/statistics.hpp"

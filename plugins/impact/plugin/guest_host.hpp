@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/contact.hpp"
+#include "engine/contact_mechanics.hpp"
 #include "engine/maugis_dugdale_table.hpp"
 #include "engine/rogers_reed.hpp"
 #include "maic/table.hpp"

@@ -1,4 +1,4 @@
-// Contact theories (engine/contact.hpp). Expected values come from limits between theories,
+// Contact theories (maic/contact/spheres.hpp). Expected values come from limits between theories,
 // from the load-radius laws and energies of the original papers written out here, from hand
 // evaluation, or from the numbers printed in the thesis/ERRATA, never from the code under test.
 #include <gtest/gtest.h>
@@ -9,10 +9,10 @@
 #include <string>
 #include <vector>
 
-#include "engine/contact.hpp"
-#include "engine/elastic.hpp"
+#include "maic/contact/elastic.hpp"
+#include "maic/contact/spheres.hpp"
 
-namespace maic::impact {
+namespace maic::contact {
 namespace {
 
 using std::numbers::pi;
@@ -433,4 +433,4 @@ TEST(EngineContact, RejectsUnphysicalParameters) {
 }
 
 }  // namespace
-}  // namespace maic::impact
+}  // namespace maic::contact

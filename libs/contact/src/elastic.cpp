@@ -1,9 +1,9 @@
-#include "engine/elastic.hpp"
+#include "maic/contact/elastic.hpp"
 
 #include <cmath>
 #include <numbers>
 
-namespace maic::impact {
+namespace maic::contact {
 
 double k_constant(double E, double nu) {
   return (1.0 - nu * nu) / (std::numbers::pi * E);
@@ -27,4 +27,4 @@ double effective_radius(double R1, double R2) {
   return R1 * R2 / (R1 + R2);
 }
 
-}  // namespace maic::impact
+}  // namespace maic::contact

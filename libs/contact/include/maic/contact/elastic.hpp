@@ -4,7 +4,7 @@
 
 #include <limits>
 
-namespace maic::impact {
+namespace maic::contact {
 
 inline constexpr double kFlat = std::numeric_limits<double>::infinity();  // radius of a plane
 
@@ -24,4 +24,4 @@ double reduced_modulus(double E1, double nu1, double E2, double nu2);
 // R_eff = R1 R2 / (R1 + R2) [m]; R2 = kFlat gives R1 (sphere on a plane). Thesis "R_C".
 double effective_radius(double R1, double R2);
 
-}  // namespace maic::impact
+}  // namespace maic::contact

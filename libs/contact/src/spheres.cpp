@@ -1,4 +1,4 @@
-#include "engine/contact.hpp"
+#include "maic/contact/spheres.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace maic::impact {
+namespace maic::contact {
 namespace {
 
 using std::numbers::pi;
@@ -294,4 +294,4 @@ double maugis_dugdale_contact_radius(double P, double w, double R_eff, double K,
   return A * std::cbrt(pi * w * R_eff * R_eff / K);
 }
 
-}  // namespace maic::impact
+}  // namespace maic::contact

@@ -1,7 +1,7 @@
 // Adhesive and non-adhesive contact of two spheres: Hertz, DMT, JKR, Maugis–Dugdale and the
 // fully plastic Maugis–Pollock limit (thesis ch. 1 and sec. 4.4.1). SI throughout: loads P in N
 // (positive = compressive), w the Dupré work of adhesion in J/m^2 (ERRATA §1: w, not the surface
-// energy gamma = w/2), R_eff in m (effective_radius() in elastic.hpp), K = 4E*/3 in Pa
+// energy gamma = w/2), R_eff in m (effective_radius() in maic/contact/elastic.hpp), K = 4E*/3 in Pa
 // (contact_modulus_K()), hardness H and stresses in Pa. All elastic theories assume small strain:
 // a << R_eff, which the thesis's guest contact at host-host forces violates (ERRATA I41).
 // Invalid parameters throw std::invalid_argument; a load outside a theory's range throws
@@ -10,7 +10,7 @@
 
 #include <string_view>
 
-namespace maic::impact {
+namespace maic::contact {
 
 // --- Hertz --------------------------------------------------------------------------------
 
@@ -124,4 +124,4 @@ MaugisDugdalePullOff maugis_dugdale_pull_off(double w, double R_eff, double lamb
 // P >= -Pbar_c pi w R; w = 0 gives Hertz. Same small-strain limits as JKR/DMT.
 double maugis_dugdale_contact_radius(double P, double w, double R_eff, double K, double lambda);
 
-}  // namespace maic::impact
+}  // namespace maic::contact

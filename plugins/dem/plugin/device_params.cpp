@@ -1,0 +1,153 @@
+// dem.device: its parameter declarations, the box, wall, field and contact parameters, and their
+// translation into engine parameters (engine/params.hpp). The species list is in species.cpp.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "maic/errors.hpp"
+#include "plugin/parse.hpp"
+
+namespace maic::dem_plugin {
+
+Eigen::Vector3d parse_box(const Value& tree) {
+  if (!tree.is_map())
+    throw InputError(tree.where(), "box: expected {x, y, z} lengths, got " + tree.brief());
+  for (const auto& [key, v] : tree.as_map())
+    if (key != "x" && key != "y" && key != "z")
+      throw InputError(v.key_where(), "box: unknown key '" + key + "' (known: x, y, z)");
+  Eigen::Vector3d L;
+  const char* keys[3] = {"x", "y", "z"};
+  for (int d = 0; d < 3; ++d) {
+    L[d] = si_field(tree, "box", keys[d], dim::length, true, 0);
+    check(L[d] > 0 && std::isfinite(L[d]), tree, "box", keys[d], "(0, inf) m", L[d]);
+  }
+  return L;
+}
+
+bool is_walton_braun(const Params& p) {
+  return p.string("contact_model") == "walton_braun";
+}
+
+namespace {
+
+dem::Material wall_material(const Params& p) {
+  dem::Material w;
+  w.kn = p.real("wall_stiffness");
+  w.youngs = p.real("wall_youngs_modulus");
+  w.poisson = p.real("wall_poisson_ratio");
+  w.restitution = p.real("wall_restitution");
+  w.friction = p.real("wall_friction");
+  return w;
+}
+
+dem::FieldParams field_params(const Params& p) {
+  dem::FieldParams f;
+  const std::string& mode = p.string("field_mode");
+  f.mode = mode == "solenoid"   ? dem::FieldMode::Solenoid
+           : mode == "rotating" ? dem::FieldMode::Rotating
+                                : dem::FieldMode::None;
+  f.turns_per_m = p.real("turns_per_metre");
+  f.current = p.real("current");
+  f.frequency = p.real("frequency");
+  f.phase = p.real("phase");
+  return f;
+}
+
+}  // namespace
+
+void validate_device(const Params& p) {
+  parse_box(p.value("box"));
+  parse_species(p.value("species"), is_walton_braun(p));
+  if (p.given("stats_window") && p.real("stats_window") > p.real("duration"))
+    throw InputError(p.value("stats_window").where(),
+                     "stats_window: " + fmt(p.real("stats_window")) +
+                         " s is longer than the duration " + fmt(p.real("duration")) + " s");
+  if (p.real("time_step") > p.real("duration"))
+    throw InputError(p.value("time_step").where(), "time_step: longer than the duration");
+}
+
+dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts) {
+  dem::Params e;
+  const bool wb = is_walton_braun(p);
+  for (const auto& s : parse_species(p.value("species"), wb)) {
+    e.species.push_back(s.species);
+    counts.push_back(s.count);
+  }
+  e.box_lo = Eigen::Vector3d::Zero();
+  e.box_hi = parse_box(p.value("box"));
+  e.gravity = Eigen::Vector3d(0.0, 0.0, -p.real("gravity"));
+  e.model = wb ? dem::NormalModel::WaltonBraun : dem::NormalModel::HertzMindlin;
+  e.wall = wall_material(p);
+  e.field = field_params(p);
+  e.hamaker = p.real("hamaker");
+  e.vdw_cutoff = p.real("vdw_cutoff");
+  e.dt = p.real("time_step");
+  e.threads = threads;
+  e.collision_log = true;
+  return e;
+}
+
+std::vector<ParamSpec> device_param_specs() {
+  return {
+      Param::tree("box", "Box lengths {x, y, z}; z is vertical (gravity along -z)")
+          .def(Value(
+              Value::Map{{"x", Value("2.5 cm")}, {"y", Value("2.5 cm")}, {"z", Value("6 cm")}})),
+      Param::tree("species",
+                  "List of {name, count, radius, density, youngs_modulus?, poisson_ratio?, "
+                  "restitution? (0.8), friction? (0.5), stiffness (Walton-Braun K1, N/m; required "
+                  "for walton_braun), dipole_moment? (A m^2 or emu; 0)}. Pair names are "
+                  "'<a>-<b>' in list order, walls 'wall'"),
+      Param::choice("contact_model", {"walton_braun", "hertz_mindlin"},
+                    "Normal contact: Walton-Braun latching springs (thesis) or Hertz-Mindlin")
+          .def("walton_braun"),
+      Param::real("wall_stiffness", dim::stiffness, "Wall K1 (Walton-Braun)")
+          .positive()
+          .def("1000 N/m"),
+      Param::real("wall_youngs_modulus", dim::pressure, "Wall E (Hertz-Mindlin)")
+          .positive()
+          .def("3.3 GPa"),
+      Param::real("wall_poisson_ratio", dim::none, "Wall Poisson ratio")
+          .range(-0.99, 0.49)
+          .def(0.3),
+      Param::real("wall_restitution", dim::none, "Wall restitution").above(0).at_most(1).def(0.8),
+      Param::real("wall_friction", dim::none, "Wall friction coefficient").non_negative().def(0.5),
+      Param::choice("field_mode", {"off", "solenoid", "rotating"},
+                    "External field: none, infinite solenoid B = mu0 N I0 sin(2 pi f t + phase) z "
+                    "(thesis eq 4.17), or a uniform field of magnitude mu0 N I0 rotating in x-z")
+          .def("off"),
+      Param::real("turns_per_metre", dim::inverse_length, "Coil turns per metre N")
+          .non_negative()
+          .def(0.0),
+      Param::real("current", dim::current, "Current amplitude I0").non_negative().def(0.0),
+      Param::real("frequency", dim::frequency, "Current frequency f").non_negative().def(0.0),
+      Param::real("phase", dim::none, "Phase [rad] (f = 0, phase = pi/2: a steady field)").def(0.0),
+      Param::real("gravity", dim::acceleration, "Gravity, along -z")
+          .non_negative()
+          .def("9.81 m/s^2"),
+      Param::real("hamaker", dim::energy, "Hamaker constant of the vdW force (0: off)")
+          .non_negative()
+          .def(0.0),
+      Param::real("vdw_cutoff", dim::length, "vdW acts for surface gaps below this")
+          .non_negative()
+          .def(0.0),
+      Param::real("duration", dim::time, "Simulated time").positive(),
+      Param::real("time_step", dim::time,
+                  "Time step; must be below the engine's limit (collision time / 20 of the "
+                  "stiffest pair)")
+          .positive()
+          .def("1e-6 s"),
+      Param::real("stats_window", dim::time,
+                  "Collisions (table and counts) starting in [duration - window, duration]; "
+                  "0: the whole run")
+          .non_negative()
+          .def(0.0),
+      Param::integer("density_cells", "Horizontal cells of the number density")
+          .range(1, 1000)
+          .def(5),
+      Param::real("sample_every", dim::time, "Diagnostics interval (0: duration / 10)")
+          .non_negative()
+          .def(0.0),
+  };
+}
+
+}  // namespace maic::dem_plugin

@@ -1,0 +1,47 @@
+// The dem.device parameters -> engine inputs (engine/params.hpp). Every value arrives in SI from
+// the core; structured parameters (species, box) are checked here, item by item, with errors at
+// the offending value's file location.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/params.hpp"
+#include "maic/params.hpp"
+#include "maic/value.hpp"
+
+namespace maic::dem_plugin {
+
+// "%.6g": numbers in messages and table metadata.
+std::string fmt(double x);
+
+// item[key] in SI of dimension d; a missing key is an error when required, else the fallback.
+double si_field(const Value& item, const std::string& where, const char* key, Dimension d,
+                bool required, double fallback);
+// Throws an InputError at item[key] naming the allowed range unless ok.
+void check(bool ok, const Value& item, const std::string& where, const char* key,
+           const std::string& rule, double value);
+
+struct SpeciesSpec {
+  dem::Species species;
+  int count = 0;
+};
+
+// The `species` list (species.cpp). Walton-Braun needs each species' stiffness.
+std::vector<SpeciesSpec> parse_species(const Value& tree, bool walton_braun);
+
+// The `box` mapping {x, y, z} [m].
+Eigen::Vector3d parse_box(const Value& tree);
+
+bool is_walton_braun(const Params& p);
+
+// Cross-parameter checks of dem.device, run by `maic validate`.
+void validate_device(const Params& p);
+
+// The engine's parameters; counts[s] receives the number of particles of species s.
+dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts);
+
+// The parameter declarations of dem.device.
+std::vector<ParamSpec> device_param_specs();
+
+}  // namespace maic::dem_plugin

@@ -1,0 +1,145 @@
+// The dem.device output tables, built from the engine's collision log and diagnostic samples.
+#include "plugin/tables.hpp"
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "plugin/parse.hpp"
+
+namespace maic::dem_plugin {
+
+Table collisions_table(const dem::System& sys, double t0, const Params& p) {
+  std::vector<std::string> pair;
+  std::vector<double> ts, dur, vn, fn, ov, ft, vr, mr, re;
+  std::vector<std::int64_t> id1, id2;
+  for (const auto& r : sys.collisions()) {
+    if (r.t_start < t0) continue;
+    pair.push_back(r.pair_type);
+    ts.push_back(r.t_start);
+    dur.push_back(r.duration);
+    vn.push_back(r.normal_velocity);
+    fn.push_back(r.max_normal_force);
+    ov.push_back(r.max_overlap);
+    ft.push_back(r.max_tangential_force);
+    vr.push_back(r.rebound_velocity);
+    id1.push_back(r.i);
+    id2.push_back(r.j);
+    mr.push_back(r.reduced_mass);
+    re.push_back(r.effective_radius);
+  }
+  Table t;
+  t.add("pair", std::move(pair))
+      .add("t_start", "s", std::move(ts))
+      .add("duration", "s", std::move(dur))
+      .add("normal_velocity", "m/s", std::move(vn))
+      .add("max_normal_force", "N", std::move(fn))
+      .add("max_overlap", "m", std::move(ov))
+      .add("max_tangential_force", "N", std::move(ft))
+      .add("rebound_velocity", "m/s", std::move(vr))
+      .add("id_1", "1", std::move(id1))
+      .add("id_2", "1", std::move(id2))
+      .add("reduced_mass", "kg", std::move(mr))
+      .add("effective_radius", "m", std::move(re));
+  const auto& e = sys.params();
+  const bool wb = is_walton_braun(p);
+  t.meta["contact_model"] = p.string("contact_model");
+  t.meta["time_step"] = fmt(e.dt) + " s";
+  t.meta["window"] = "[" + fmt(t0) + ", " + fmt(sys.time()) + "] s (t_start)";
+  t.meta["id_2"] = "-1 for a wall";
+  for (const auto& s : e.species) {
+    if (wb)
+      t.meta["stiffness_" + s.name] = fmt(s.material.kn) + " N/m";
+    else
+      t.meta["youngs_modulus_" + s.name] = fmt(s.material.youngs) + " Pa";
+  }
+  if (wb)
+    t.meta["stiffness_wall"] = fmt(e.wall.kn) + " N/m";
+  else
+    t.meta["youngs_modulus_wall"] = fmt(e.wall.youngs) + " Pa";
+  // host_radius for impact.guest_host: the radius of a species named "host", if any
+  for (const auto& s : e.species)
+    if (s.name == "host") t.meta["host_radius"] = fmt(s.radius);
+  return t;
+}
+
+Table collision_counts_table(const dem::System& sys, double t0, double t1) {
+  std::vector<std::string> pairs;
+  std::vector<std::int64_t> n;
+  for (const auto& [k, v] : sys.collision_counts(t0, t1)) {
+    pairs.push_back(k);
+    n.push_back(v);
+  }
+  Table t;
+  t.add("pair", std::move(pairs)).add("count", "1", std::move(n));
+  t.meta["window"] = "[" + fmt(t0) + ", " + fmt(sys.time()) + "] s (t_start)";
+  return t;
+}
+
+Table number_density_table(const dem::System& sys, int ncells) {
+  const auto& species = sys.params().species;
+  std::vector<double> t, f;
+  std::vector<std::string> s;
+  std::vector<std::int64_t> cell;
+  for (const auto& d : sys.diagnostics())
+    for (std::size_t k = 0; k < species.size(); ++k)
+      for (std::size_t c = 0; c < d.number_density[k].size(); ++c) {
+        t.push_back(d.t);
+        s.push_back(species[k].name);
+        cell.push_back(static_cast<std::int64_t>(c));
+        f.push_back(d.number_density[k][c]);
+      }
+  Table dens;
+  dens.add("time", "s", std::move(t))
+      .add("species", std::move(s))
+      .add("cell", "1", std::move(cell))
+      .add("fraction", "1", std::move(f));
+  dens.meta["cells"] = std::to_string(ncells) + " horizontal slabs along z, cell 0 at the bottom";
+  return dens;
+}
+
+Table mean_speeds_table(const dem::System& sys) {
+  const auto& species = sys.params().species;
+  std::vector<double> ts, vt, vr;
+  std::vector<std::string> ss;
+  for (const auto& d : sys.diagnostics())
+    for (std::size_t k = 0; k < species.size(); ++k) {
+      ts.push_back(d.t);
+      ss.push_back(species[k].name);
+      vt.push_back(d.mean_speed[k]);
+      vr.push_back(d.mean_omega[k]);
+    }
+  Table speeds;
+  speeds.add("time", "s", std::move(ts))
+      .add("species", std::move(ss))
+      .add("translational", "m/s", std::move(vt))
+      .add("rotational", "rad/s", std::move(vr));
+  return speeds;
+}
+
+Schema counts_schema() {
+  return Schema{"collision_counts",
+                {{"pair", ColumnType::String, "1", "species pair"},
+                 {"count", ColumnType::Int64, "1", "collisions starting in the window"}},
+                "collisions per pair type in the statistics window"};
+}
+
+Schema density_schema() {
+  return Schema{"number_density",
+                {{"time", ColumnType::Float64, "s", "sample time"},
+                 {"species", ColumnType::String, "1", "species name"},
+                 {"cell", ColumnType::Int64, "1", "horizontal cell, 0 at the bottom"},
+                 {"fraction", ColumnType::Float64, "1", "fraction of the species in the cell"}},
+                "number density evolution (thesis Figs 4.2-4.6), long format"};
+}
+
+Schema speeds_schema() {
+  return Schema{"mean_speeds",
+                {{"time", ColumnType::Float64, "s", "sample time"},
+                 {"species", ColumnType::String, "1", "species name"},
+                 {"translational", ColumnType::Float64, "m/s", "mean |v|"},
+                 {"rotational", ColumnType::Float64, "rad/s", "mean |omega|"}},
+                "mean speeds (thesis Figs 4.14, 4.20, 4.21)"};
+}
+
+}  // namespace maic::dem_plugin

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/diagnostics.hpp"
 #include "engine/params.hpp"
 #include "engine/system.hpp"
 #include "maic/plugin.hpp"
@@ -20,6 +21,17 @@ namespace {
 
 using namespace maic;
 using namespace maic::dem_plugin;
+
+// The snapshot of every particle's speed for speed_distributions.
+SpeedSnapshot speed_snapshot(const dem::System& sys, double t) {
+  SpeedSnapshot s;
+  s.t = t;
+  for (int k = 0; k < static_cast<int>(sys.params().species.size()); ++k) {
+    s.v.push_back(dem::species_speeds(sys, k, false));
+    s.w.push_back(dem::species_speeds(sys, k, true));
+  }
+  return s;
+}
 
 void run_device(RunContext& ctx) {
   std::vector<int> counts;
@@ -36,29 +48,51 @@ void run_device(RunContext& ctx) {
     throw Error(std::string("insertion: ") + err.what());
   }
   const double duration = ctx.real("duration");
-  const long nsteps = std::max(1L, std::lround(std::ceil(duration / e.dt - 1e-9)));
+  const long total = std::max(1L, std::lround(std::ceil(duration / e.dt - 1e-9)));
   const double every = ctx.real("sample_every") > 0 ? ctx.real("sample_every") : duration / 10;
-  const int interval = static_cast<int>(std::max(1L, std::lround(every / e.dt)));
+  const long interval = std::max(1L, std::lround(every / e.dt));
   const int ncells = static_cast<int>(ctx.integer("density_cells"));
-  sys->set_diagnostics(interval, ncells);
-  const long chunk = std::max(1L, nsteps / 100);
-  for (long done = 0; done < nsteps;) {
+  std::vector<long> snap_steps;
+  for (double t : parse_speed_times(ctx.params()))
+    snap_steps.push_back(std::clamp(std::lround(t / e.dt), 0L, total));
+
+  // The run stops at every diagnostic sample, speed snapshot and progress report.
+  std::vector<dem::DiagnosticSample> samples;
+  std::vector<SpeedSnapshot> snaps;
+  std::size_t next_snap = 0;
+  auto take_snapshots = [&](long step) {
+    for (; next_snap < snap_steps.size() && snap_steps[next_snap] == step; ++next_snap)
+      snaps.push_back(speed_snapshot(*sys, sys->time()));
+  };
+  take_snapshots(0);
+  const long chunk = std::max(1L, total / 100);
+  for (long step = 0; step < total;) {
     if (ctx.cancelled()) throw Cancelled();
-    const long n = std::min(chunk, nsteps - done);
-    sys->run(n);
-    done += n;
-    ctx.progress(static_cast<double>(done) / nsteps, "t = " + fmt(sys->time()) + " s, " +
-                                                         std::to_string(sys->collisions().size()) +
-                                                         " collisions");
+    long next = std::min({total, step + chunk, (step / interval + 1) * interval});
+    if (next_snap < snap_steps.size()) next = std::min(next, snap_steps[next_snap]);
+    sys->run(next - step);
+    step = next;
+    if (step % interval == 0)
+      samples.push_back(dem::DiagnosticSample{sys->time(), sys->number_density(ncells),
+                                              sys->mean_speed(), sys->mean_omega()});
+    take_snapshots(step);
+    ctx.progress(static_cast<double>(step) / total, "t = " + fmt(sys->time()) + " s, " +
+                                                        std::to_string(sys->collisions().size()) +
+                                                        " collisions");
   }
   const double window = ctx.params().given("stats_window") && ctx.real("stats_window") > 0
                             ? ctx.real("stats_window")
                             : duration;
   const double t0 = std::max(0.0, sys->time() - window);
+  const auto& species = sys->params().species;
   ctx.set_output("collisions", collisions_table(*sys, t0, ctx.params()));
   ctx.set_output("collision_counts", collision_counts_table(*sys, t0, sys->time() + e.dt));
-  ctx.set_output("number_density", number_density_table(*sys, ncells));
-  ctx.set_output("mean_speeds", mean_speeds_table(*sys));
+  ctx.set_output("number_density", number_density_table(species, samples, ncells));
+  ctx.set_output("mean_speeds", mean_speeds_table(species, samples));
+  ctx.set_output(
+      "speed_distributions",
+      speed_distributions_table(species, snaps, static_cast<int>(ctx.integer("speed_bins")),
+                                ctx.real("speed_max"), ctx.real("spin_max")));
 }
 
 Component device() {
@@ -68,7 +102,7 @@ Component device() {
   c.doc =
       "DEM of the MAIC device (thesis sec. 4.3, 4.4): spheres of several species inserted at "
       "random in a closed box, falling under gravity, magnets driven by the coil's field; "
-      "collision log, collision counts, number density and mean speeds";
+      "collision log, collision counts, number density, mean speeds and speed histograms";
   c.params = device_param_specs();
   c.outputs = {
       Port::table("collisions", schemas::collisions(),
@@ -77,6 +111,8 @@ Component device() {
       Port::table("collision_counts", counts_schema(), "Collisions per pair in the window"),
       Port::table("number_density", density_schema(), "Fraction of each species per cell"),
       Port::table("mean_speeds", speeds_schema(), "Mean translational and rotational speeds"),
+      Port::table("speed_distributions", distributions_schema(),
+                  "Histograms of |v| and |omega| per species at speed_times"),
   };
   c.validate = validate_device;
   c.run = run_device;

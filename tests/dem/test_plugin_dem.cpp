@@ -2,6 +2,9 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 
@@ -101,6 +104,60 @@ TEST(DemDevicePlugin, UnstableTimeStepNamesTheSafeValue) {
   }
   EXPECT_NE(msg.find("host"), std::string::npos) << msg;
   EXPECT_NE(msg.find("dt"), std::string::npos) << msg;
+}
+
+// Hosts at rest in free fall: 0.5 ms after the start every particle moves at g t = 4.905 mm/s
+// (the 2 % insertion clearance, >= 10 um, is not closed before 1.4 ms) and none rotates.
+TEST(DemDevicePlugin, SpeedDistributionsCountEveryParticleInSiBins) {
+  Value::Map p = small_box();
+  Value::Map bead{{"name", Value("bead")},
+                  {"count", Value(4)},
+                  {"radius", Value("0.6 mm")},
+                  {"density", Value("4.7 g/cm^3")},
+                  {"stiffness", Value("1000 N/m")}};
+  Value::List species = p[1].second.as_list();  // the hosts
+  species.push_back(Value(bead));
+  p[1].second = Value(species);
+  p.emplace_back("speed_times", Value(Value::List{Value("0.5 ms"), Value("20 ms")}));
+  p.emplace_back("speed_bins", Value(10));
+  p.emplace_back("speed_max", Value("1 cm/s"));
+  auto out = maic::invoke(device(), p);
+  const Table& d = std::get<Table>(out.at("speed_distributions"));
+  EXPECT_EQ(d.column("translational_lower").unit(), "m/s");
+  EXPECT_EQ(d.column("translational_upper").unit(), "m/s");
+  EXPECT_EQ(d.column("rotational_lower").unit(), "rad/s");
+  EXPECT_EQ(d.column("time").unit(), "s");
+  ASSERT_EQ(d.rows(), 2u * 2u * 10u);  // species x times x bins
+  const auto& t = d.f64("time");
+  const auto& sp = d.str("species");
+  const auto& bin = d.i64("bin");
+  const auto& lo = d.f64("translational_lower");
+  const auto& hi = d.f64("translational_upper");
+  const auto& nv = d.i64("translational_count");
+  const auto& nw = d.i64("rotational_count");
+  std::map<std::pair<std::string, double>, std::int64_t> sum_v, sum_w;
+  for (std::size_t k = 0; k < d.rows(); ++k) {
+    sum_v[{sp[k], t[k]}] += nv[k];
+    sum_w[{sp[k], t[k]}] += nw[k];
+    // 1 cm/s in 10 bins: edges every 1 mm/s, in m/s; the last bin is open
+    EXPECT_NEAR(lo[k], 1e-3 * bin[k], 1e-15);
+    if (bin[k] < 9)
+      EXPECT_NEAR(hi[k], 1e-3 * (bin[k] + 1), 1e-15);
+    else
+      EXPECT_TRUE(std::isinf(hi[k]));
+    if (std::fabs(t[k] - 5e-4) < 1e-12) {
+      // free fall: all in [4, 5) mm/s, none rotating (auto spin top: bin 0)
+      EXPECT_EQ(nv[k], bin[k] == 4 ? (sp[k] == "host" ? 30 : 4) : 0) << sp[k] << " bin " << bin[k];
+      EXPECT_EQ(nw[k], bin[k] == 0 ? (sp[k] == "host" ? 30 : 4) : 0);
+    }
+  }
+  ASSERT_EQ(sum_v.size(), 4u);
+  for (const auto& [key, n] : sum_v) {
+    EXPECT_EQ(n, key.first == "host" ? 30 : 4) << key.first << " at " << key.second;
+    EXPECT_EQ(sum_w[key], n);
+    EXPECT_TRUE(std::fabs(key.second - 5e-4) < 1e-12 || std::fabs(key.second - 2e-2) < 1e-12)
+        << key.second;
+  }
 }
 
 }  // namespace

@@ -106,8 +106,9 @@ Eigen::Vector3d finite_solenoid_field(double a, double length, double n, double 
 }
 
 Eigen::Vector3d ExternalField::B(const Eigen::Vector3d& x, double t) const {
+  if (t < p_.t_on) return Eigen::Vector3d::Zero();       // coil not yet switched on
   const double b0 = kMu0 * p_.turns_per_m * p_.current;  // mu0 N I0 [T]
-  const double ph = 2.0 * kPi * p_.frequency * t + p_.phase;
+  const double ph = 2.0 * kPi * p_.frequency * (t - p_.t_on) + p_.phase;
   switch (p_.mode) {
     case FieldMode::None:
       return Eigen::Vector3d::Zero();

@@ -49,13 +49,14 @@ Eigen::Vector2d loop_field(double a, double current, double rho, double z);
 Eigen::Vector3d finite_solenoid_field(double a, double length, double n, double current,
                                       const Eigen::Vector3d& r);
 
-// The external field of FieldParams at (x, t).
+// The external field of FieldParams at (x, t), t the simulation time [s].
 class ExternalField {
  public:
   explicit ExternalField(const FieldParams& p) : p_(p) {}
   bool active() const { return p_.mode != FieldMode::None; }
   bool uniform() const { return p_.mode != FieldMode::FiniteSolenoid; }
-  Eigen::Vector3d B(const Eigen::Vector3d& x, double t) const;  // [T]
+  // [T]; zero before FieldParams::t_on, phase counted from t_on
+  Eigen::Vector3d B(const Eigen::Vector3d& x, double t) const;
   // Gradient force F = grad(m . B) at fixed m [N]: F_k = sum_l m_l dB_l/dx_k. Zero for uniform
   // modes; for the finite solenoid by 4-point central differences (O(h^4), h = 1e-4 radius) of
   // the exact field.

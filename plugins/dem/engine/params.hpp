@@ -59,6 +59,9 @@ struct FieldParams {
   double radius = 0.05;                   // FiniteSolenoid winding radius a [m]
   double length = 0.1;                    // FiniteSolenoid length L [m]
   Eigen::Vector3d centre{0.0, 0.0, 0.0};  // FiniteSolenoid centre [m]
+  // Switch-on time [s]: B = 0 before t_on, and the phase runs from it (t - t_on replaces t in
+  // every mode), so that a bed can settle under gravity before the coil is switched on.
+  double t_on = 0.0;
 };
 
 struct Params {

@@ -1,5 +1,6 @@
 // dem.device: its parameter declarations, the box, wall, field and contact parameters, and their
 // translation into engine parameters (engine/params.hpp). The species list is in species.cpp.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -55,8 +56,34 @@ dem::FieldParams field_params(const Params& p) {
 
 }  // namespace
 
+std::vector<double> parse_speed_times(const Params& p) {
+  const Value& tree = p.value("speed_times");
+  if (!tree.is_list())
+    throw InputError(tree.where(), "speed_times: expected a list of times, got " + tree.brief());
+  std::vector<double> out;
+  const double hi = p.real("duration");
+  for (std::size_t k = 0; k < tree.as_list().size(); ++k) {
+    const Value& v = tree.as_list()[k];
+    double t = 0.0;
+    try {
+      t = v.as_si(dim::time);
+    } catch (const InputError& e) {
+      throw InputError(v.where(), "speed_times[" + std::to_string(k) + "]: " + e.message);
+    }
+    if (!(t >= 0.0 && t <= hi))
+      throw InputError(v.where(), "speed_times[" + std::to_string(k) + "]: " + fmt(t) +
+                                      " s is outside the run [0, duration = " + fmt(hi) + " s]");
+    out.push_back(t);
+  }
+  if (out.empty()) out.push_back(hi);
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
 void validate_device(const Params& p) {
   parse_box(p.value("box"));
+  parse_speed_times(p);
   parse_species(p.value("species"), is_walton_braun(p));
   if (p.given("stats_window") && p.real("stats_window") > p.real("duration"))
     throw InputError(p.value("stats_window").where(),
@@ -145,6 +172,20 @@ std::vector<ParamSpec> device_param_specs() {
           .range(1, 1000)
           .def(5),
       Param::real("sample_every", dim::time, "Diagnostics interval (0: duration / 10)")
+          .non_negative()
+          .def(0.0),
+      Param::tree("speed_times",
+                  "Times of the speed histograms (speed_distributions, thesis Figs 4.22-4.26), "
+                  "in [0, duration]; []: the end of the run")
+          .def(Value(Value::List{})),
+      Param::integer("speed_bins", "Bins of each speed histogram").range(1, 100000).def(20),
+      Param::real("speed_max", dim::velocity,
+                  "Upper edge of the translational histogram; speeds above it join the last bin "
+                  "(upper edge inf). 0: the species' largest speed over the histogram times")
+          .non_negative()
+          .def(0.0),
+      Param::real("spin_max", dim::frequency,
+                  "Upper edge of the rotational histogram [rad/s], as speed_max")
           .non_negative()
           .def(0.0),
   };

@@ -41,6 +41,10 @@ void validate_device(const Params& p);
 // The engine's parameters; counts[s] receives the number of particles of species s.
 dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts);
 
+// `speed_times`: the times of the speed histograms [s after the field is switched on], sorted;
+// an empty list gives the end of the run.
+std::vector<double> parse_speed_times(const Params& p);
+
 // The parameter declarations of dem.device.
 std::vector<ParamSpec> device_param_specs();
 

@@ -1,10 +1,12 @@
 // The dem.device output tables, built from the engine's collision log and diagnostic samples.
 #include "plugin/tables.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "engine/diagnostics.hpp"
 #include "plugin/parse.hpp"
 
 namespace maic::dem_plugin {
@@ -76,12 +78,12 @@ Table collision_counts_table(const dem::System& sys, double t0, double t1) {
   return t;
 }
 
-Table number_density_table(const dem::System& sys, int ncells) {
-  const auto& species = sys.params().species;
+Table number_density_table(const std::vector<dem::Species>& species,
+                           const std::vector<dem::DiagnosticSample>& samples, int ncells) {
   std::vector<double> t, f;
   std::vector<std::string> s;
   std::vector<std::int64_t> cell;
-  for (const auto& d : sys.diagnostics())
+  for (const auto& d : samples)
     for (std::size_t k = 0; k < species.size(); ++k)
       for (std::size_t c = 0; c < d.number_density[k].size(); ++c) {
         t.push_back(d.t);
@@ -98,11 +100,11 @@ Table number_density_table(const dem::System& sys, int ncells) {
   return dens;
 }
 
-Table mean_speeds_table(const dem::System& sys) {
-  const auto& species = sys.params().species;
+Table mean_speeds_table(const std::vector<dem::Species>& species,
+                        const std::vector<dem::DiagnosticSample>& samples) {
   std::vector<double> ts, vt, vr;
   std::vector<std::string> ss;
-  for (const auto& d : sys.diagnostics())
+  for (const auto& d : samples)
     for (std::size_t k = 0; k < species.size(); ++k) {
       ts.push_back(d.t);
       ss.push_back(species[k].name);
@@ -115,6 +117,51 @@ Table mean_speeds_table(const dem::System& sys) {
       .add("translational", "m/s", std::move(vt))
       .add("rotational", "rad/s", std::move(vr));
   return speeds;
+}
+
+Table speed_distributions_table(const std::vector<dem::Species>& species,
+                                const std::vector<SpeedSnapshot>& snaps, int bins, double v_top,
+                                double w_top) {
+  std::vector<double> t, vlo, vhi, wlo, whi;
+  std::vector<std::string> name;
+  std::vector<std::int64_t> bin, vn, wn;
+  auto top_of = [&](std::size_t s, bool rot, double given) {
+    if (given > 0.0) return given;
+    double m = 0.0;
+    for (const auto& sn : snaps)
+      for (double x : rot ? sn.w[s] : sn.v[s]) m = std::max(m, x);
+    return m > 0.0 ? m : 1.0;
+  };
+  for (std::size_t s = 0; s < species.size(); ++s) {
+    const double vt = top_of(s, false, v_top), wt = top_of(s, true, w_top);
+    for (const auto& sn : snaps) {
+      const dem::Histogram hv = dem::histogram(sn.v[s], bins, vt, v_top > 0.0);
+      const dem::Histogram hw = dem::histogram(sn.w[s], bins, wt, w_top > 0.0);
+      for (int k = 0; k < bins; ++k) {
+        t.push_back(sn.t);
+        name.push_back(species[s].name);
+        bin.push_back(k);
+        vlo.push_back(hv.edges[k]);
+        vhi.push_back(hv.edges[k + 1]);
+        vn.push_back(hv.counts[k]);
+        wlo.push_back(hw.edges[k]);
+        whi.push_back(hw.edges[k + 1]);
+        wn.push_back(hw.counts[k]);
+      }
+    }
+  }
+  Table d;
+  d.add("time", "s", std::move(t))
+      .add("species", std::move(name))
+      .add("bin", "1", std::move(bin))
+      .add("translational_lower", "m/s", std::move(vlo))
+      .add("translational_upper", "m/s", std::move(vhi))
+      .add("translational_count", "1", std::move(vn))
+      .add("rotational_lower", "rad/s", std::move(wlo))
+      .add("rotational_upper", "rad/s", std::move(whi))
+      .add("rotational_count", "1", std::move(wn));
+  d.meta["bins"] = std::to_string(bins) + " equal bins from 0 per species and time";
+  return d;
 }
 
 Schema counts_schema() {
@@ -140,6 +187,21 @@ Schema speeds_schema() {
                  {"translational", ColumnType::Float64, "m/s", "mean |v|"},
                  {"rotational", ColumnType::Float64, "rad/s", "mean |omega|"}},
                 "mean speeds (thesis Figs 4.14, 4.20, 4.21)"};
+}
+
+Schema distributions_schema() {
+  return Schema{
+      "speed_distributions",
+      {{"time", ColumnType::Float64, "s", "histogram time"},
+       {"species", ColumnType::String, "1", "species name"},
+       {"bin", ColumnType::Int64, "1", "bin index, 0 from zero speed"},
+       {"translational_lower", ColumnType::Float64, "m/s", "lower edge of the |v| bin"},
+       {"translational_upper", ColumnType::Float64, "m/s", "upper edge (inf: open last bin)"},
+       {"translational_count", ColumnType::Int64, "1", "particles with |v| in the bin"},
+       {"rotational_lower", ColumnType::Float64, "rad/s", "lower edge of the |omega| bin"},
+       {"rotational_upper", ColumnType::Float64, "rad/s", "upper edge (inf: open last bin)"},
+       {"rotational_count", ColumnType::Int64, "1", "particles with |omega| in the bin"}},
+      "speed histograms per species (thesis Figs 4.22-4.26)"};
 }
 
 }  // namespace maic::dem_plugin

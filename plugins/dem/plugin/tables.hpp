@@ -1,6 +1,8 @@
 // Engine results -> maic tables (SI on every column), for dem.device.
 #pragma once
 
+#include <vector>
+
 #include "engine/system.hpp"
 #include "maic/params.hpp"
 #include "maic/table.hpp"
@@ -12,12 +14,28 @@ namespace maic::dem_plugin {
 Table collisions_table(const dem::System& sys, double t0, const Params& p);
 // collision_counts: one row per pair type, contacts starting in [t0, t1).
 Table collision_counts_table(const dem::System& sys, double t0, double t1);
-// number_density and mean_speeds from the engine's diagnostic samples.
-Table number_density_table(const dem::System& sys, int ncells);
-Table mean_speeds_table(const dem::System& sys);
+// number_density and mean_speeds from diagnostic samples.
+Table number_density_table(const std::vector<dem::Species>& species,
+                           const std::vector<dem::DiagnosticSample>& samples, int ncells);
+Table mean_speeds_table(const std::vector<dem::Species>& species,
+                        const std::vector<dem::DiagnosticSample>& samples);
+
+// The speeds of every particle at one time: v[s] = |v_i| [m/s], w[s] = |w_i| [rad/s] of the
+// particles of species s.
+struct SpeedSnapshot {
+  double t = 0.0;
+  std::vector<std::vector<double>> v, w;
+};
+// speed_distributions: per time, species and bin, the translational and rotational histograms
+// (engine/diagnostics.hpp). A top of 0 takes the species' largest speed over all the snapshots
+// (1 when all are at rest), so a species' bins are the same at every time.
+Table speed_distributions_table(const std::vector<dem::Species>& species,
+                                const std::vector<SpeedSnapshot>& snaps, int bins, double v_top,
+                                double w_top);
 
 Schema counts_schema();
 Schema density_schema();
 Schema speeds_schema();
+Schema distributions_schema();
 
 }  // namespace maic::dem_plugin

@@ -1,0 +1,57 @@
+// Speed histograms (engine/diagnostics.hpp) and the field switch-on time (FieldParams::t_on).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+
+#include "engine/diagnostics.hpp"
+#include "engine/magnetics.hpp"
+
+using namespace maic::dem;
+
+namespace {
+
+TEST(DemDiagnostics, HistogramEdgesAndCounts) {
+  // values on the edges go to the bin that starts there; the top value to the last bin
+  const Histogram h = histogram({0.0, 0.25, 0.5, 0.74, 1.0, 0.3}, 4, 1.0, false);
+  ASSERT_EQ(h.edges.size(), 5u);
+  EXPECT_DOUBLE_EQ(h.edges[1], 0.25);
+  EXPECT_DOUBLE_EQ(h.edges[4], 1.0);
+  EXPECT_EQ(h.counts, (std::vector<long>{1, 2, 2, 1}));
+  EXPECT_THROW(histogram({1.5}, 4, 1.0, false), std::invalid_argument);
+  // open top: overflow joins the last bin, whose edge is inf; counts sum to the input size
+  const Histogram o = histogram({0.1, 7.0, 1e9}, 3, 0.3, true);
+  EXPECT_TRUE(std::isinf(o.edges[3]));
+  EXPECT_EQ(o.counts, (std::vector<long>{0, 1, 2}));
+  // edges of 0.1 in 10 bins are not exact binary fractions: k/10 must land in bin k
+  std::vector<double> v;
+  for (int k = 0; k < 10; ++k) v.push_back(0.1 * k / 10);
+  const Histogram e = histogram(v, 10, 0.1, false);
+  for (long c : e.counts) EXPECT_EQ(c, 1);
+  EXPECT_EQ(std::accumulate(e.counts.begin(), e.counts.end(), 0L), 10);
+}
+
+TEST(DemDiagnostics, FieldIsOffBeforeSwitchOnAndItsPhaseStartsThere) {
+  FieldParams f;
+  f.mode = FieldMode::Solenoid;
+  f.turns_per_m = 5600;
+  f.current = 5;
+  f.frequency = 60;
+  f.phase = 0.5;
+  f.t_on = 0.2;
+  const ExternalField b(f);
+  const Eigen::Vector3d x(0.01, 0.01, 0.01);
+  EXPECT_EQ(b.B(x, 0.1999).norm(), 0.0);
+  // thesis eq 4.17 with t measured from the switch-on: mu0 N I0 sin(2 pi f (t - t_on) + phi)
+  const double b0 = kMu0 * 5600 * 5;
+  for (double dt : {0.0, 1e-3, 7.3e-3})
+    EXPECT_NEAR(b.B(x, 0.2 + dt).z(), b0 * std::sin(2 * M_PI * 60 * dt + 0.5), 1e-12 * b0);
+  f.mode = FieldMode::Rotating;
+  const ExternalField r(f);
+  EXPECT_EQ(r.B(x, 0.1).norm(), 0.0);
+  EXPECT_NEAR(r.B(x, 0.2).x(), b0 * std::cos(0.5), 1e-12 * b0);
+}
+
+}  // namespace

@@ -20,6 +20,7 @@ function(maic_plugin_test_suites plugin)
     add_executable(maic_${plugin}_plugin_tests ${plugin_tests})
     target_link_libraries(maic_${plugin}_plugin_tests PRIVATE maic::core GTest::gtest_main
                           ${CMAKE_DL_LIBS})
+    target_include_directories(maic_${plugin}_plugin_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
     target_compile_definitions(maic_${plugin}_plugin_tests PRIVATE
       MAIC_${upper}_PLUGIN="$<TARGET_FILE:maic_plugin_${plugin}>"
       MAIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

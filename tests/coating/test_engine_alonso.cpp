@@ -70,15 +70,24 @@ TEST(Alonso, BadInput) {
 TEST(Transfer, BondedAndNotFasterThanTheCriticalVelocity) {
   const std::vector<std::int64_t> bonded = {1, 1, 0, 1, 0, 1};
   const std::vector<double> v = {0.1, 2.0, 0.1, 0.5, 3.0, 1.0};
-  const Transfer t = transfer_probability(bonded, v, 1.0);
+  const Transfer t = transfer_probability(bonded, v, {1.0});
   EXPECT_EQ(t.collisions, 6u);
   EXPECT_EQ(t.bonded, 4u);
-  EXPECT_EQ(t.too_fast, 1u);     // 2.0 m/s
-  EXPECT_EQ(t.transferred, 3u);  // 0.1, 0.5 and 1.0 (at v_crit: not faster)
+  EXPECT_DOUBLE_EQ(t.too_fast, 1.0);     // 2.0 m/s
+  EXPECT_DOUBLE_EQ(t.transferred, 3.0);  // 0.1, 0.5 and 1.0 (at v_crit: not faster)
   EXPECT_DOUBLE_EQ(t.probability, 0.5);
-  const Transfer all = transfer_probability(bonded, v, std::numeric_limits<double>::infinity());
-  EXPECT_DOUBLE_EQ(all.probability, 4.0 / 6.0);
-  EXPECT_THROW(transfer_probability({}, {}, 1.0), std::domain_error);
+  // No sticking criterion: the bonded fraction.
+  EXPECT_DOUBLE_EQ(transfer_probability(bonded, v, {}).probability, 4.0 / 6.0);
+  EXPECT_THROW(transfer_probability({}, {}, {1.0}), std::domain_error);
+}
+
+TEST(Transfer, SeveralGeometriesGiveAStickingFraction) {
+  // v_crit of four sampled geometries: 0.2, 0.4, 0.8, 1.6 m/s. An impact at 0.5 m/s sticks in
+  // two of them, at 0.1 m/s in all, at 2 m/s in none.
+  const Transfer t = transfer_probability({1, 1, 1}, {0.5, 0.1, 2.0}, {0.8, 0.2, 1.6, 0.4});
+  EXPECT_DOUBLE_EQ(t.transferred, 0.5 + 1.0 + 0.0);
+  EXPECT_DOUBLE_EQ(t.too_fast, 1.5);
+  EXPECT_DOUBLE_EQ(t.probability, 0.5);
 }
 
 }  // namespace

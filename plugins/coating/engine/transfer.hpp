@@ -12,16 +12,20 @@
 namespace maic::coating {
 
 struct Transfer {
-  std::size_t collisions = 0;   // collisions evaluated
-  std::size_t bonded = 0;       // bonded by the adhesion model
-  std::size_t too_fast = 0;     // bonded, but faster than v_crit
-  std::size_t transferred = 0;  // bonded and not faster than v_crit
-  double probability = 0;       // transferred / collisions
+  std::size_t collisions = 0;  // collisions evaluated
+  std::size_t bonded = 0;      // bonded by the adhesion model
+  double too_fast = 0;         // bonded, but expected to be faster than v_crit
+  double transferred = 0;      // bonded and expected to stick
+  double probability = 0;      // transferred / collisions
 };
 
-// bonded[i] != 0 marks a bonded collision, speed[i] its impact speed [m/s]; v_crit [m/s] > 0
-// (+infinity: no sticking criterion). Requires equal, non-zero lengths.
+// bonded[i] != 0 marks a bonded collision, speed[i] its impact speed [m/s]. v_crit: the
+// critical velocities [m/s] of the impact geometries the MD sampled (offsets, orientations,
+// seeds); an impact at speed v sticks in the fraction of them with v <= v_crit, so a bonded
+// collision counts as that fraction of a transfer (one geometry: a step at v_crit). An empty
+// v_crit means no sticking criterion (every bonded collision transfers). Requires equal,
+// non-zero lengths of bonded and speed, and every v_crit > 0.
 Transfer transfer_probability(const std::vector<std::int64_t>& bonded,
-                              const std::vector<double>& speed, double v_crit);
+                              const std::vector<double>& speed, std::vector<double> v_crit);
 
 }  // namespace maic::coating

@@ -9,11 +9,12 @@
 
 #include "maic/schemas/collisions.hpp"
 #include "maic/schemas/critical_velocity.hpp"
+#include "maic/schemas/granular_state.hpp"
 
 namespace maic::schemas {
 
 inline std::vector<Schema> all() {
-  return {collisions(), critical_velocity()};
+  return {collisions(), critical_velocity(), granular_state()};
 }
 
 inline std::optional<Schema> find(std::string_view name) {

@@ -1,0 +1,150 @@
+#include "plugin/collision_window.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <regex>
+#include <sstream>
+
+#include "maic/units.hpp"
+
+namespace maic::coating_plugin {
+
+namespace {
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << x;
+  return s.str();
+}
+
+// A meta value with a unit ("0.1 s", "1e-4", "100 um"), or NaN when the key is absent.
+double meta_quantity(const Table& t, const std::string& key, Dimension d) {
+  const auto it = t.meta.find(key);
+  if (it == t.meta.end()) return NAN;
+  try {
+    return parse_si(it->second, d);
+  } catch (const UnitError& e) {
+    throw Error("input 'collisions': meta " + key + " = '" + it->second + "': " + e.what());
+  }
+}
+
+// dem.device also writes the window as "[t0, t1] s (t_start)".
+double window_from_interval(const Table& t) {
+  const auto it = t.meta.find("window");
+  if (it == t.meta.end()) return NAN;
+  static const std::regex interval(R"(^\s*\[\s*([^,\]]+),\s*([^\]]+)\]\s*s\b)");
+  std::smatch m;
+  if (!std::regex_search(it->second, m, interval)) return NAN;
+  try {
+    return std::stod(m[2].str()) - std::stod(m[1].str());
+  } catch (const std::exception&) {
+    return NAN;
+  }
+}
+
+}  // namespace
+
+std::vector<ParamSpec> collision_window_params() {
+  return {
+      Param::string("host_species",
+                    "Species name of the hosts in the collisions table's pair "
+                    "column (pair '<host>-<host>')")
+          .def("host"),
+      Param::real("window", dim::time,
+                  "Length of the collisions table's time window; when omitted, the table's meta "
+                  "(window_duration, or dem.device's window interval)")
+          .positive()
+          .def("1 s"),
+      Param::integer("host_count",
+                     "Hosts in the device; when omitted, the table's meta "
+                     "count_<host_species>")
+          .range(1, 1e12)
+          .def(1000),
+      Param::real("host_radius", dim::length,
+                  "Host radius; when omitted, the table's meta host_radius")
+          .positive()
+          .def("100 um"),
+  };
+}
+
+CollisionWindow read_collision_window(const RunContext& ctx, const Table& collisions,
+                                      bool allow_none) {
+  const Params& p = ctx.params();
+  CollisionWindow w;
+  const std::string& host = p.string("host_species");
+  w.pair = host + "-" + host;
+  const auto& pairs = collisions.str("pair");
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    if (pairs[i] == w.pair) w.rows.push_back(i);
+    if (std::find(w.pairs_present.begin(), w.pairs_present.end(), pairs[i]) ==
+        w.pairs_present.end())
+      w.pairs_present.push_back(pairs[i]);
+  }
+  if (w.rows.empty() && !allow_none) {
+    std::string present;
+    for (const auto& s : w.pairs_present) present += (present.empty() ? "" : ", ") + s;
+    throw Error("input 'collisions': no '" + w.pair + "' collisions among its " +
+                std::to_string(pairs.size()) +
+                " rows (pairs present: " + (present.empty() ? std::string("none") : present) +
+                "); the coating time would be infinite. Run the DEM longer or with a later "
+                "statistics window, or set host_species to the hosts' name");
+  }
+
+  if (p.given("window")) {
+    w.window = p.real("window");
+    w.window_source = "given";
+  } else if (double d = meta_quantity(collisions, "window_duration", dim::time); !std::isnan(d)) {
+    w.window = d;
+    w.window_source = "the table's meta window_duration";
+  } else if (double i = window_from_interval(collisions); !std::isnan(i)) {
+    w.window = i;
+    w.window_source = "the table's meta window";
+  } else {
+    throw Error(
+        "input 'collisions': its meta has no window_duration or window; give the "
+        "parameter window (the time span the collisions were logged over)");
+  }
+  if (!(w.window > 0) || !std::isfinite(w.window))
+    throw Error("window = " + num(w.window) + " s (" + w.window_source +
+                ") is outside the allowed range (0, inf) s: a zero window has no collision rate");
+
+  const std::string count_key = "count_" + host;
+  if (p.given("host_count")) {
+    w.hosts = static_cast<std::size_t>(p.integer("host_count"));
+    w.hosts_source = "given";
+  } else if (double n = meta_quantity(collisions, count_key, dim::none); !std::isnan(n)) {
+    if (!(n >= 1) || n != std::floor(n))
+      throw Error("input 'collisions': meta " + count_key + " = " + num(n) +
+                  " is not a whole number >= 1");
+    w.hosts = static_cast<std::size_t>(n);
+    w.hosts_source = "the table's meta " + count_key;
+  } else {
+    throw Error("input 'collisions': its meta has no " + count_key +
+                "; give the parameter host_count (the number of hosts in the device)");
+  }
+
+  if (p.given("host_radius")) {
+    w.host_radius = p.real("host_radius");
+    w.radius_source = "given";
+  } else if (double r = meta_quantity(collisions, "host_radius", dim::length); !std::isnan(r)) {
+    if (!(r > 0) || !std::isfinite(r))
+      throw Error("input 'collisions': meta host_radius = " + num(r) +
+                  " m is outside the allowed range (0, inf) m");
+    w.host_radius = r;
+    w.radius_source = "the table's meta host_radius";
+  } else {
+    w.host_radius = p.real("host_radius");
+    w.radius_source = "default";
+  }
+  return w;
+}
+
+std::string describe(const CollisionWindow& w, std::size_t table_rows) {
+  return w.pair + ": " + std::to_string(w.rows.size()) + " of " + std::to_string(table_rows) +
+         " collisions in a " + num(w.window) + " s window (" + w.window_source + "), " +
+         std::to_string(w.hosts) + " hosts (" + w.hosts_source + ") of radius " +
+         num(w.host_radius) + " m (" + w.radius_source + ")";
+}
+
+}  // namespace maic::coating_plugin

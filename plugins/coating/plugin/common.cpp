@@ -1,0 +1,70 @@
+#include "plugin/common.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "maic/units.hpp"
+
+namespace maic::coating_plugin {
+
+std::string num(double x) {
+  std::ostringstream s;
+  s.precision(4);
+  s << x;
+  return s.str();
+}
+
+std::vector<ParamSpec> host_material_params() {
+  return {
+      Param::real("host_youngs_modulus", dim::pressure,
+                  "Young's modulus E of the host in thesis eq 4.42 (PMMA, Table 3.1)")
+          .positive()
+          .def("3.3 GPa"),
+      Param::real("host_poisson_ratio", dim::none,
+                  "Poisson ratio of the host (PMMA, Table 3.1; ERRATA I27: real PMMA 0.35-0.40)")
+          .above(-1)
+          .at_most(0.5)
+          .def(0.5),
+  };
+}
+
+const char* const kPatchCountReason =
+    "a host-host patch lies on the surfaces of both hosts, so each collision presses guests "
+    "over 2 pi a^2 of host surface (ERRATA I39); 'once' is the thesis's count (97.5 s)";
+
+ParamSpec patch_count_param() {
+  return Param::choice("patch_count", {"both", "once"},
+                       "How many host surfaces one host-host patch covers: both (default: "
+                       "each patch lies on two hosts, ERRATA I39) or once (the thesis's count)")
+      .def("both");
+}
+
+coating::PatchCount patch_count(const Params& p) {
+  return p.string("patch_count") == "once" ? coating::PatchCount::kOnce
+                                           : coating::PatchCount::kBoth;
+}
+
+std::vector<double> time_list(const Value& v, const char* name) {
+  auto bad = [&](const Value& at, const std::string& what) {
+    return InputError(at.where(), std::string(name) + ": " + what);
+  };
+  if (!v.is_list() || v.as_list().empty())
+    throw bad(v, "expected a non-empty list of times, e.g. [1 min, 30 min, 1 h], got " + v.brief());
+  std::vector<double> out;
+  for (const Value& item : v.as_list()) {
+    double t = 0;
+    try {
+      t = item.is_string() ? parse_si(item.as_string(), dim::time) : item.as_real();
+    } catch (const UnitError& e) {
+      throw bad(item, e.what());
+    } catch (const Error&) {
+      throw bad(item, "expected a time such as '10 min', got " + item.brief());
+    }
+    if (!(t >= 0) || !std::isfinite(t))
+      throw bad(item, "time " + item.brief() + " is outside the allowed range [0, inf) s");
+    out.push_back(t);
+  }
+  return out;
+}
+
+}  // namespace maic::coating_plugin

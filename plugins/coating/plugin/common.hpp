@@ -1,0 +1,28 @@
+// Small pieces the coating components share: number formatting, the host material parameters
+// and the patch-count choice.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "engine/contact_area.hpp"
+#include "maic/plugin.hpp"
+
+namespace maic::coating_plugin {
+
+std::string num(double x);
+
+// host_youngs_modulus, host_poisson_ratio (PMMA of thesis Table 3.1 by default).
+std::vector<ParamSpec> host_material_params();
+
+// patch_count: both (default) | once.
+ParamSpec patch_count_param();
+coating::PatchCount patch_count(const Params& p);
+
+// Why `both` is the default, for docs and table meta.
+extern const char* const kPatchCountReason;
+
+// A list of times (`[1 s, 10 min, 1 h]`) from a Tree parameter, each >= 0, in SI.
+std::vector<double> time_list(const Value& v, const char* name);
+
+}  // namespace maic::coating_plugin

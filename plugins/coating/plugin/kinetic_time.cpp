@@ -1,0 +1,194 @@
+// coating.kinetic_time: a second coating-time estimate from the kinetic theory of granular
+// gases (in the spirit of Singh et al. 2001): the host-host collision rate from the granular
+// temperature and solid fraction (Enskog with Carnahan-Starling), and the mean Hertz patch of
+// Maxwellian impacts at real-material stiffness. With a collisions table it also checks the
+// DEM's own host-host count against the kinetic prediction.
+#include <cmath>
+#include <map>
+#include <optional>
+#include <numbers>
+#include <stdexcept>
+
+#include "engine/contact_area.hpp"
+#include "engine/kinetic.hpp"
+#include "maic/contact/elastic.hpp"
+#include "maic/schemas/collisions.hpp"
+#include "maic/schemas/granular_state.hpp"
+#include "plugin/collision_window.hpp"
+#include "plugin/common.hpp"
+#include "plugin/components.hpp"
+
+namespace maic::coating_plugin {
+
+namespace {
+
+Schema terms_schema() {
+  return Schema{
+      "coating_kinetic_terms",
+      {
+          {"source", ColumnType::String, "1", "granular_state input or parameters"},
+          {"slabs", ColumnType::Int64, "1", "slabs with hosts"},
+          {"solid_fraction", ColumnType::Float64, "1", "host-weighted mean of all species"},
+          {"granular_temperature", ColumnType::Float64, "m^2/s^2", "host-weighted mean"},
+          {"g0", ColumnType::Float64, "1", "Carnahan-Starling contact value at that fraction"},
+          {"collision_frequency", ColumnType::Float64, "1/s", "host-host collisions per host"},
+          {"host_host_rate", ColumnType::Float64, "1/s", "host-host collisions per second"},
+          {"mean_patch_area", ColumnType::Float64, "m^2", "<pi a^2> of Maxwellian Hertz impacts"},
+          {"coating_time", ColumnType::Float64, "s", "host_surface / (k rate <pi a^2>)"},
+          {"dem_host_host", ColumnType::Int64, "1", "host-host rows of the collisions (-1: none)"},
+          {"kinetic_host_host", ColumnType::Float64, "1", "rate * window: the kinetic count"},
+          {"dem_over_kinetic", ColumnType::Float64, "1", "dem_host_host / kinetic_host_host"},
+      },
+      "one row"};
+}
+
+struct Bed {
+  std::vector<coating::Slab> slabs;
+  std::string source;
+};
+
+// Host slabs from a granular_state table: the hosts' n and T, g0 from the sum of every
+// species' solid fraction in the same slab.
+Bed bed_from_table(const Table& g, const std::string& host) {
+  const auto& species = g.str("species");
+  const auto& z = g.f64("z_low");
+  const auto& V = g.f64("volume");
+  const auto& n = g.f64("number_density");
+  const auto& phi = g.f64("solid_fraction");
+  const auto& T = g.f64("granular_temperature");
+  std::map<double, double> total_phi;
+  for (std::size_t i = 0; i < g.rows(); ++i) total_phi[z[i]] += phi[i];
+  Bed bed;
+  bed.source = "granular_state";
+  for (std::size_t i = 0; i < g.rows(); ++i) {
+    if (species[i] != host || !(n[i] > 0)) continue;
+    if (!(V[i] > 0) || !(T[i] >= 0) || !std::isfinite(T[i]))
+      throw Error("input 'granular_state': row " + std::to_string(i) +
+                  " has volume <= 0 or a granular_temperature outside [0, inf) m^2/s^2");
+    bed.slabs.push_back({V[i], n[i], T[i], total_phi[z[i]]});
+  }
+  if (bed.slabs.empty())
+    throw Error("input 'granular_state' has no slab with " + host + " particles");
+  return bed;
+}
+
+void run(RunContext& ctx) {
+  const Params& p = ctx.params();
+  const bool have_collisions = ctx.has_input("collisions");
+  const std::string& host = p.string("host_species");
+  std::optional<CollisionWindow> w;
+  if (have_collisions) w = read_collision_window(ctx, ctx.table("collisions"), true);
+  const double R = w ? w->host_radius : p.real("host_radius");
+  const std::size_t hosts = w ? w->hosts : static_cast<std::size_t>(p.integer("host_count"));
+  const double D = 2 * R;
+
+  Bed bed;
+  if (ctx.has_input("granular_state")) {
+    bed = bed_from_table(ctx.table("granular_state"), host);
+  } else {
+    if (!p.given("solid_fraction") || !p.given("granular_temperature"))
+      throw Error(
+          "coating.kinetic_time needs the input 'granular_state' wired, or both "
+          "parameters solid_fraction and granular_temperature given");
+    const double phi = p.real("solid_fraction");
+    const double n = phi / (std::numbers::pi / 6 * D * D * D);
+    bed.slabs.push_back({static_cast<double>(hosts) / n, n, p.real("granular_temperature"), phi});
+    bed.source = "parameters";
+  }
+  // Host-weighted means, for the table (the rate itself is summed slab by slab).
+  double weight = 0, phi_mean = 0, T_mean = 0;
+  for (const auto& s : bed.slabs) {
+    const double N = s.volume * s.n;
+    weight += N;
+    phi_mean += N * s.solid_fraction;
+    T_mean += N * s.T;
+  }
+  phi_mean /= weight;
+  T_mean /= weight;
+  const double rate = coating::host_host_collision_rate(bed.slabs, D);
+  const double in_bed = weight;  // hosts the slabs hold
+  const double per_host = 2 * rate / in_bed;
+
+  const double rho = p.real("host_density");
+  const double m = rho * std::numbers::pi / 6 * D * D * D;
+  const double E = p.real("host_youngs_modulus"), nu = p.real("host_poisson_ratio");
+  const double E_star = contact::reduced_modulus(E, nu, E, nu);
+  // The patch of the mean collision, weighted over the slabs' rates.
+  double area = 0;
+  for (const auto& s : bed.slabs) {
+    const double slab_rate = coating::host_host_collision_rate({s}, D);
+    area += slab_rate * coating::maxwellian_mean_patch_area(s.T, m / 2, R / 2, E_star);
+  }
+  area /= rate;
+  if (!(rate > 0) || !(area > 0))
+    throw Error(
+        "coating.kinetic_time: the hosts' granular temperature is zero, so there are no "
+        "collisions and the coating time would be infinite");
+  const double surface = static_cast<double>(hosts) * std::numbers::pi * D * D;
+  // Scale the bed's rate to all hosts when the slabs hold fewer (hosts outside the window).
+  const double total_rate = per_host * static_cast<double>(hosts) / 2;
+  const double k = coating::patch_surfaces(patch_count(p));
+  const double t = surface / (k * total_rate * area);
+
+  const std::int64_t dem = w ? static_cast<std::int64_t>(w->rows.size()) : -1;
+  const double expected = w ? total_rate * w->window : NAN;
+  Table terms;
+  terms.add("source", std::vector<std::string>{bed.source})
+      .add("slabs", "1", std::vector<std::int64_t>{static_cast<std::int64_t>(bed.slabs.size())})
+      .add("solid_fraction", "1", std::vector<double>{phi_mean})
+      .add("granular_temperature", "m^2/s^2", std::vector<double>{T_mean})
+      .add("g0", "1", std::vector<double>{coating::carnahan_starling_g0(phi_mean)})
+      .add("collision_frequency", "1/s", std::vector<double>{per_host})
+      .add("host_host_rate", "1/s", std::vector<double>{total_rate})
+      .add("mean_patch_area", "m^2", std::vector<double>{area})
+      .add("coating_time", "s", std::vector<double>{t})
+      .add("dem_host_host", "1", std::vector<std::int64_t>{dem})
+      .add("kinetic_host_host", "1", std::vector<double>{expected})
+      .add("dem_over_kinetic", "1", std::vector<double>{w ? dem / expected : NAN});
+  if (w) terms.meta["inputs"] = describe(*w, ctx.table("collisions").rows());
+  terms.meta["patch_count"] = p.string("patch_count");
+  ctx.set_output("coating_time", Scalar{t, "s"});
+  ctx.set_output("terms", std::move(terms));
+}
+
+}  // namespace
+
+Component kinetic_time() {
+  Component c;
+  c.name = "coating.kinetic_time";
+  c.version = "1";
+  c.doc =
+      "Coating time from the kinetic theory of granular gases: Enskog host-host collision rate "
+      "(Carnahan-Starling g0) at the measured granular temperature and solid fraction, times "
+      "the mean Hertz patch of Maxwellian impacts; checks the DEM's host-host count";
+  c.params = collision_window_params();
+  for (auto& q : host_material_params()) c.params.push_back(std::move(q));
+  c.params.push_back(patch_count_param());
+  c.params.push_back(Param::real("host_density", dim::density, "Host density (PMMA, Table 3.1)")
+                         .positive()
+                         .def("1190 kg/m^3"));
+  c.params.push_back(Param::real("solid_fraction", dim::none,
+                                 "Solid fraction of the bed, when granular_state is not wired")
+                         .above(0)
+                         .below(0.6)
+                         .def(0.1));
+  c.params.push_back(Param::real("granular_temperature", dim::velocity * dim::velocity,
+                                 "Granular temperature of the hosts [m^2/s^2], when "
+                                 "granular_state is not wired")
+                         .positive()
+                         .def(1e-3));
+  c.inputs = {
+      Port::table("collisions", schemas::collisions(),
+                  "Collision log: the window, host count and radius, and the DEM's "
+                  "host-host count to check"),
+      Port::table("granular_state", schemas::granular_state(),
+                  "Slabs of the bed: number density, solid fraction, granular temperature")};
+  c.inputs[0].optional = true;
+  c.inputs[1].optional = true;
+  c.outputs = {Port::scalar("coating_time", dim::time, "Kinetic-theory coating time"),
+               Port::table("terms", terms_schema(), "The rate, the patch and the DEM check")};
+  c.run = run;
+  return c;
+}
+
+}  // namespace maic::coating_plugin

@@ -1,0 +1,222 @@
+// coating.alonso_quality: thesis sec. 4.4.2 (eqs 4.48-4.50) with gamma the per-host collision
+// rate (ERRATA I38) and P_t either a constant (the thesis) or from the finer scales: the
+// adhesion model's bonded collisions, of which those faster than the MD's critical sticking
+// velocity do not transfer (engine/transfer.hpp).
+#include <cmath>
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+#include "engine/alonso.hpp"
+#include "engine/transfer.hpp"
+#include "maic/schemas/collisions.hpp"
+#include "maic/schemas/critical_velocity.hpp"
+#include "plugin/collision_window.hpp"
+#include "plugin/common.hpp"
+#include "plugin/components.hpp"
+
+namespace maic::coating_plugin {
+
+namespace {
+
+Schema quality_schema() {
+  return Schema{"coating_quality",
+                {
+                    {"t", ColumnType::Float64, "s", "process time"},
+                    {"Q", ColumnType::Float64, "1", "coating quality with N (thesis eq 4.50)"},
+                    {"N", ColumnType::Float64, "1", "guest sites per host used for Q"},
+                    {"P_t", ColumnType::Float64, "1", "transfer probability per collision"},
+                    {"gamma_t", ColumnType::Float64, "1/s", "host-host collisions per host per s"},
+                    {"Q_hex", ColumnType::Float64, "1", "Q with N = N_hex (the slowest)"},
+                    {"Q_rnd", ColumnType::Float64, "1", "Q with N = N_rnd (the fastest)"},
+                },
+                "one row per requested time"};
+}
+
+Schema transfer_schema() {
+  return Schema{
+      "coating_transfer",
+      {
+          {"mode", ColumnType::String, "1", "model (bonds + v_crit) or constant"},
+          {"theory", ColumnType::String, "1", "bonded_<theory> column used (model)"},
+          {"collisions", ColumnType::Int64, "1", "rows of the bonds table (model)"},
+          {"bonded", ColumnType::Int64, "1", "of which bonded by the adhesion model"},
+          {"too_fast", ColumnType::Float64, "1", "bonded but expected faster than v_crit"},
+          {"transferred", ColumnType::Float64, "1", "bonded and expected to stick"},
+          {"P_t", ColumnType::Float64, "1", "transfer probability"},
+          {"v_crit_min", ColumnType::Float64, "m/s", "lowest critical velocity used (NaN: none)"},
+          {"v_crit_max", ColumnType::Float64, "m/s", "highest critical velocity used"},
+          {"N_hex", ColumnType::Float64, "1", "hexagonal guest sites (eq 4.48)"},
+          {"N_rnd", ColumnType::Float64, "1", "random guest sites (eq 4.49)"},
+      },
+      "one row: how P_t and N were obtained"};
+}
+
+struct TransferResult {
+  coating::Transfer t;
+  std::string mode, theory;
+  double vmin = NAN, vmax = NAN;
+};
+
+TransferResult transfer(RunContext& ctx) {
+  TransferResult r;
+  r.mode = ctx.string("transfer");
+  r.theory = ctx.string("theory");
+  if (r.mode == "constant") {
+    r.t.probability = ctx.real("transfer_probability");
+    r.theory = "";
+    return r;
+  }
+  if (!ctx.has_input("bonds"))
+    throw Error(
+        "transfer: model needs the input 'bonds' wired (impact.guest_host's bonds, "
+        "e.g. inputs: {bonds: adhesion.bonds}); or set transfer: constant with "
+        "transfer_probability");
+  const Table& bonds = ctx.table("bonds");
+  const std::string column = "bonded_" + r.theory;
+  if (!bonds.has(column))
+    throw Error("input 'bonds' has no column '" + column + "' (theory: " + r.theory + ")");
+  std::vector<double> v_crit;
+  if (ctx.has_input("critical_velocity")) {
+    v_crit = ctx.table("critical_velocity").f64("v_crit");
+    for (std::size_t i = 0; i < v_crit.size(); ++i)
+      if (!(v_crit[i] > 0) || !std::isfinite(v_crit[i]))
+        throw Error("input 'critical_velocity': v_crit[" + std::to_string(i) +
+                    "] = " + num(v_crit[i]) + " m/s is outside the allowed range (0, inf) m/s");
+    if (v_crit.empty()) throw Error("input 'critical_velocity' has no rows");
+    r.vmin = *std::min_element(v_crit.begin(), v_crit.end());
+    r.vmax = *std::max_element(v_crit.begin(), v_crit.end());
+  } else {
+    ctx.warn(
+        "critical_velocity is not wired: every bonded collision transfers (no MD "
+        "sticking criterion)");
+  }
+  if (bonds.rows() == 0)
+    throw Error(
+        "input 'bonds' has no rows: the adhesion model evaluated no host-host "
+        "collisions, so P_t is undefined");
+  r.t = coating::transfer_probability(bonds.i64(column), bonds.f64("normal_velocity"), v_crit);
+  return r;
+}
+
+void run(RunContext& ctx) {
+  const Table& collisions = ctx.table("collisions");
+  const CollisionWindow w = read_collision_window(ctx, collisions);
+  const double d = ctx.real("guest_diameter"), D = 2 * w.host_radius;
+  if (!(d < D))
+    throw Error("guest_diameter = " + num(d) + " m is not smaller than the host diameter " +
+                num(D) + " m (" + w.radius_source + "): allowed range (0, " + num(D) + ") m");
+  const double hex = coating::sites_hexagonal(D, d);
+  const double rnd = coating::sites_random(hex, ctx.real("lambda"));
+  const std::string& sites = ctx.string("sites");
+  const double N = sites == "hex" ? hex : sites == "rnd" ? rnd : (hex + rnd) / 2;
+  const double gamma = coating::per_host_collision_rate(w.rows.size(), w.hosts, w.window);
+  const TransferResult tr = transfer(ctx);
+  const double P = tr.t.probability;
+
+  std::vector<double> t = time_list(ctx.value("times"), "times");
+  std::vector<double> Q, Ns, Ps, gs, Qh, Qr;
+  for (double ti : t) {
+    Q.push_back(coating::alonso_quality(P, gamma, ti, N));
+    Ns.push_back(N);
+    Ps.push_back(P);
+    gs.push_back(gamma);
+    Qh.push_back(coating::alonso_quality(P, gamma, ti, hex));
+    Qr.push_back(coating::alonso_quality(P, gamma, ti, rnd));
+  }
+  Table quality;
+  quality.add("t", "s", t)
+      .add("Q", "1", Q)
+      .add("N", "1", Ns)
+      .add("P_t", "1", Ps)
+      .add("gamma_t", "1/s", gs)
+      .add("Q_hex", "1", Qh)
+      .add("Q_rnd", "1", Qr);
+  quality.meta["inputs"] = describe(w, collisions.rows());
+  quality.meta["gamma_t"] =
+      "2 n_hh / (hosts * window): collisions per host per second (ERRATA I38)";
+  quality.meta["sites"] = sites + " (N_hex " + num(hex) + ", N_rnd " + num(rnd) + ")";
+
+  Table info;
+  info.add("mode", std::vector<std::string>{tr.mode})
+      .add("theory", std::vector<std::string>{tr.theory})
+      .add("collisions", "1", std::vector<std::int64_t>{static_cast<std::int64_t>(tr.t.collisions)})
+      .add("bonded", "1", std::vector<std::int64_t>{static_cast<std::int64_t>(tr.t.bonded)})
+      .add("too_fast", "1", std::vector<double>{tr.t.too_fast})
+      .add("transferred", "1", std::vector<double>{tr.t.transferred})
+      .add("P_t", "1", std::vector<double>{P})
+      .add("v_crit_min", "m/s", std::vector<double>{tr.vmin})
+      .add("v_crit_max", "m/s", std::vector<double>{tr.vmax})
+      .add("N_hex", "1", std::vector<double>{hex})
+      .add("N_rnd", "1", std::vector<double>{rnd});
+  info.meta["rule"] =
+      "model: a bonds row transfers when bonded_<theory> = 1, weighted by the fraction of the "
+      "critical_velocity rows with normal_velocity <= v_crit; P_t = transferred / rows";
+  ctx.set_output("quality", std::move(quality));
+  ctx.set_output("transfer", std::move(info));
+}
+
+void validate(const Params& p) {
+  time_list(p.value("times"), "times");
+}
+
+}  // namespace
+
+Component alonso_quality() {
+  Component c;
+  c.name = "coating.alonso_quality";
+  c.version = "1";
+  c.doc =
+      "Coating quality Q(t) = 1 - exp(-2 P_t gamma_t t / N) (Alonso; thesis eqs 4.48-4.50) with "
+      "gamma_t the per-host host-host collision rate and P_t from the adhesion model's bonds "
+      "and the MD critical velocity (transfer: model) or a constant";
+  c.params = collision_window_params();
+  c.params.push_back(Param::real("guest_diameter", dim::length,
+                                 "Guest diameter d in eq 4.48 (thesis: 200 nm alumina)")
+                         .positive()
+                         .def("200 nm"));
+  c.params.push_back(Param::real("lambda", dim::none,
+                                 "Spacing ratio of random to hexagonal packing, N_rnd = N_hex / "
+                                 "lambda^2 (eq 4.49)")
+                         .above(1)
+                         .at_most(4.0 / 3.0)
+                         .def(4.0 / 3.0));
+  c.params.push_back(Param::choice("sites", {"mean", "hex", "rnd"},
+                                   "N used for Q: the mean of N_hex and N_rnd (the thesis), or "
+                                   "either bound")
+                         .def("mean"));
+  c.params.push_back(Param::choice("transfer", {"model", "constant"},
+                                   "P_t from the bonds and v_crit inputs (model) or the "
+                                   "transfer_probability parameter (constant, the thesis)")
+                         .def("model"));
+  c.params.push_back(Param::real("transfer_probability", dim::none, "P_t when transfer: constant")
+                         .range(0, 1)
+                         .def(0.5));
+  c.params.push_back(Param::choice("theory", {"hertz", "dmt", "jkr", "md", "mp", "rp"},
+                                   "Which bonded_<theory> column of the bonds table decides a "
+                                   "bond (rp: Rogers-Reed, the thesis's 15 %)")
+                         .def("rp"));
+  c.params.push_back(Param::tree("times", "Process times at which Q is reported")
+                         .def(Value(Value::List{Value("1 s"), Value("1 min"), Value("10 min"),
+                                                Value("30 min"), Value("1 h"), Value("10 h")})));
+  c.inputs = {
+      Port::table("collisions", schemas::collisions(),
+                  "Collision log; its host-host rows give gamma_t"),
+      Port::table("bonds",
+                  Schema{"bonds",
+                         {{"normal_velocity", ColumnType::Float64, "m/s", "impact speed"}},
+                         "impact.guest_host bonds"},
+                  "impact.guest_host's bonds: normal_velocity and bonded_<theory> per collision"),
+      Port::table("critical_velocity", schemas::critical_velocity(),
+                  "md.critical_velocity: v_crit of the sampled geometries"),
+  };
+  c.inputs[1].optional = true;
+  c.inputs[2].optional = true;
+  c.outputs = {Port::table("quality", quality_schema(), "Q at each requested time"),
+               Port::table("transfer", transfer_schema(), "How P_t and N were obtained")};
+  c.validate = validate;
+  c.run = run;
+  return c;
+}
+
+}  // namespace maic::coating_plugin

@@ -1,0 +1,98 @@
+// For the test_plugin_*.cpp files of any plugin: open a module as it ships (dlopen, as `maic`
+// does) to run its components through maic::invoke, a temporary directory per test, and the
+// built `maic` on workflow files. MAIC_EXE is defined by maic_plugin_test_suites().
+#pragma once
+
+#include <dlfcn.h>
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <stdexcept>
+#include <string>
+
+#include "maic/invoke.hpp"
+
+namespace maic_test {
+
+namespace fs = std::filesystem;
+
+// The library of the module at `path`. Never closed: the components' std::function objects live
+// in the module.
+inline const maic::Library& load_library(const char* path) {
+  void* handle = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+  if (!handle) throw std::runtime_error(dlerror());
+  auto entry =
+      reinterpret_cast<const maic_plugin_header* (*)()>(dlsym(handle, MAIC_PLUGIN_ENTRY_NAME));
+  if (!entry) throw std::runtime_error(std::string("no " MAIC_PLUGIN_ENTRY_NAME " in ") + path);
+  const maic_plugin_header* header = entry();
+  if (header->abi_version != MAIC_ABI_VERSION) throw std::runtime_error("ABI mismatch");
+  return *header->library();
+}
+
+inline const maic::Component& find_component(const maic::Library& lib, std::string_view name) {
+  for (const auto& c : lib.components)
+    if (c.name == name) return c;
+  throw std::runtime_error("no component " + std::string(name));
+}
+
+// what() of the maic::Error that f throws, or "no error".
+inline std::string error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const maic::Error& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+inline bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+// A fresh directory per test, removed afterwards.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& prefix) {
+    path_ = fs::temp_directory_path() /
+            (prefix + "_" + std::to_string(::getpid()) + "_" +
+             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+  fs::path write(const std::string& name, const std::string& text) const {
+    const fs::path p = path_ / name;
+    std::ofstream(p) << text;
+    return p;
+  }
+
+ private:
+  fs::path path_;
+};
+
+struct MaicRun {
+  int status = -1;
+  std::string output;  // stdout and stderr
+};
+
+// Runs `maic ARGS` (a shell command line) in `dir`.
+inline MaicRun run_maic(const std::string& args, const fs::path& dir) {
+  const std::string cmd = "cd '" + dir.string() + "' && '" MAIC_EXE "' " + args + " 2>&1";
+  MaicRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  if (!pipe) return r;
+  std::array<char, 4096> buf;
+  while (std::fgets(buf.data(), static_cast<int>(buf.size()), pipe)) r.output += buf.data();
+  const int rc = pclose(pipe);
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return r;
+}
+
+}  // namespace maic_test

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/diagnostics.hpp"
+#include "engine/insertion.hpp"
 #include "engine/params.hpp"
 #include "engine/system.hpp"
 #include "maic/plugin.hpp"
@@ -33,9 +34,21 @@ SpeedSnapshot speed_snapshot(const dem::System& sys, double t) {
   return s;
 }
 
+// Every output time counts from the field's switch-on (t_on = the settling time).
+void stamp_time_origin(Table& t, double t_on) {
+  t.meta["time"] = "after the field is switched on; settle = " + fmt(t_on) +
+                   " s before (field off, negative times)";
+}
+
 void run_device(RunContext& ctx) {
   std::vector<int> counts;
-  dem::Params e = engine_params(ctx.params(), ctx.threads(), counts);
+  std::vector<dem::ParticleInit> placed;
+  dem::Params e = engine_params(ctx.params(), ctx.threads(), counts, placed);
+  // The field is switched on after the settling (engine: zero field before t_on, its phase
+  // counted from t_on); a whole number of steps so that t_on is a step time.
+  const long n_settle = std::lround(ctx.real("settle") / e.dt);
+  const double t_on = static_cast<double>(n_settle) * e.dt;
+  e.field.t_on = t_on;
   std::unique_ptr<dem::System> sys;
   try {
     sys = std::make_unique<dem::System>(e);
@@ -43,56 +56,64 @@ void run_device(RunContext& ctx) {
     throw Error(std::string("time_step: ") + err.what());
   }
   try {
-    sys->insert_random(counts, ctx.seed());
+    dem::insert_random_below(*sys, placed, counts, ctx.seed(), ctx.real("insert_height"));
   } catch (const std::runtime_error& err) {
-    throw Error(std::string("insertion: ") + err.what());
+    throw Error(std::string("insertion (box, insert_height, species counts): ") + err.what());
   }
   const double duration = ctx.real("duration");
-  const long total = std::max(1L, std::lround(std::ceil(duration / e.dt - 1e-9)));
+  const long total = n_settle + std::max(1L, std::lround(std::ceil(duration / e.dt - 1e-9)));
   const double every = ctx.real("sample_every") > 0 ? ctx.real("sample_every") : duration / 10;
   const long interval = std::max(1L, std::lround(every / e.dt));
   const int ncells = static_cast<int>(ctx.integer("density_cells"));
   std::vector<long> snap_steps;
   for (double t : parse_speed_times(ctx.params()))
-    snap_steps.push_back(std::clamp(std::lround(t / e.dt), 0L, total));
+    snap_steps.push_back(std::clamp(n_settle + std::lround(t / e.dt), 0L, total));
 
-  // The run stops at every diagnostic sample, speed snapshot and progress report.
+  // The run stops at every diagnostic sample (every `interval` steps on either side of the
+  // switch-on), speed snapshot and progress report.
   std::vector<dem::DiagnosticSample> samples;
   std::vector<SpeedSnapshot> snaps;
   std::size_t next_snap = 0;
   auto take_snapshots = [&](long step) {
     for (; next_snap < snap_steps.size() && snap_steps[next_snap] == step; ++next_snap)
-      snaps.push_back(speed_snapshot(*sys, sys->time()));
+      snaps.push_back(speed_snapshot(*sys, static_cast<double>(step - n_settle) * e.dt));
+  };
+  auto next_sample = [&](long step) {  // the first step > step with (s - n_settle) % interval == 0
+    const long r = ((step - n_settle) % interval + interval) % interval;
+    return step + interval - r;
   };
   take_snapshots(0);
   const long chunk = std::max(1L, total / 100);
   for (long step = 0; step < total;) {
     if (ctx.cancelled()) throw Cancelled();
-    long next = std::min({total, step + chunk, (step / interval + 1) * interval});
+    long next = std::min({total, step + chunk, next_sample(step)});
     if (next_snap < snap_steps.size()) next = std::min(next, snap_steps[next_snap]);
     sys->run(next - step);
     step = next;
-    if (step % interval == 0)
-      samples.push_back(dem::DiagnosticSample{sys->time(), sys->number_density(ncells),
-                                              sys->mean_speed(), sys->mean_omega()});
+    if ((step - n_settle) % interval == 0)
+      samples.push_back(dem::DiagnosticSample{static_cast<double>(step - n_settle) * e.dt,
+                                              sys->number_density(ncells), sys->mean_speed(),
+                                              sys->mean_omega()});
     take_snapshots(step);
-    ctx.progress(static_cast<double>(step) / total, "t = " + fmt(sys->time()) + " s, " +
-                                                        std::to_string(sys->collisions().size()) +
-                                                        " collisions");
+    ctx.progress(static_cast<double>(step) / total,
+                 "t = " + fmt(sys->time() - t_on) + " s after switch-on, " +
+                     std::to_string(sys->collisions().size()) + " collisions");
   }
-  const double window = ctx.params().given("stats_window") && ctx.real("stats_window") > 0
-                            ? ctx.real("stats_window")
-                            : duration;
-  const double t0 = std::max(0.0, sys->time() - window);
+  // Collisions starting in the last stats_window of the duration (never during the settling).
+  const double window = ctx.real("stats_window") > 0 ? ctx.real("stats_window") : duration;
+  const Window w{t_on, std::max(t_on, sys->time() - window), sys->time() + e.dt};
   const auto& species = sys->params().species;
-  ctx.set_output("collisions", collisions_table(*sys, t0, ctx.params()));
-  ctx.set_output("collision_counts", collision_counts_table(*sys, t0, sys->time() + e.dt));
-  ctx.set_output("number_density", number_density_table(species, samples, ncells));
-  ctx.set_output("mean_speeds", mean_speeds_table(species, samples));
-  ctx.set_output(
-      "speed_distributions",
+  Table density = number_density_table(species, samples, ncells);
+  Table speeds = mean_speeds_table(species, samples);
+  Table dist =
       speed_distributions_table(species, snaps, static_cast<int>(ctx.integer("speed_bins")),
-                                ctx.real("speed_max"), ctx.real("spin_max")));
+                                ctx.real("speed_max"), ctx.real("spin_max"));
+  for (Table* t : {&density, &speeds, &dist}) stamp_time_origin(*t, t_on);
+  ctx.set_output("collisions", collisions_table(*sys, w, ctx.params()));
+  ctx.set_output("collision_counts", collision_counts_table(*sys, w));
+  ctx.set_output("number_density", std::move(density));
+  ctx.set_output("mean_speeds", std::move(speeds));
+  ctx.set_output("speed_distributions", std::move(dist));
 }
 
 Component device() {
@@ -101,7 +122,7 @@ Component device() {
   c.version = "1";
   c.doc =
       "DEM of the MAIC device (thesis sec. 4.3, 4.4): spheres of several species inserted at "
-      "random in a closed box, falling under gravity, magnets driven by the coil's field; "
+      "random in a closed box, settling under gravity, then magnets driven by the coil's field; "
       "collision log, collision counts, number density, mean speeds and speed histograms";
   c.params = device_param_specs();
   c.outputs = {

@@ -1,36 +1,19 @@
 // dem.device through maic::invoke on the module as it ships (dlopen, like `maic` does).
-#include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
-#include <stdexcept>
 #include <string>
 
-#include "maic/invoke.hpp"
-#include "maic/yaml.hpp"
+#include "dem_plugin_support.hpp"
 
 namespace {
 
+using dem_test::device;
 using maic::Table;
 using maic::Value;
-
-const maic::Component& device() {
-  static const maic::Library* lib = [] {
-    void* handle = dlopen(MAIC_DEM_PLUGIN, RTLD_NOW | RTLD_LOCAL);
-    if (!handle) throw std::runtime_error(dlerror());
-    auto entry =
-        reinterpret_cast<const maic_plugin_header* (*)()>(dlsym(handle, MAIC_PLUGIN_ENTRY_NAME));
-    if (!entry) throw std::runtime_error("no entry point");
-    const maic_plugin_header* header = entry();
-    if (header->abi_version != MAIC_ABI_VERSION) throw std::runtime_error("ABI mismatch");
-    return header->library();
-  }();
-  for (const auto& c : lib->components)
-    if (c.name == "dem.device") return c;
-  throw std::runtime_error("no dem.device");
-}
 
 // A few dozen 1 mm hosts in a 4 x 4 x 8 mm box, falling for 20 ms.
 Value::Map small_box(const std::string& time_step = "2 us", const std::string& radius = "0.5 mm") {
@@ -42,6 +25,7 @@ Value::Map small_box(const std::string& time_step = "2 us", const std::string& r
       {"box", Value(Value::Map{{"x", Value("4 mm")}, {"y", Value("4 mm")}, {"z", Value("8 mm")}})},
       {"species", Value(Value::List{Value(host)})},
       {"duration", Value("20 ms")},
+      {"settle", Value("0 s")},
       {"time_step", Value(time_step)}};
 }
 
@@ -157,6 +141,100 @@ TEST(DemDevicePlugin, SpeedDistributionsCountEveryParticleInSiBins) {
     EXPECT_EQ(sum_w[key], n);
     EXPECT_TRUE(std::fabs(key.second - 5e-4) < 1e-12 || std::fabs(key.second - 2e-2) < 1e-12)
         << key.second;
+  }
+}
+
+// The bed settles with the field off: a magnet floating (no gravity) with its dipole along x in
+// a steady field along z (f = 0, phase pi/2) feels no torque before the switch-on, then swings
+// like a pendulum released at 90 degrees, whose fastest spin, through the field direction, is
+// sqrt(2 m B / J) (energy m B = J w^2 / 2). Collisions of the settling are not reported.
+TEST(DemDevicePlugin, SettlingKeepsTheFieldOffAndTimesCountFromTheSwitchOn) {
+  using dem_test::param;
+  using dem_test::vec;
+  const double R = 1.18e-3, rho = 4700, m = 2.6e-4, N = 5600, I = 5;
+  Value::Map magnet{{"name", Value("magnet")},
+                    {"count", Value(0)},
+                    {"radius", Value(R)},
+                    {"density", Value(rho)},
+                    {"dipole_moment", Value("0.26 emu")},
+                    {"stiffness", Value("1000 N/m")}};
+  Value::Map p{
+      {"box", Value(Value::Map{{"x", Value("1 cm")}, {"y", Value("1 cm")}, {"z", Value("1 cm")}})},
+      {"species", Value(Value::List{Value(magnet)})},
+      {"particles", Value(Value::List{Value(Value::Map{{"species", Value("magnet")},
+                                                       {"position", vec(5e-3, 5e-3, 5e-3)},
+                                                       {"dipole_direction", vec(1, 0, 0)}})})},
+      {"gravity", Value(0.0)},
+      {"field_mode", Value("solenoid")},
+      {"turns_per_metre", Value(N)},
+      {"current", Value(I)},
+      {"phase", Value(dem_test::kPi / 2)},
+      {"settle", Value("10 ms")},
+      {"duration", Value("10 ms")},
+      {"time_step", Value("2 us")},
+      {"sample_every", Value("0.1 ms")}};
+  auto out = maic::invoke(device(), p);
+  const Table& s = std::get<Table>(out.at("mean_speeds"));
+  const double mass = 4.0 / 3.0 * dem_test::kPi * R * R * R * rho;
+  const double J = 0.4 * mass * R * R;
+  const double wmax = std::sqrt(2 * m * dem_test::kMu0 * N * I / J);
+  double peak = 0.0;
+  std::size_t before = 0;
+  for (std::size_t k = 0; k < s.rows(); ++k) {
+    const double t = s.f64("time")[k], w = s.f64("rotational")[k];
+    if (t < -1e-12) {
+      EXPECT_EQ(w, 0.0) << "spinning at t = " << t << " s before the switch-on";
+      ++before;
+    } else if (t < 1e-12) {  // velocity Verlet's half kick dt/2 tau/J with the field just on
+      EXPECT_NEAR(w, 1e-6 * m * dem_test::kMu0 * N * I / J, 1e-3 * w);
+    }
+    peak = std::max(peak, w);
+  }
+  EXPECT_EQ(before, 99u);  // -9.9 ms .. -0.1 ms every 0.1 ms
+  EXPECT_NEAR(s.f64("time").front(), -9.9e-3, 1e-12);
+  EXPECT_LT(peak, wmax * 1.001);
+  EXPECT_GT(peak, wmax * 0.98);
+  EXPECT_NE(s.meta.at("time").find("settle = 0.01 s"), std::string::npos) << s.meta.at("time");
+
+  // falling hosts: contacts of the settling are not in the window
+  Value::Map h = small_box();
+  param(h, "settle") = Value("10 ms");
+  param(h, "duration") = Value("10 ms");
+  auto f = maic::invoke(device(), h);
+  const Table& c = std::get<Table>(f.at("collisions"));
+  ASSERT_GT(c.rows(), 0u);
+  for (double t : c.f64("t_start")) {
+    EXPECT_GE(t, 0.0);
+    EXPECT_LT(t, 10e-3);
+  }
+  std::int64_t total = 0;
+  for (auto n : std::get<Table>(f.at("collision_counts")).i64("count")) total += n;
+  EXPECT_EQ(total, static_cast<std::int64_t>(c.rows()));
+  EXPECT_NE(c.meta.at("settle").find("0.01 s"), std::string::npos);
+}
+
+TEST(DemDevicePlugin, OverlappingOrOutsidePlacedParticlesAreInputErrors) {
+  const Value particles = maic::parse_yaml_text(
+      "- {species: host, position: [2 mm, 2 mm, 2 mm]}\n"
+      "- {species: host, position: [2.9 mm, 2 mm, 2 mm]}\n",
+      "placed.yaml");
+  Value::Map p = small_box();
+  dem_test::param(p, "particles") = particles;
+  try {
+    maic::invoke(device(), p);
+    FAIL() << "no error";
+  } catch (const maic::InputError& e) {
+    EXPECT_NE(e.message.find("particles[1].position: overlaps particles[0]"), std::string::npos)
+        << e.message;
+    EXPECT_EQ(e.where.line, 2) << e.formatted();
+  }
+  dem_test::param(p, "particles") =
+      maic::parse_yaml_text("- {species: host, position: [0.3 mm, 2 mm, 2 mm]}\n", "placed.yaml");
+  try {
+    maic::invoke(device(), p);
+    FAIL() << "no error";
+  } catch (const maic::InputError& e) {
+    EXPECT_NE(e.message.find("not inside the box"), std::string::npos) << e.message;
   }
 }
 

@@ -61,7 +61,7 @@ std::vector<double> parse_speed_times(const Params& p) {
   if (!tree.is_list())
     throw InputError(tree.where(), "speed_times: expected a list of times, got " + tree.brief());
   std::vector<double> out;
-  const double hi = p.real("duration");
+  const double lo = -p.real("settle"), hi = p.real("duration");
   for (std::size_t k = 0; k < tree.as_list().size(); ++k) {
     const Value& v = tree.as_list()[k];
     double t = 0.0;
@@ -70,9 +70,16 @@ std::vector<double> parse_speed_times(const Params& p) {
     } catch (const InputError& e) {
       throw InputError(v.where(), "speed_times[" + std::to_string(k) + "]: " + e.message);
     }
-    if (!(t >= 0.0 && t <= hi))
-      throw InputError(v.where(), "speed_times[" + std::to_string(k) + "]: " + fmt(t) +
-                                      " s is outside the run [0, duration = " + fmt(hi) + " s]");
+    if (!(t >= lo && t <= hi)) {
+      std::string msg = "speed_times[" + std::to_string(k) + "]: ";
+      msg += fmt(t);
+      msg += " s is outside the run [-settle, duration] = [";
+      msg += fmt(lo);
+      msg += ", ";
+      msg += fmt(hi);
+      msg += "] s";
+      throw InputError(v.where(), msg);
+    }
     out.push_back(t);
   }
   if (out.empty()) out.push_back(hi);
@@ -82,28 +89,35 @@ std::vector<double> parse_speed_times(const Params& p) {
 }
 
 void validate_device(const Params& p) {
-  parse_box(p.value("box"));
+  const auto species = parse_species(p.value("species"), is_walton_braun(p));
+  parse_particles(p.value("particles"), species, parse_box(p.value("box")));
   parse_speed_times(p);
-  parse_species(p.value("species"), is_walton_braun(p));
   if (p.given("stats_window") && p.real("stats_window") > p.real("duration"))
     throw InputError(p.value("stats_window").where(),
                      "stats_window: " + fmt(p.real("stats_window")) +
                          " s is longer than the duration " + fmt(p.real("duration")) + " s");
+  const double box_z = parse_box(p.value("box")).z();
+  if (p.real("insert_height") > box_z)
+    throw InputError(p.value("insert_height").where(),
+                     "insert_height: " + fmt(p.real("insert_height")) +
+                         " m is above the box height " + fmt(box_z) + " m");
   if (p.real("time_step") > p.real("duration"))
     throw InputError(p.value("time_step").where(), "time_step: longer than the duration");
 }
 
-dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts) {
+dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts,
+                          std::vector<dem::ParticleInit>& placed) {
   dem::Params e;
-  const bool wb = is_walton_braun(p);
-  for (const auto& s : parse_species(p.value("species"), wb)) {
+  const auto species = parse_species(p.value("species"), is_walton_braun(p));
+  for (const auto& s : species) {
     e.species.push_back(s.species);
     counts.push_back(s.count);
   }
   e.box_lo = Eigen::Vector3d::Zero();
   e.box_hi = parse_box(p.value("box"));
+  placed = parse_particles(p.value("particles"), species, e.box_hi);
   e.gravity = Eigen::Vector3d(0.0, 0.0, -p.real("gravity"));
-  e.model = wb ? dem::NormalModel::WaltonBraun : dem::NormalModel::HertzMindlin;
+  e.model = is_walton_braun(p) ? dem::NormalModel::WaltonBraun : dem::NormalModel::HertzMindlin;
   e.wall = wall_material(p);
   e.field = field_params(p);
   e.hamaker = p.real("hamaker");
@@ -124,6 +138,12 @@ std::vector<ParamSpec> device_param_specs() {
                   "restitution? (0.8), friction? (0.5), stiffness (Walton-Braun K1, N/m; required "
                   "for walton_braun), dipole_moment? (A m^2 or emu; 0)}. Pair names are "
                   "'<a>-<b>' in list order, walls 'wall'"),
+      Param::tree("particles",
+                  "Explicitly placed particles, list of {species (a name), position [x, y, z], "
+                  "velocity? [..] (0), angular_velocity? [..] (0), dipole_direction? [..] (z)}; "
+                  "inside the box, not overlapping; the species counts are inserted at random "
+                  "around them")
+          .def(Value(Value::List{})),
       Param::choice("contact_model", {"walton_braun", "hertz_mindlin"},
                     "Normal contact: Walton-Braun latching springs (thesis) or Hertz-Mindlin")
           .def("walton_braun"),
@@ -157,15 +177,30 @@ std::vector<ParamSpec> device_param_specs() {
       Param::real("vdw_cutoff", dim::length, "vdW acts for surface gaps below this")
           .non_negative()
           .def(0.0),
-      Param::real("duration", dim::time, "Simulated time").positive(),
+      Param::real("insert_height", dim::length,
+                  "Random insertion fills the bottom insert_height of the box (0: the whole "
+                  "box); a lower fill settles sooner")
+          .non_negative()
+          .def(0.0),
+      Param::real("settle", dim::time,
+                  "Settling time under gravity with the field off, before it is switched on "
+                  "(thesis sec. 4.4.1: statistics 'after the particles are deposited'); every "
+                  "output time counts from the switch-on (settling samples are negative). The "
+                  "default covers the 0.11 s fall through the thesis's 6 cm box and its first "
+                  "rebounds")
+          .non_negative()
+          .def("0.2 s"),
+      Param::real("duration", dim::time, "Simulated time after the field is switched on")
+          .positive(),
       Param::real("time_step", dim::time,
                   "Time step; must be below the engine's limit (collision time / 20 of the "
                   "stiffest pair)")
           .positive()
           .def("1e-6 s"),
       Param::real("stats_window", dim::time,
-                  "Collisions (table and counts) starting in [duration - window, duration]; "
-                  "0: the whole run")
+                  "Collisions (table and counts) starting in the last stats_window of the "
+                  "duration, [duration - window, duration] after the switch-on; 0: the whole "
+                  "duration (settling collisions are never counted)")
           .non_negative()
           .def(0.0),
       Param::integer("density_cells", "Horizontal cells of the number density")
@@ -175,8 +210,8 @@ std::vector<ParamSpec> device_param_specs() {
           .non_negative()
           .def(0.0),
       Param::tree("speed_times",
-                  "Times of the speed histograms (speed_distributions, thesis Figs 4.22-4.26), "
-                  "in [0, duration]; []: the end of the run")
+                  "Times of the speed histograms (speed_distributions, thesis Figs 4.22-4.26) "
+                  "after the switch-on, in [-settle, duration]; []: the end of the run")
           .def(Value(Value::List{})),
       Param::integer("speed_bins", "Bins of each speed histogram").range(1, 100000).def(20),
       Param::real("speed_max", dim::velocity,

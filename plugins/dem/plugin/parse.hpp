@@ -30,6 +30,11 @@ struct SpeciesSpec {
 // The `species` list (species.cpp). Walton-Braun needs each species' stiffness.
 std::vector<SpeciesSpec> parse_species(const Value& tree, bool walton_braun);
 
+// The `particles` list (particles.cpp): explicit placement, inside the box, no overlaps.
+std::vector<dem::ParticleInit> parse_particles(const Value& tree,
+                                               const std::vector<SpeciesSpec>& species,
+                                               const Eigen::Vector3d& box);
+
 // The `box` mapping {x, y, z} [m].
 Eigen::Vector3d parse_box(const Value& tree);
 
@@ -38,8 +43,10 @@ bool is_walton_braun(const Params& p);
 // Cross-parameter checks of dem.device, run by `maic validate`.
 void validate_device(const Params& p);
 
-// The engine's parameters; counts[s] receives the number of particles of species s.
-dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts);
+// The engine's parameters; counts[s] receives the number of particles of species s to insert at
+// random, placed the explicitly placed particles.
+dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts,
+                          std::vector<dem::ParticleInit>& placed);
 
 // `speed_times`: the times of the speed histograms [s after the field is switched on], sorted;
 // an empty list gives the end of the run.

@@ -11,14 +11,23 @@
 
 namespace maic::dem_plugin {
 
-Table collisions_table(const dem::System& sys, double t0, const Params& p) {
+std::string window_text(const Window& w) {
+  std::string s = "[";
+  s += fmt(w.t0 - w.t_on);
+  s += ", ";
+  s += fmt(w.t1 - w.t_on);
+  s += ") s after the field is switched on (t_start)";
+  return s;
+}
+
+Table collisions_table(const dem::System& sys, const Window& w, const Params& p) {
   std::vector<std::string> pair;
   std::vector<double> ts, dur, vn, fn, ov, ft, vr, mr, re;
   std::vector<std::int64_t> id1, id2;
   for (const auto& r : sys.collisions()) {
-    if (r.t_start < t0) continue;
+    if (r.t_start < w.t0 || r.t_start >= w.t1) continue;
     pair.push_back(r.pair_type);
-    ts.push_back(r.t_start);
+    ts.push_back(r.t_start - w.t_on);
     dur.push_back(r.duration);
     vn.push_back(r.normal_velocity);
     fn.push_back(r.max_normal_force);
@@ -47,7 +56,8 @@ Table collisions_table(const dem::System& sys, double t0, const Params& p) {
   const bool wb = is_walton_braun(p);
   t.meta["contact_model"] = p.string("contact_model");
   t.meta["time_step"] = fmt(e.dt) + " s";
-  t.meta["window"] = "[" + fmt(t0) + ", " + fmt(sys.time()) + "] s (t_start)";
+  t.meta["window"] = window_text(w);
+  t.meta["settle"] = fmt(w.t_on) + " s (field off, before t = 0)";
   t.meta["id_2"] = "-1 for a wall";
   for (const auto& s : e.species) {
     if (wb)
@@ -65,16 +75,17 @@ Table collisions_table(const dem::System& sys, double t0, const Params& p) {
   return t;
 }
 
-Table collision_counts_table(const dem::System& sys, double t0, double t1) {
+Table collision_counts_table(const dem::System& sys, const Window& w) {
   std::vector<std::string> pairs;
   std::vector<std::int64_t> n;
-  for (const auto& [k, v] : sys.collision_counts(t0, t1)) {
+  for (const auto& [k, v] : sys.collision_counts(w.t0, w.t1)) {
     pairs.push_back(k);
     n.push_back(v);
   }
   Table t;
   t.add("pair", std::move(pairs)).add("count", "1", std::move(n));
-  t.meta["window"] = "[" + fmt(t0) + ", " + fmt(sys.time()) + "] s (t_start)";
+  t.meta["window"] = window_text(w);
+  t.meta["settle"] = fmt(w.t_on) + " s (field off, before t = 0)";
   return t;
 }
 

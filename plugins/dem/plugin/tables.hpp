@@ -1,6 +1,7 @@
 // Engine results -> maic tables (SI on every column), for dem.device.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "engine/system.hpp"
@@ -9,11 +10,19 @@
 
 namespace maic::dem_plugin {
 
+// Every time column counts from the field's switch-on at simulation time t_on (the end of the
+// settling); settling samples have negative times. The statistics window [t0, t1) is in
+// simulation time.
+struct Window {
+  double t_on = 0.0, t0 = 0.0, t1 = 0.0;
+};
 // collisions: the shared `collisions` schema plus rebound_velocity, id_1, id_2, reduced_mass,
-// effective_radius, for the contacts starting at t >= t0; meta: model, stiffness or E, dt.
-Table collisions_table(const dem::System& sys, double t0, const Params& p);
-// collision_counts: one row per pair type, contacts starting in [t0, t1).
-Table collision_counts_table(const dem::System& sys, double t0, double t1);
+// effective_radius, for the contacts starting in the window; meta: model, stiffness or E, dt.
+Table collisions_table(const dem::System& sys, const Window& w, const Params& p);
+// collision_counts: one row per pair type, contacts starting in the window.
+Table collision_counts_table(const dem::System& sys, const Window& w);
+// "[a, b) s after the field is switched on"
+std::string window_text(const Window& w);
 // number_density and mean_speeds from diagnostic samples.
 Table number_density_table(const std::vector<dem::Species>& species,
                            const std::vector<dem::DiagnosticSample>& samples, int ncells);

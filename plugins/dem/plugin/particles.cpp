@@ -1,0 +1,105 @@
+// The `particles` list of dem.device: particles placed explicitly (validation cases, restarts
+// from other codes), each {species, position, velocity?, angular_velocity?, dipole_direction?}
+// with 3-vectors in SI or with units ([1 mm, 2 mm, 3 mm]). They must lie inside the box and not
+// overlap each other; the random insertion then places the species' counts clear of them.
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "maic/errors.hpp"
+#include "plugin/parse.hpp"
+
+namespace maic::dem_plugin {
+
+namespace {
+
+Eigen::Vector3d vector3(const Value& item, const std::string& where, const char* key, Dimension d,
+                        const Eigen::Vector3d& fallback) {
+  const Value* v = item.find(key);
+  if (!v || v->is_null()) return fallback;
+  const std::string at = where + "." + key;
+  if (!v->is_list() || v->as_list().size() != 3)
+    throw InputError(v->where(), at + ": expected a list of 3 components, got " + v->brief());
+  Eigen::Vector3d out;
+  for (int k = 0; k < 3; ++k) {
+    const Value& c = v->as_list()[k];
+    try {
+      out[k] = c.as_si(d);
+    } catch (const InputError& e) {
+      throw InputError(c.where(), at + "[" + std::to_string(k) + "]: " + e.message);
+    }
+    if (!std::isfinite(out[k]))
+      throw InputError(c.where(), at + "[" + std::to_string(k) + "]: not a finite number");
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<dem::ParticleInit> parse_particles(const Value& tree,
+                                               const std::vector<SpeciesSpec>& species,
+                                               const Eigen::Vector3d& box) {
+  std::vector<dem::ParticleInit> out;
+  if (tree.is_null()) return out;
+  if (!tree.is_list())
+    throw InputError(tree.where(),
+                     "particles: expected a list of {species, position, ...}, got " + tree.brief());
+  std::vector<double> radius;
+  const auto& list = tree.as_list();
+  for (std::size_t k = 0; k < list.size(); ++k) {
+    const Value& item = list[k];
+    const std::string where = "particles[" + std::to_string(k) + "]";
+    if (!item.is_map())
+      throw InputError(item.where(), where + ": expected a mapping, got " + item.brief());
+    for (const auto& [key, v] : item.as_map())
+      if (key != "species" && key != "position" && key != "velocity" && key != "angular_velocity" &&
+          key != "dipole_direction")
+        throw InputError(v.key_where(), where + ": unknown key '" + key +
+                                            "' (known: species, position, velocity, "
+                                            "angular_velocity, dipole_direction)");
+    dem::ParticleInit p;
+    const Value& name = item.at("species");
+    p.species = -1;
+    for (std::size_t s = 0; s < species.size(); ++s)
+      if (name.is_string() && species[s].species.name == name.as_string())
+        p.species = static_cast<int>(s);
+    if (p.species < 0)
+      throw InputError(name.where(),
+                       where + ".species: " + name.brief() + " is not a name in the species list");
+    if (!item.find("position")) throw InputError(item.where(), where + ": missing key 'position'");
+    p.x = vector3(item, where, "position", dim::length, Eigen::Vector3d::Zero());
+    p.v = vector3(item, where, "velocity", dim::velocity, Eigen::Vector3d::Zero());
+    p.omega = vector3(item, where, "angular_velocity", dim::frequency, Eigen::Vector3d::Zero());
+    p.dipole_dir = vector3(item, where, "dipole_direction", dim::none, p.dipole_dir);
+    if (species[p.species].species.dipole > 0.0 && p.dipole_dir.norm() == 0.0)
+      throw InputError(item.at("dipole_direction").where(),
+                       where + ".dipole_direction: the zero vector has no direction");
+    const double r = species[p.species].species.radius;
+    for (int d = 0; d < 3; ++d)
+      if (p.x[d] < r || p.x[d] > box[d] - r) {
+        std::string msg = where + ".position: the sphere (radius ";
+        msg += fmt(r);
+        msg += " m) is not inside the box [0, ";
+        msg += fmt(box[d]);
+        msg += "] m along ";
+        msg += "xyz"[d];
+        throw InputError(item.at("position").where(), msg);
+      }
+    for (std::size_t j = 0; j < out.size(); ++j) {
+      const double gap = (p.x - out[j].x).norm() - r - radius[j];
+      if (gap < 0.0) {
+        std::string msg = where + ".position: overlaps particles[";
+        msg += std::to_string(j);
+        msg += "] by ";
+        msg += fmt(-gap);
+        msg += " m";
+        throw InputError(item.at("position").where(), msg);
+      }
+    }
+    out.push_back(p);
+    radius.push_back(r);
+  }
+  return out;
+}
+
+}  // namespace maic::dem_plugin

@@ -1,0 +1,173 @@
+// Physics of dem.device that can fail, through the plugin (parameters in, tables out): the
+// restitution and Hertz duration of a two-sphere collision, and a magnet in a rotating field.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "dem_plugin_support.hpp"
+
+namespace {
+
+using dem_test::device;
+using dem_test::kMu0;
+using dem_test::kPi;
+using dem_test::param;
+using dem_test::vec;
+using maic::Table;
+using maic::Value;
+
+// Two equal spheres approaching head-on along x at +-v/2, no gravity, no friction.
+Value::Map head_on(const Value::Map& species, double radius, double v, double gap) {
+  const double L = 8 * radius + 2 * gap;
+  const double c = 0.5 * L;
+  const double dx = radius + 0.5 * gap;
+  auto placed = [&](double x, double vx) {
+    return Value(Value::Map{
+        {"species", Value("s")}, {"position", vec(x, c, c)}, {"velocity", vec(vx, 0, 0)}});
+  };
+  return {{"box", Value(Value::Map{{"x", Value(L)}, {"y", Value(L)}, {"z", Value(L)}})},
+          {"species", Value(Value::List{Value(species)})},
+          {"particles", Value(Value::List{placed(c - dx, 0.5 * v), placed(c + dx, -0.5 * v)})},
+          {"gravity", Value(0.0)},
+          {"settle", Value(0.0)}};
+}
+
+struct Rebound {
+  double e_log;     // rebound / approach normal speed from the collision log
+  double e_speeds;  // final |v| / initial |v| from mean_speeds
+  double duration;  // contact duration [s]
+  std::size_t collisions;
+};
+
+Rebound collide(Value::Map p, double v, double duration) {
+  param(p, "duration") = Value(duration);
+  param(p, "sample_every") = Value(duration);
+  auto out = maic::invoke(device(), p);
+  const Table& c = std::get<Table>(out.at("collisions"));
+  const Table& s = std::get<Table>(out.at("mean_speeds"));
+  Rebound r{};
+  r.collisions = c.rows();
+  if (c.rows() == 0) return r;
+  EXPECT_EQ(c.str("pair")[0], "s-s");
+  r.e_log = c.f64("rebound_velocity")[0] / c.f64("normal_velocity")[0];
+  r.e_speeds = s.f64("translational").back() / (0.5 * v);
+  r.duration = c.f64("duration")[0];
+  return r;
+}
+
+// Hertz 1882 (Johnson, Contact Mechanics, eq. 11.24): an elastic collision of spheres lasts
+// t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5), v the approach speed; E* = E / (2 (1 - nu^2)) for
+// equal materials. With damping chosen for e (Tsuji et al. 1992), the rebound is e.
+TEST(DemDevicePluginPhysics, HertzMindlinCollisionReboundsAtTheRequestedRestitution) {
+  const double R = 0.5e-3, rho = 1190, E = 3.3e9, nu = 0.35, v = 1.0;
+  auto species = [&](double e) {
+    return Value::Map{{"name", Value("s")},         {"count", Value(0)},
+                      {"radius", Value(R)},         {"density", Value(rho)},
+                      {"youngs_modulus", Value(E)}, {"poisson_ratio", Value(nu)},
+                      {"restitution", Value(e)},    {"friction", Value(0.0)}};
+  };
+  auto p = [&](double e) {
+    Value::Map m = head_on(species(e), R, v, 0.2e-3);
+    param(m, "contact_model") = Value("hertz_mindlin");
+    param(m, "time_step") = Value("0.1 us");
+    return m;
+  };
+  for (double e : {0.5, 0.7, 0.9}) {
+    const Rebound r = collide(p(e), v, 1e-3);
+    ASSERT_EQ(r.collisions, 1u) << e;
+    EXPECT_NEAR(r.e_log, e, 0.01 * e);
+    EXPECT_NEAR(r.e_speeds, e, 0.01 * e);
+  }
+  const double m_eff = 0.5 * 4.0 / 3.0 * kPi * R * R * R * rho, r_eff = 0.5 * R;
+  const double e_eff = E / (2 * (1 - nu * nu));
+  const double tc = 2.868 * std::pow(m_eff * m_eff / (r_eff * e_eff * e_eff * v), 0.2);
+  const Rebound elastic = collide(p(1.0), v, 1e-3);
+  EXPECT_NEAR(elastic.e_log, 1.0, 1e-3);
+  EXPECT_NEAR(elastic.duration, tc, 0.01 * tc);
+}
+
+// Walton-Braun (thesis eq 4.5): e = sqrt(K1/K2). The loading and unloading quarter periods
+// (pi/2) sqrt(m*/K1) and (pi/2) sqrt(m*/K2) end at the residual overlap alpha0 = alpha_max
+// (1 - e^2), alpha_max = v sqrt(m*/K1), which the spheres leave force-free at e v: the logged
+// contact (overlap > 0) lasts sqrt(m*/K1) [(pi/2)(1 + e) + (1 - e^2)/e]. At the time step of
+// workflows/dem_mixture.yaml for its stiffest pair (PMMA hosts of 200 um, K1 = 100 N/m).
+TEST(DemDevicePluginPhysics, WaltonBraunRestitutionAtTheMixtureTimeStep) {
+  const double R = 100e-6, rho = 1190, K1 = 100, e = 0.8, v = 0.5;
+  const Value::Map host{{"name", Value("s")},      {"count", Value(0)},
+                        {"radius", Value(R)},      {"density", Value(rho)},
+                        {"restitution", Value(e)}, {"friction", Value(0.0)},
+                        {"stiffness", Value(K1)}};
+  Value::Map p = head_on(host, R, v, 20e-6);
+  param(p, "time_step") = Value("0.5 us");
+  const Rebound r = collide(p, v, 0.2e-3);
+  ASSERT_EQ(r.collisions, 1u);
+  EXPECT_NEAR(r.e_log, e, 0.01 * e);
+  EXPECT_NEAR(r.e_speeds, e, 0.01 * e);
+  const double m_eff = 0.5 * 4.0 / 3.0 * kPi * R * R * R * rho;
+  const double tc = std::sqrt(m_eff / K1) * (0.5 * kPi * (1 + e) + (1 - e * e) / e);
+  EXPECT_NEAR(r.duration, tc, 1.5 * 0.5e-6);  // the log resolves whole steps
+}
+
+// A free magnet (0.26 emu, 2.36 mm, thesis sec. 4.3) in a uniform field of magnitude B rotating
+// at W in the x-z plane, starting at rest along the field. In the field's frame the lag phi
+// obeys J phi'' = -m B sin(phi) with phi'(0) = -W, whose integral (J/2) phi'^2 - m B cos(phi)
+// bounds the spin w = W + phi': for W < 2 w0 (w0 = sqrt(m B / J)) the magnet follows with a
+// bounded lag, its spin between 0 and 2 W and W on average; above, it slips, its spin never
+// exceeding W - sqrt(W^2 - 4 w0^2).
+TEST(DemDevicePluginPhysics, MagnetFollowsASlowRotatingFieldAndSlipsBehindAFastOne) {
+  const double R = 1.18e-3, rho = 4700, m = 2.6e-4, N = 5600, I = 5;
+  const double mass = 4.0 / 3.0 * kPi * R * R * R * rho, J = 0.4 * mass * R * R;
+  const double w0 = std::sqrt(m * kMu0 * N * I / J);  // ~713 rad/s
+  const Value::Map magnet{{"name", Value("magnet")},   {"count", Value(0)},
+                          {"radius", Value(R)},        {"density", Value(rho)},
+                          {"dipole_moment", Value(m)}, {"stiffness", Value("1000 N/m")}};
+  auto run = [&](double f, double duration, double every) {
+    Value::Map p{
+        {"box",
+         Value(Value::Map{{"x", Value("1 cm")}, {"y", Value("1 cm")}, {"z", Value("1 cm")}})},
+        {"species", Value(Value::List{Value(magnet)})},
+        {"particles", Value(Value::List{Value(Value::Map{{"species", Value("magnet")},
+                                                         {"position", vec(5e-3, 5e-3, 5e-3)},
+                                                         {"dipole_direction", vec(1, 0, 0)}})})},
+        {"gravity", Value(0.0)},
+        {"field_mode", Value("rotating")},
+        {"turns_per_metre", Value(N)},
+        {"current", Value(I)},
+        {"frequency", Value(f)},
+        {"settle", Value(0.0)},
+        {"duration", Value(duration)},
+        {"time_step", Value("5 us")},
+        {"sample_every", Value(every)}};
+    auto out = maic::invoke(device(), p);
+    return std::get<Table>(out.at("mean_speeds")).f64("rotational");
+  };
+  {
+    const double W = 2 * kPi * 20;  // 0.18 w0
+    const auto w = run(20, 0.25, 0.05e-3);
+    double sum = 0, peak = 0;
+    for (double x : w) {
+      sum += x;
+      peak = std::max(peak, x);
+    }
+    EXPECT_NEAR(sum / w.size(), W, 0.02 * W);
+    EXPECT_LT(peak, 2 * W * 1.002);
+    EXPECT_GT(peak, 2 * W * 0.97);
+  }
+  {
+    const double f = 300, W = 2 * kPi * f;  // 2.6 w0
+    const auto w = run(f, 0.05, 0.01e-3);
+    const double bound = W - std::sqrt(W * W - 4 * w0 * w0);
+    double sum = 0, peak = 0;
+    for (double x : w) {
+      sum += x;
+      peak = std::max(peak, x);
+    }
+    EXPECT_LT(peak, bound * 1.01);
+    EXPECT_GT(peak, bound * 0.95);
+    EXPECT_LT(sum / w.size(), 0.25 * W);
+  }
+}
+
+}  // namespace

@@ -7,6 +7,13 @@ doc: >
   Observables: history.force_x (the x force on particle 1 from particle 2; the thesis averages it
   over tau = 1 to 200: 1.35 epsilon/sigma = 7e-12 N) and history.neck_diameter at the end (thesis
   MD: 1.1 nm; JKR corrected 1.37 nm, ERRATA I11). 40000 steps of 0.005 tau = 200 tau.
+  The node's `adhesion` table puts the continuum theories next to the measurement, computed for
+  the particles' own material, the zero-temperature LJ crystal of the engine's potential (E, nu
+  from its elastic constants, w = 2 gamma of its (111) facet, A = pi^2 C rho^2; meta gives the
+  sources): the JKR zero-load neck (libs/contact jkr_contact_radius_zero_load; also DMT and
+  Maugis-Dugdale at the Tabor parameter) next to the measured neck, and the mean attraction
+  during the approach (start to the largest approach speed) next to Hamaker's A R/(12 D^2) with
+  D the closest-molecule distance, as the thesis reads it.
   Run: maic run workflows/md_section_2_2.yaml -o out
 seed: 1
 nodes:

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/adhesion.hpp"
 #include "engine/builder.hpp"
 #include "engine/collision.hpp"
 #include "engine/relax.hpp"
@@ -19,6 +20,7 @@
 namespace {
 
 using namespace maic;
+using md_plugin::adhesion_table;
 using md_plugin::critical_velocity_table;
 using md_plugin::history_table;
 using md_plugin::outcome_table;
@@ -82,9 +84,16 @@ std::vector<ParamSpec> common_params() {
                   "Largest |dE/E0| per 1000 steps before the run stops (NVE check)")
           .positive()
           .def(1e-3),
-      Param::integer("steps", "Steps before the outcome is first evaluated")
+      Param::integer("steps",
+                     "Contact window: steps after the free-flight time to first contact (at the "
+                     "impact velocity) before the outcome is first evaluated")
           .range(100, 1e9)
           .def(20000),
+      Param::integer("max_approach_steps",
+                     "Cap on the free-flight approach added before the contact window (a run "
+                     "that never touches is reported no_contact)")
+          .range(0, 1e10)
+          .def(2000000),
       Param::integer("window_steps", "Steps at the end of the run the outcome is judged on")
           .range(1, 1e9)
           .def(5000),
@@ -150,6 +159,7 @@ md::CollisionParams collision_params(const Params& p, const md::Units& u) {
   c.steps = p.integer("steps");
   c.observe_interval = static_cast<int>(p.integer("sample_every"));
   c.window_steps = p.integer("window_steps");
+  c.max_approach_steps = p.integer("max_approach_steps");
   c.extension_steps = p.integer("extension_steps");
   c.max_extensions = static_cast<int>(p.integer("max_extensions"));
   c.drift_limit = p.real("drift_limit");
@@ -229,8 +239,7 @@ void run_collision(RunContext& ctx) {
     cp.xyz_interval = static_cast<int>(every);
     cp.xyz_path = (ctx.output_dir() / (ctx.instance_name() + ".xyz")).string();
   }
-  const double planned =
-      static_cast<double>(cp.steps + static_cast<long>(cp.max_extensions) * cp.extension_steps);
+  double planned = 0.0;  // set once the pair is placed
   cp.on_block = [&](long k) {
     if (ctx.cancelled()) throw Cancelled();
     ctx.progress(std::min(1.0, k / planned), "step " + std::to_string(k));
@@ -242,6 +251,8 @@ void run_collision(RunContext& ctx) {
     if (atoms) pl.gap = md::gap_for_closest_distance(p1, p2, pl, p.real("gap_sigma"));
     sys = md::place_pair(p1, p2, pl);
     closest = md::closest_distance(sys);
+    planned = static_cast<double>(md::approach_steps(sys, m, cp) + cp.steps +
+                                  static_cast<long>(cp.max_extensions) * cp.extension_steps);
     r = md::run_collision(sys, m, cp);
   } catch (const Cancelled&) {
     throw;
@@ -252,6 +263,14 @@ void run_collision(RunContext& ctx) {
   }
   if (r.outcome == md::Outcome::Undecided)
     ctx.warn("outcome undecided after " + std::to_string(r.steps) + " steps: " + r.reason);
+  if (r.outcome == md::Outcome::NoContact)
+    ctx.warn("the particles never touched in " + std::to_string(r.steps) + " steps" +
+             (r.approach_capped ? " (free-flight approach cut at max_approach_steps)" : "") + ": " +
+             r.reason);
+  const md::NeckEstimate neck = md::neck_estimate(a, lj, sys.d1, sys.d2, u);
+  Table adh = adhesion_table(r, cp.window_steps, neck,
+                             md::approach_summary(r.observations, closest, neck, u), u);
+  set_meta(adh, p, u, m);
   Table hist = history_table(r, u);
   Table out = outcome_table(r, sys, u);
   set_meta(hist, p, u, m);
@@ -269,6 +288,7 @@ void run_collision(RunContext& ctx) {
   if (!cp.xyz_path.empty()) out.meta["trajectory"] = cp.xyz_path;
   ctx.set_output("history", std::move(hist));
   ctx.set_output("outcome", std::move(out));
+  ctx.set_output("adhesion", std::move(adh));
 }
 
 Schema history_schema() {
@@ -300,7 +320,7 @@ Schema outcome_schema() {
 Component collision() {
   Component c;
   c.name = "md.collision";
-  c.version = "1";
+  c.version = "2";  // 2: adhesion output, contact-time-aware run length
   c.doc =
       "NVE Lennard-Jones collision of two equilibrated FCC nanoparticles (thesis ch. 2): "
       "observables over time and the outcome stick/bounce/pass/fragment";
@@ -326,7 +346,10 @@ Component collision() {
                     "negative; at least 0.8 sigma)")
           .def("spheres"));
   c.outputs = {Port::table("history", history_schema(), "Observables per sample, SI"),
-               Port::table("outcome", outcome_schema(), "One row; meta: criterion, units")};
+               Port::table("outcome", outcome_schema(), "One row; meta: criterion, units"),
+               Port::any_table("adhesion",
+                               "One row: measured neck and approach attraction next to the JKR, "
+                               "DMT, Maugis-Dugdale necks and Hamaker's force; meta: sources")};
   c.validate = [](const Params& p) {
     check_common(p);
     check_reach(p);
@@ -397,10 +420,14 @@ void run_critical(RunContext& ctx) {
     bool any_stick = false;
     for (const auto& e : r.per_seed)
       for (const auto& [v, o] : e.runs) any_stick = any_stick || o == md::Outcome::Stick;
+    bool no_contact = false;
+    for (const auto& e : r.per_seed) no_contact = no_contact || e.no_contact;
     throw Error(std::string("md.critical_velocity: no seed found both a sticking and a "
                             "non-sticking run between ") +
                 num(vmin) + " and " + num(vmax) + " m/s (" +
-                (any_stick ? "every run stuck: raise v_high" : "no run stuck: lower v_low") +
+                (no_contact  ? "a run never touched: raise max_approach_steps or v_low"
+                 : any_stick ? "every run stuck: raise v_high"
+                             : "no run stuck: lower v_low") +
                 ", or raise max_runs)");
   }
   if (r.bracketed < static_cast<int>(r.per_seed.size()))
@@ -409,11 +436,14 @@ void run_critical(RunContext& ctx) {
              std::to_string(r.bracketed));
   for (const auto& e : r.per_seed)
     if (e.bracketed && (e.v_nonstick_si - e.v_stick_si) / e.v_nonstick_si > s.rel_tol)
-      ctx.warn("a seed stopped at max_runs with a bracket wider than the tolerance");
+      ctx.warn(e.no_contact ? "a seed's bisection stopped at a run that never touched "
+                              "(max_approach_steps), with a bracket wider than the tolerance"
+                            : "a seed stopped at max_runs with a bracket wider than the tolerance");
   Table t = critical_velocity_table(r, s, s.offset_fraction, s.angle1);
   set_meta(t, p, s.units, s.md);
   t.meta["criterion"] = md_plugin::outcome_criterion() +
-                        "; not sticking = every outcome other than stick (undecided included)";
+                        "; not sticking = bounce, pass, fragment, undecided; a no_contact run "
+                        "(never touched) is no evidence either way and stops the seed's search";
   t.meta["tolerance"] = num(s.rel_tol);
   t.meta["seeds"] = std::to_string(s.seeds.size()) + " from " + std::to_string(ctx.seed());
   t.meta["bracketed_seeds"] = std::to_string(r.bracketed);

@@ -116,6 +116,55 @@ TEST(EngineCollision, SlowHeadOnSticks) {
   EXPECT_LT(last.neck_diameter, p1.diameter);
 }
 
+TEST(EngineCollision, FirstContactTimeIsWhenRigidFreeFlightFirstTouches) {
+  // Checked by moving particle 2 rigidly and measuring the closest distance by brute force.
+  const Particle p1 = particle(55, 0.0, 51), p2 = particle(55, 0.4, 52);
+  for (const double offset : {0.0, 0.5}) {
+    const PairSystem sys = place_pair(p1, p2, {2.0, offset, 0.02});
+    const double t = first_contact_time(sys, 1.5);
+    ASSERT_TRUE(std::isfinite(t));
+    const auto closest_at = [&](double time) {
+      PairSystem q = sys;
+      for (int j = q.n1; j < q.size(); ++j) q.pos[3 * j] -= 0.02 * time;
+      return closest_distance(q);
+    };
+    EXPECT_NEAR(closest_at(t), 1.5, 1e-9) << offset;
+    EXPECT_GT(closest_at(0.999 * t), 1.5) << offset;
+  }
+  // Already in contact: 0. Never (at rest, or an offset beyond every pair): infinity.
+  const PairSystem touching = place_pair(p1, p2, {-0.6, 0.0, 0.02});
+  ASSERT_LT(closest_distance(touching), 1.5);
+  EXPECT_EQ(first_contact_time(touching, 1.5), 0.0);
+  EXPECT_TRUE(std::isinf(first_contact_time(place_pair(p1, p2, {2.0, 0.0, 0.0}), 1.5)));
+  EXPECT_TRUE(std::isinf(first_contact_time(place_pair(p1, p2, {2.0, 1.3, 0.02}), 1.5)));
+}
+
+TEST(EngineCollision, SlowHeadOnIsJudgedAfterItTouchesAndSticks) {
+  // v = 0.01 sqrt(epsilon/m) (1.6 m/s for argon) from a 2 sigma gap (closest atoms >= 3 sigma,
+  // beyond the cutoff): free flight to contact takes ~150 tau = 30000 steps. A fixed 2000-step
+  // window (the old run length) ends long before: no_contact, not a verdict on sticking.
+  const Particle p1 = particle(55, 0.0, 61), p2 = particle(55, 0.0, 62);
+  const PairSystem sys = place_pair(p1, p2, {2.0, 0.0, 0.01});
+  MDParams md;
+  md.threads = 1;
+  CollisionParams cp;
+  cp.steps = 4000;
+  cp.window_steps = 2000;
+  cp.observe_interval = 50;
+  cp.max_extensions = 0;
+  cp.max_approach_steps = 0;  // the old fixed window
+  const auto old = run_collision(sys, md, cp);
+  EXPECT_EQ(old.outcome, Outcome::NoContact) << old.reason;
+  EXPECT_TRUE(old.approach_capped);
+  cp.max_approach_steps = 1000000;
+  const auto res = run_collision(sys, md, cp);
+  EXPECT_FALSE(res.approach_capped);
+  EXPECT_EQ(res.approach_steps, static_cast<long>(std::ceil(first_contact_time(sys, 1.5) / md.dt)));
+  EXPECT_GT(res.approach_steps, 20000);
+  EXPECT_EQ(res.outcome, Outcome::Stick) << res.reason;
+  EXPECT_EQ(res.steps, res.approach_steps + cp.steps);
+}
+
 TEST(EngineCollision, FastGrazingAtOffset12DPasses) {
   const Particle p1 = particle(152, 0.0, 21), p2 = particle(152, 0.0, 22);
   const double v = 2.0;

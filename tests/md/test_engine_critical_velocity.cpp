@@ -4,6 +4,8 @@
 //  * exact LJ scaling: all run inputs are reduced, so with epsilon/4 the same reduced runs
 //    happen at velocities sqrt(1/4) = 1/2 as large in SI (checked on a cheap spec: the run
 //    sequence itself must be identical in reduced velocity, outcome by outcome);
+//  * a run that never touches (no_contact) is no evidence: a slow v_low run judged only after
+//    its free-flight approach sticks, and one cut short stops the search instead of halving;
 //  * the thesis's direction (sec. 2.1.2): head-on sticks at 10x the base velocity while 0.75 D
 //    separates, so a head-on run at the 0.75 D non-sticking velocity must not separate.
 #include <gtest/gtest.h>
@@ -127,6 +129,34 @@ TEST(EngineCriticalVelocity, ExactScalingWithEpsilonAndDeterminism) {
   const CriticalVelocityResult again = critical_velocity(a);
   for (std::size_t k = 0; k < ra.per_seed.size(); ++k)
     EXPECT_EQ(again.per_seed[k].runs, ra.per_seed[k].runs);
+}
+
+TEST(EngineCriticalVelocity, ASlowBracketEndThatWouldNotTouchInTheOldWindowSticks) {
+  // Head-on from a 2 sigma gap at v_low = 0.01 sqrt(epsilon/m): contact after ~30000 steps, far
+  // beyond the 4000-step window. With the approach counted, v_low sticks and stays the lower
+  // end; without it (max_approach_steps = 0) the run is no_contact and the search stops there
+  // instead of halving v_low six more times (the old code counted it as not sticking).
+  CriticalVelocitySpec s = cheap_spec();
+  s.offset_fraction = 0.0;
+  s.gap = 2.0;
+  s.seeds = {1};
+  s.v_low_si = 0.01 * s.units.velocity();
+  s.v_high_si = 0.02 * s.units.velocity();
+  s.collision.steps = 4000;  // a contact window long enough for the slow capture to settle
+  s.collision.window_steps = 2000;
+  s.max_runs = 1;
+  const CriticalVelocityResult r = critical_velocity(s);
+  ASSERT_EQ(r.per_seed[0].runs.size(), 1u);
+  EXPECT_EQ(r.per_seed[0].runs[0].first, s.v_low_si);
+  EXPECT_EQ(r.per_seed[0].runs[0].second, Outcome::Stick);
+  EXPECT_FALSE(r.per_seed[0].no_contact);
+  s.collision.max_approach_steps = 0;
+  s.max_runs = 10;
+  const CriticalVelocityResult old = critical_velocity(s);
+  ASSERT_EQ(old.per_seed[0].runs.size(), 1u);
+  EXPECT_EQ(old.per_seed[0].runs[0].second, Outcome::NoContact);
+  EXPECT_TRUE(old.per_seed[0].no_contact);
+  EXPECT_FALSE(old.per_seed[0].bracketed);
 }
 
 TEST(EngineCriticalVelocity, ErrorsInsideTheParallelLoopPropagate) {

@@ -138,6 +138,22 @@ TEST(MdPlugin, GapBetweenAtomsPlacesTheClosestAtomsAtTheRequestedDistance) {
   EXPECT_NEAR(std::stod(r.meta.at("closest_distance")), want, 1e-6);
   // the faceted surfaces lie inside the D/2 spheres: the solved sphere gap is below want - 1
   EXPECT_LT(std::stod(r.meta.at("sphere_gap")), want - 1.0);
+  // adhesion: the continuum estimates next to the measurement, in SI, obeying their laws
+  const Table& a = std::get<Table>(out.at("adhesion"));
+  const double w = a.f64("work_of_adhesion")[0], R = a.f64("radius_eff")[0];
+  const double K = a.f64("contact_modulus")[0], A = a.f64("hamaker_constant")[0];
+  EXPECT_EQ(a.column("work_of_adhesion").unit(), "J/m^2");
+  EXPECT_EQ(a.column("youngs_modulus").unit(), "Pa");
+  EXPECT_NEAR(R, r.f64("diameter")[0] / 4.0, 1e-15);  // R1 R2/(R1 + R2), R = D/2, equal sizes
+  EXPECT_NEAR(a.f64("jkr_neck_diameter")[0], 2.0 * std::cbrt(6.0 * M_PI * w * R * R / K),
+              1e-9 * R);  // JKR 1971, zero load
+  const double d0 = want * 3.44e-10;
+  EXPECT_NEAR(a.f64("closest_distance")[0], d0, 1e-15);
+  EXPECT_NEAR(a.f64("hamaker_force_start")[0], A * 2.0 * R / (12.0 * d0 * d0),
+              1e-9 * a.f64("hamaker_force_start")[0]);  // A R/(12 D^2), R = D_particle/2 = 2 R_eff
+  EXPECT_GT(a.f64("mean_attraction")[0], 0.0);          // at rest 4 Angstrom apart: they attract
+  EXPECT_GE(a.i64("approach_samples")[0], 1);
+  EXPECT_GT(a.f64("neck_diameter")[0], 0.0);  // 1.16 sigma < 1.5 sigma: in contact from the start
   // the default measures between the spheres: closest atoms about gap + 1 sigma apart or more
   auto sph = run("md.collision",
                  tiny({{"gap_sigma", want},

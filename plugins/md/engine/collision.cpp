@@ -4,6 +4,7 @@
 #include <cmath>
 #include <exception>
 #include <fstream>
+#include <limits>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
@@ -26,6 +27,8 @@ const char* to_string(Outcome o) {
       return "fragment";
     case Outcome::Undecided:
       return "undecided";
+    case Outcome::NoContact:
+      return "no_contact";
   }
   return "?";
 }
@@ -73,6 +76,22 @@ double closest_distance(const PairSystem& s) {
       d2 = std::min(d2, a * a + b * b + c * c);
     }
   return std::sqrt(d2);
+}
+
+double first_contact_time(const PairSystem& s, double contact_distance) {
+  const double v = s.impact_velocity, d2 = contact_distance * contact_distance;
+  const double* x = s.pos.data();
+  double best = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < s.n1; ++i)
+    for (int j = s.n1; j < s.size(); ++j) {
+      const double X = x[3 * j] - x[3 * i], Y = x[3 * j + 1] - x[3 * i + 1],
+                   Z = x[3 * j + 2] - x[3 * i + 2];
+      const double rho2 = Y * Y + Z * Z;
+      if (X * X + rho2 <= d2) return 0.0;
+      if (!(v > 0.0) || rho2 > d2 || X <= 0.0) continue;  // never within d, or moving apart
+      best = std::min(best, (X - std::sqrt(d2 - rho2)) / v);
+    }
+  return best;
 }
 
 double gap_for_closest_distance(const Particle& p1, const Particle& p2, const PairPlacement& pl,
@@ -267,6 +286,9 @@ Outcome classify(const std::vector<Observation>& obs, const PairSystem& sys,
     out = Outcome::Stick;
   else if (none && last.distance > dc && rate > 0.0)
     out = last.vrel[0] > 0.0 ? Outcome::Bounce : Outcome::Pass;
+  else if (rate <= 0.0 &&
+           std::none_of(obs.begin(), obs.end(), [](const Observation& o) { return o.connected; }))
+    out = Outcome::NoContact;
   if (reason) *reason = why.str();
   return out;
 }
@@ -286,6 +308,23 @@ void write_xyz(std::ofstream& f, const Simulation& sim, int n1, const Units& u) 
 }
 
 }  // namespace
+
+long approach_steps(const PairSystem& sys, const MDParams& md, const CollisionParams& cp,
+                    bool* capped) {
+  double t = first_contact_time(sys, cp.contact_distance);
+  if (!std::isfinite(t) && sys.impact_velocity > 0.0) {
+    // rigid paths never meet (offset): until the centres are level along x
+    double c1[3], c2[3];
+    center_of_mass(sys.pos, 0, sys.n1, c1);
+    center_of_mass(sys.pos, sys.n1, sys.size(), c2);
+    t = std::max(0.0, c2[0] - c1[0]) / sys.impact_velocity;
+  }
+  if (!std::isfinite(t)) t = 0.0;  // at rest apart: only the attraction can bring them together
+  const double steps = std::ceil(t / md.dt);
+  const bool cut = steps > static_cast<double>(cp.max_approach_steps);
+  if (capped) *capped = cut;
+  return cut ? cp.max_approach_steps : static_cast<long>(steps);
+}
 
 CollisionResult run_collision(const PairSystem& sys, const MDParams& md,
                               const CollisionParams& cp) {
@@ -325,10 +364,12 @@ CollisionResult run_collision(const PairSystem& sys, const MDParams& md,
       if (k % every == 0 || (xyz.is_open() && k % cp.xyz_interval == 0)) record();
     }
   };
+  res.approach_steps = approach_steps(sys, md, cp, &res.approach_capped);
   record();
-  advance(cp.steps);
+  advance(res.approach_steps + cp.steps);
   res.outcome = classify(res.observations, sys, cp, &res.reason);
-  while (res.outcome == Outcome::Undecided && res.extensions < cp.max_extensions) {
+  while ((res.outcome == Outcome::Undecided || res.outcome == Outcome::NoContact) &&
+         res.extensions < cp.max_extensions) {
     advance(cp.extension_steps);
     ++res.extensions;
     res.outcome = classify(res.observations, sys, cp, &res.reason);
@@ -384,7 +425,8 @@ CriticalVelocityResult critical_velocity(const CriticalVelocitySpec& spec) {
       e2.seed = est.seed + 0x9E3779B97F4A7C15ull;
       const Particle p1 = equilibrate_particle(s1, md, e1);
       const Particle p2 = equilibrate_particle(s2, md, e2);
-      const auto sticks = [&](double v_si) {
+      enum Verdict { kSticks, kNotSticking, kNoInfo };
+      const auto sticks = [&](double v_si) -> Verdict {
         bool halt = false;
 #pragma omp atomic read
         halt = failed;
@@ -407,27 +449,38 @@ CriticalVelocityResult critical_velocity(const CriticalVelocitySpec& spec) {
           done = runs_done;
           if (done != reported) spec.on_run(reported = done);
         }
-        return o == Outcome::Stick;  // Undecided counts as not sticking
+        // Undecided counts as not sticking; NoContact carries no information
+        return o == Outcome::Stick ? kSticks : o == Outcome::NoContact ? kNoInfo : kNotSticking;
       };
       const auto room = [&] { return static_cast<int>(est.runs.size()) < spec.max_runs; };
       double lo = spec.v_low_si, hi = spec.v_high_si;
       bool have_lo = false, have_hi = false;
-      for (int t = 0; t < 7 && !have_lo && room(); ++t) {
-        if (sticks(lo))
+      for (int t = 0; t < 7 && !have_lo && !est.no_contact && room(); ++t) {
+        const Verdict r = sticks(lo);
+        if (r == kSticks)
           have_lo = true;
-        else
+        else if (r == kNotSticking)
           hi = lo, have_hi = true, lo *= 0.5;
-      }
-      for (int t = 0; t < 7 && have_lo && !have_hi && room(); ++t) {
-        if (!sticks(hi))
-          have_hi = true;
         else
+          est.no_contact = true;  // slower would not touch either
+      }
+      for (int t = 0; t < 7 && have_lo && !have_hi && !est.no_contact && room(); ++t) {
+        const Verdict r = sticks(hi);
+        if (r == kNotSticking)
+          have_hi = true;
+        else if (r == kSticks)
           lo = hi, hi *= 2.0;
+        else
+          est.no_contact = true;
       }
       est.bracketed = have_lo && have_hi;
-      while (est.bracketed && (hi - lo) / hi > spec.rel_tol && room()) {
+      while (est.bracketed && !est.no_contact && (hi - lo) / hi > spec.rel_tol && room()) {
         const double mid = 0.5 * (lo + hi);
-        (sticks(mid) ? lo : hi) = mid;
+        const Verdict r = sticks(mid);
+        if (r == kNoInfo)
+          est.no_contact = true;
+        else
+          (r == kSticks ? lo : hi) = mid;
       }
       if (est.bracketed) {
         est.v_stick_si = lo;

@@ -27,6 +27,15 @@
 //  * evaporated atoms: atoms with no other atom within the cutoff rc;
 //  * lost atoms of a particle: its atoms outside both main clusters and not evaporated.
 //
+// Run length: the outcome is first judged after approach_steps + steps, where approach_steps
+// is the free-flight time to first contact (first_contact_time: the particles moving rigidly at
+// the impact velocity until two atoms are within contact_distance = 1.5 sigma, the bond length
+// of the observables), or, for offsets whose rigid paths never meet, to the passing point (the
+// centres level along x), in steps of dt rounded up and capped at max_approach_steps. The
+// attraction only shortens the approach, so `steps` is a contact window after the contact. A
+// slow bracket end of the critical-velocity search is therefore judged after it has touched,
+// however slow (up to the cap), instead of being misread as not sticking.
+//
 // Outcome (evaluated on the last window_steps of the run; d_c = (D1 + D2)/2 + contact_margin):
 //  * fragment: either particle has lost more than fragment_fraction of its atoms (last sample);
 //  * stick:    connected at every sample of the window, |s| < d_c at the end, and the mean
@@ -34,8 +43,12 @@
 //  * bounce:   connected at no sample of the window, |s| > d_c and growing, u_x > 0 (the relative
 //              x velocity, initially -v, has reversed);
 //  * pass:     as bounce but u_x < 0 (the particles went past each other, offset collisions);
+//  * no_contact: connected at no sample of the whole run and |s| not growing over the window
+//    (the particles are still approaching, or at rest apart): the run says nothing about
+//    sticking (e.g. a start at rest beyond the cutoff, or an approach longer than the cap);
 //  * otherwise unclear: the run is extended by extension_steps, at most max_extensions times
-//    (a neck can break long after contact, NOTES "MD"), then reported as Undecided.
+//    (a neck can break long after contact, NOTES "MD"), then reported as Undecided. A no_contact
+//    run is extended in the same way.
 // Evaporated atoms are counted separately and never decide the outcome.
 //
 // Energy drift monitor: every 1000 steps, if |E(t) - E(t - 1000 steps)| / |E0| exceeds
@@ -53,7 +66,7 @@
 
 namespace maic::md {
 
-enum class Outcome { Stick, Bounce, Pass, Fragment, Undecided };
+enum class Outcome { Stick, Bounce, Pass, Fragment, Undecided, NoContact };
 const char* to_string(Outcome o);
 
 struct PairPlacement {
@@ -75,6 +88,11 @@ PairSystem place_pair(const Particle& p1, const Particle& p2, const PairPlacemen
 // Smallest distance between an atom of particle 1 and one of particle 2 [sigma] (brute force,
 // O(n1 n2)).
 double closest_distance(const PairSystem& s);
+// Free flight: particle 2 moves rigidly at -impact_velocity along x relative to particle 1.
+// The earliest time [tau] at which an atom pair comes within contact_distance [sigma] (0 if one
+// is already; for pair separation r0 = (X, Y, Z): |r0 - v t x| = d at t = (X - sqrt(d^2 - Y^2 -
+// Z^2))/v when Y^2 + Z^2 <= d^2), or +infinity if no pair ever does or v <= 0. O(n1 n2).
+double first_contact_time(const PairSystem& s, double contact_distance);
 // The sphere gap (PairPlacement::gap) that puts the closest atoms of the two particles
 // `closest` sigma apart at the offset and velocity of `pl` (its gap is ignored). Found by the
 // fixed point gap += closest - closest_distance(place_pair(...)) (the closest distance grows
@@ -104,7 +122,9 @@ struct Observation {
 Observation to_si(const Observation& o, const Units& u);
 
 struct CollisionParams {
-  long steps = 20000;
+  long steps = 20000;  // after the approach (see "Run length" above)
+  long max_approach_steps = 2000000;
+  double contact_distance = 1.5;  // [sigma], the observables' bond length
   int observe_interval = 100;
   long window_steps = 5000;
   long extension_steps = 10000;
@@ -125,6 +145,8 @@ struct CollisionResult {
   Outcome outcome = Outcome::Undecided;
   std::string reason;
   std::vector<Observation> observations;
+  long approach_steps = 0;  // free-flight steps to contact (capped), before `steps`
+  bool approach_capped = false;
   long steps = 0;
   int extensions = 0;
   long list_builds = 0;
@@ -133,6 +155,9 @@ struct CollisionResult {
 // Observables of the current state (see the header comment).
 Observation observe(const Simulation& sim, int n1);
 
+// Free-flight approach in steps (see "Run length"); *capped is set if max_approach_steps cut it.
+long approach_steps(const PairSystem& sys, const MDParams& md, const CollisionParams& cp,
+                    bool* capped = nullptr);
 CollisionResult run_collision(const PairSystem& sys, const MDParams& md, const CollisionParams& cp);
 // Outcome of a series of observations (the classification part of run_collision).
 Outcome classify(const std::vector<Observation>& obs, const PairSystem& sys,
@@ -144,7 +169,10 @@ Outcome classify(const std::vector<Observation>& obs, const PairSystem& sys,
 //    times; that run becomes the non-sticking end). Once a run sticks and no non-sticking end is
 //    known, v_high is tried and doubled (at most 6 times) until a run does not stick. Without a
 //    bracket the seed is reported with bracketed = false.
-//  * "Not sticking" is every outcome other than Stick (bounce, pass, fragment, undecided).
+//  * "Not sticking" is bounce, pass, fragment and undecided. no_contact says nothing: while
+//    lowering v_low it stops the search (slower runs would not touch either; the seed is then
+//    unbracketed), and in the bisection it stops the seed's bisection at its current bracket.
+//    With the approach-aware run length it only occurs past max_approach_steps.
 //  * v_crit of a seed is the midpoint of its final bracket [v_stick, v_nonstick].
 //  * At most max_runs runs per seed (the bracket may then be wider than rel_tol).
 // Particle 1 is equilibrated with `seed`, particle 2 with `seed + 0x9E3779B97F4A7C15`.
@@ -178,6 +206,7 @@ struct CriticalVelocityEstimate {
   bool bracketed = false;
   double v_crit_si = 0.0, v_stick_si = 0.0, v_nonstick_si = 0.0;  // [m/s]
   std::vector<std::pair<double, Outcome>> runs;                   // (v [m/s], outcome)
+  bool no_contact = false;  // a run never touched and cut the search short
 };
 struct CriticalVelocityResult {
   std::vector<CriticalVelocityEstimate> per_seed;

@@ -4,11 +4,23 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <sstream>
 #include <vector>
 
 namespace maic::md_plugin {
 
 using K = md::Units::Kind;
+
+namespace {
+
+std::string sci(double x) {  // std::to_string prints 1.8e-10 as 0.000000
+  std::ostringstream s;
+  s.precision(6);
+  s << x;
+  return s.str();
+}
+
+}  // namespace
 
 std::string outcome_criterion() {
   return "evaluated on the last window_steps of the run, d_c = (D1 + D2)/2 + 1 sigma: fragment if "
@@ -17,7 +29,11 @@ std::string outcome_criterion() {
          "window, |s| < d_c at the end and |d|s|/dt| < 0.01 sigma/tau; bounce if connected at no "
          "sample, |s| > d_c and growing, with the relative x velocity reversed (u_x > 0); pass as "
          "bounce but u_x < 0; otherwise the run is extended (extension_steps, at most "
-         "max_extensions times) and then reported undecided. Evaporated atoms (no atom within "
+         "max_extensions times) and then reported undecided; no_contact if never connected and not "
+         "separating (a run that never touched, extended like undecided). The run is first "
+         "judged after the free-flight time to first contact at the impact velocity "
+         "(approach_steps, capped at max_approach_steps) plus steps. Evaporated atoms (no atom "
+         "within "
          "the cutoff) are counted separately and never decide the outcome";
 }
 
@@ -91,6 +107,7 @@ Table outcome_table(const md::CollisionResult& r, const md::PairSystem& sys, con
            std::vector<double>{u.to_si(last.vrel[0], K::Velocity)})
       .add("diameter_2", "m", std::vector<double>{u.to_si(sys.d2, K::Length)})
       .add("steps", "1", std::vector<std::int64_t>{r.steps})
+      .add("approach_steps", "1", std::vector<std::int64_t>{r.approach_steps})
       .add("extensions", "1", std::vector<std::int64_t>{r.extensions})
       .add("reason", std::vector<std::string>{r.reason});
   tab.meta["criterion"] = outcome_criterion();
@@ -99,6 +116,61 @@ Table outcome_table(const md::CollisionResult& r, const md::PairSystem& sys, con
       "initial |V2 - V1| (NaN for a start at rest); contact_time: from the first to the last "
       "sample at which the particles are connected (one 1.5-sigma cluster); diameter: D = 2 "
       "R_max + sigma of particle 1's lattice sites";
+  return tab;
+}
+
+Table adhesion_table(const md::CollisionResult& r, long window_steps, const md::NeckEstimate& e,
+                     const md::ApproachSummary& a, const md::Units& u) {
+  const md::Observation& last = r.observations.back();
+  double neck = 0.0;
+  int n = 0;
+  for (const auto& o : r.observations)
+    if (o.step >= last.step - window_steps) neck += o.neck_diameter, ++n;
+  const auto one = [](double x) { return std::vector<double>{x}; };
+  Table tab;
+  tab.add("neck_diameter", "m", one(u.to_si(last.neck_diameter, K::Length)))
+      .add("neck_diameter_mean", "m", one(u.to_si(neck / n, K::Length)))
+      .add("jkr_neck_diameter", "m", one(2.0 * e.jkr_radius))
+      .add("dmt_neck_diameter", "m", one(2.0 * e.dmt_radius))
+      .add("maugis_dugdale_neck_diameter", "m", one(2.0 * e.maugis_dugdale_radius))
+      .add("tabor_parameter", "1", one(e.tabor))
+      .add("radius_eff", "m", one(e.radius_eff))
+      .add("youngs_modulus", "Pa", one(e.youngs))
+      .add("poisson_ratio", "1", one(e.poisson))
+      .add("contact_modulus", "Pa", one(e.contact_modulus))
+      .add("work_of_adhesion", "J/m^2", one(e.work_of_adhesion))
+      .add("work_of_adhesion_100", "J/m^2", one(e.work_of_adhesion_100))
+      .add("hamaker_constant", "J", one(e.hamaker))
+      .add("approach_time", "s", one(a.duration))
+      .add("approach_samples", "1", std::vector<std::int64_t>{a.samples})
+      .add("closest_distance", "m", one(a.closest_start))
+      .add("mean_attraction", "N", one(a.mean_force))
+      .add("hamaker_force_start", "N", one(a.hamaker_start))
+      .add("hamaker_force_mean", "N", one(a.hamaker_mean));
+  tab.meta["columns"] =
+      "neck_diameter: at the last sample; neck_diameter_mean: over the last window_steps; "
+      "*_neck_diameter: 2a at zero load, JKR a^3 = 6 pi w R_eff^2/K (thesis eq 2.6), DMT a^3 = 2 "
+      "pi w R_eff^2/K, Maugis-Dugdale at lambda = 1.157 tabor_parameter (libs/contact); "
+      "tabor_parameter: (R_eff w^2/(E*^2 z0^3))^(1/3), z0 = (111) plane spacing = " +
+      sci(e.z0) +
+      " m; radius_eff: R1 R2/(R1 + R2), R = D/2; approach: the samples from the start to the "
+      "largest "
+      "approach speed before the first closest approach of the centres of mass; mean_attraction: "
+      "mean x "
+      "force on particle 1 from particle 2 over "
+      "them (> 0: attraction); hamaker_force_*: A R1 R2/(6 D^2 (R1 + R2)) (thesis eq 2.4) with D "
+      "the closest-molecule distance, at the start and averaged with D(t) = D(0) - (|s(0)| - "
+      "|s(t)|) floored at sqrt(A/(12 pi w))";
+  tab.meta["material"] =
+      "zero-temperature LJ FCC crystal of the engine's potential and lattice constant: C11, C12, "
+      "C44 from Born's lattice sums (Born & Huang 1954; Wallace 1972), E and nu their "
+      "Voigt-Reuss-Hill average (Hill 1952); w = 2 gamma of rigid (111) half-crystals, the "
+      "pairs across the plane summed (work_of_adhesion_100: the (100) facet); A = pi^2 C rho^2, "
+      "C = 4 epsilon sigma^6 (Hamaker 1937), without the cutoff (plugins/md/engine/lj_solid.hpp)";
+  tab.meta["c11_c12_c44"] = sci(e.c11) + ", " + sci(e.c12) + ", " + sci(e.c44) + " Pa";
+  tab.meta["bulk_shear"] = sci(e.bulk) + ", " + sci(e.shear) + " Pa";
+  tab.meta["hamaker_floor"] =
+      sci(a.separation_floor) + " m, reached by " + std::to_string(a.floored) + " approach samples";
   return tab;
 }
 

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "engine/adhesion.hpp"
 #include "engine/collision.hpp"
 #include "maic/table.hpp"
 
@@ -14,8 +15,15 @@ namespace maic::md_plugin {
 Table history_table(const md::CollisionResult& r, const md::Units& u);
 
 // outcome: one row (outcome, final_relative_velocity, restitution, contact_time, evaporated,
-// diameter, plus final_relative_velocity_x, diameter_2, steps, extensions, reason).
+// diameter, plus final_relative_velocity_x, diameter_2, steps, approach_steps, extensions,
+// reason).
 Table outcome_table(const md::CollisionResult& r, const md::PairSystem& sys, const md::Units& u);
+
+// adhesion: one row, the measured neck (last sample, mean over the last window_steps) next to
+// the zero-load JKR, DMT and Maugis-Dugdale necks, the LJ crystal's constants they use, and the
+// mean attraction during the approach next to Hamaker's force (engine/adhesion.hpp).
+Table adhesion_table(const md::CollisionResult& r, long window_steps, const md::NeckEstimate& e,
+                     const md::ApproachSummary& a, const md::Units& u);
 
 // critical_velocity (shared schema + v_spread, runs) and the per-run table.
 Table critical_velocity_table(const md::CriticalVelocityResult& r,

@@ -1,2 +1,6 @@
 # Discrete element model of the MAIC device with magnetic dipoles (thesis sections 4.2-4.4).
 maic_physics_plugin(dem OPENMP ENGINE_LINK Eigen3::Eigen)
+# sqrt without the errno branch, so that the dipole pair loop vectorises (IEEE results unchanged)
+if(TARGET maic_dem_engine)
+  target_compile_options(maic_dem_engine PRIVATE -fno-math-errno)
+endif()

@@ -1,5 +1,7 @@
 #include "engine/system.hpp"
 
+#include "engine/dipole_pairs.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -49,11 +51,6 @@ struct Rng {
     return z ^ (z >> 31);
   }
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-};
-
-struct EndRec {
-  std::uint64_t key;
-  CollisionRecord r;
 };
 
 template <class T>
@@ -161,7 +158,6 @@ void System::add_particle(int s, const Eigen::Vector3d& x, const Eigen::Vector3d
                           const Eigen::Vector3d& w, const Eigen::Quaterniond& q,
                           const Eigen::Vector3d& mb) {
   if (s < 0 || s >= ns_) throw std::invalid_argument("dem: bad species index");
-  const Species& sp = p_.species[s];
   x_.push_back(x);
   v_.push_back(v);
   w_.push_back(w);
@@ -170,14 +166,38 @@ void System::add_particle(int s, const Eigen::Vector3d& x, const Eigen::Vector3d
   tq_.push_back(Eigen::Vector3d::Zero());
   mb_.push_back(mb);
   sp_.push_back(s);
-  const double m = sphere_mass(sp);
-  mass_.push_back(m);
-  inertia_.push_back(0.4 * m * sp.radius * sp.radius);  // solid sphere J = 2/5 m R^2
-  rad_.push_back(sp.radius);
-  if (sp.dipole != 0.0) magnets_.push_back(static_cast<int>(x_.size()) - 1);
   wall_.resize(wall_.size() + 6);
+  derive_per_particle();
   forces_valid_ = false;
   xref_.clear();  // force a neighbour rebuild
+}
+
+void System::derive_per_particle() {
+  const std::size_t n = x_.size();
+  mass_.resize(n);
+  inertia_.resize(n);
+  rad_.resize(n);
+  inv_mass_.resize(n);
+  inv_inertia_.resize(n);
+  mag_index_.assign(n, -1);
+  magnets_.clear();
+  wmask_.assign(n, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Species& sp = p_.species[static_cast<std::size_t>(sp_[i])];
+    const double m = sphere_mass(sp);
+    mass_[i] = m;
+    inertia_[i] = 0.4 * m * sp.radius * sp.radius;  // solid sphere J = 2/5 m R^2
+    rad_[i] = sp.radius;
+    inv_mass_[i] = 1.0 / m;
+    inv_inertia_[i] = 1.0 / inertia_[i];
+    if (sp.dipole != 0.0) {
+      mag_index_[i] = static_cast<int>(magnets_.size());
+      magnets_.push_back(static_cast<int>(i));
+    }
+    for (int w = 0; w < 6; ++w)
+      if (wall_.size() > 6 * i + static_cast<std::size_t>(w) && wall_[6 * i + w].active)
+        wmask_[i] |= static_cast<std::uint8_t>(1u << w);
+  }
 }
 
 void System::insert(const std::vector<ParticleInit>& ps) {
@@ -286,113 +306,46 @@ void System::insert_random(const std::vector<int>& counts, std::uint64_t seed, d
   }
 }
 
-bool System::need_rebuild() const {
-  if (xref_.size() != x_.size()) return true;
-  const double lim = 0.25 * p_.skin * p_.skin;
-  const int n = size();
-  int flag = 0;
-#pragma omp parallel for num_threads(n_threads(p_, size())) reduction(| : flag) schedule(static)
-  for (int i = 0; i < n; ++i)
-    if ((x_[i] - xref_[i]).squaredNorm() > lim) flag |= 1;
-  return flag != 0;
-}
-
 void System::build_neighbours() {
-  const int n = size();
   const int nth = n_threads(p_, size());
-  // carry the active contact histories over (keyed by the ordered pair)
-  std::unordered_map<std::uint64_t, ContactHistory> keep;
-  for (const Pair& pr : pairs_)
-    if (pr.h.active || pr.h.alpha_max > 0.0)
-      keep.emplace((static_cast<std::uint64_t>(pr.i) << 32) | static_cast<std::uint32_t>(pr.j),
-                   pr.h);
-
-  double rmax = 0.0;
-  for (int i = 0; i < n; ++i) rmax = std::max(rmax, rad_[i]);
-  const double extra = range_extra_ + p_.skin;
-  const Eigen::Vector3d L = p_.box_hi - p_.box_lo;
-  const double cs = std::max(2.0 * rmax + extra, 1e-300);
-  int nc[3];
-  double inv[3];
-  for (int d = 0; d < 3; ++d) {
-    nc[d] = std::max(1, std::min(1024, static_cast<int>(L[d] / cs)));
-    inv[d] = nc[d] / L[d];
-  }
-  const int ncell = nc[0] * nc[1] * nc[2];
-  std::vector<int> pc(static_cast<std::size_t>(n)), cstart(static_cast<std::size_t>(ncell) + 1, 0),
-      sorted(static_cast<std::size_t>(n));
-  std::vector<std::array<int, 3>> pcell(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) {  // counting sort into cells
-    auto& c = pcell[i];
-    for (int d = 0; d < 3; ++d)
-      c[d] = std::clamp(static_cast<int>(std::floor((x_[i][d] - p_.box_lo[d]) * inv[d])), 0,
-                        nc[d] - 1);
-    pc[i] = (c[2] * nc[1] + c[1]) * nc[0] + c[0];
-    ++cstart[pc[i] + 1];
-  }
-  for (int c = 0; c < ncell; ++c) cstart[c + 1] += cstart[c];
-  {
-    std::vector<int> fill(cstart.begin(), cstart.end() - 1);
-    for (int i = 0; i < n; ++i) sorted[fill[pc[i]]++] = i;
-  }
-  auto visit = [&](int i, auto&& fn) {
-    const auto& c = pcell[i];
-    for (int cz = std::max(0, c[2] - 1); cz <= std::min(nc[2] - 1, c[2] + 1); ++cz)
-      for (int cy = std::max(0, c[1] - 1); cy <= std::min(nc[1] - 1, c[1] + 1); ++cy)
-        for (int cx = std::max(0, c[0] - 1); cx <= std::min(nc[0] - 1, c[0] + 1); ++cx) {
-          const int id = (cz * nc[1] + cy) * nc[0] + cx;
-          for (int k = cstart[id]; k < cstart[id + 1]; ++k) {
-            const int j = sorted[k];
-            if (j <= i) continue;
-            const double rc = rad_[i] + rad_[j] + extra;
-            if ((x_[j] - x_[i]).squaredNorm() < rc * rc) fn(j);
-          }
-        }
-  };
-  std::vector<int> cnt(static_cast<std::size_t>(n) + 1, 0);
-#pragma omp parallel for num_threads(nth) schedule(dynamic, 64)
-  for (int i = 0; i < n; ++i) {
-    int m = 0;
-    visit(i, [&](int) { ++m; });
-    cnt[i + 1] = m;
-  }
-  own_begin_.assign(static_cast<std::size_t>(n) + 1, 0);
-  for (int i = 0; i < n; ++i) own_begin_[i + 1] = own_begin_[i] + cnt[i + 1];
-  pairs_.assign(static_cast<std::size_t>(own_begin_[n]), Pair{0, 0, ContactHistory{}});
-#pragma omp parallel for num_threads(nth) schedule(dynamic, 64)
-  for (int i = 0; i < n; ++i) {
-    int k = own_begin_[i];
-    visit(i, [&](int j) { pairs_[k++] = Pair{i, j, ContactHistory{}}; });
-    std::sort(pairs_.begin() + own_begin_[i], pairs_.begin() + own_begin_[i + 1],
-              [](const Pair& a, const Pair& b) { return a.j < b.j; });
-  }
-  if (!keep.empty()) {
-    for (Pair& pr : pairs_) {
-      auto it =
-          keep.find((static_cast<std::uint64_t>(pr.i) << 32) | static_cast<std::uint32_t>(pr.j));
-      if (it != keep.end()) pr.h = it->second;
+  search_.find(x_, rad_, range_extra_ + p_.skin, npi_, npj_, own_begin_, nth);
+  // carry the contact histories over: old and new lists are both sorted by (i, j)
+  const std::size_t np = npi_.size(), no = pi_.size();
+  nph_.assign(np, ContactHistory{});
+  pon_.assign(np, 0);
+  for (std::size_t k = 0, o = 0; k < np && o < no; ++k) {
+    const auto key = [](std::int32_t i, std::int32_t j) {
+      return (static_cast<std::uint64_t>(i) << 32) | static_cast<std::uint32_t>(j);
+    };
+    const std::uint64_t kn = key(npi_[k], npj_[k]);
+    while (o < no && key(pi_[o], pj_[o]) < kn) ++o;
+    if (o < no && key(pi_[o], pj_[o]) == kn) {
+      nph_[k] = ph_[o];
+      pon_[k] = static_cast<std::uint8_t>(ph_[o].active != 0);
     }
   }
+  pi_.swap(npi_);
+  pj_.swap(npj_);
+  ph_.swap(nph_);
   // CSR of the pairs where a particle is the second member (pair-index order)
+  const int n = size();
   second_begin_.assign(static_cast<std::size_t>(n) + 1, 0);
-  for (const Pair& pr : pairs_) ++second_begin_[pr.j + 1];
+  for (std::size_t k = 0; k < np; ++k) ++second_begin_[pj_[k] + 1];
   for (int i = 0; i < n; ++i) second_begin_[i + 1] += second_begin_[i];
-  second_.resize(pairs_.size());
-  {
-    std::vector<int> fill(second_begin_.begin(), second_begin_.end() - 1);
-    for (int k = 0; k < static_cast<int>(pairs_.size()); ++k) second_[fill[pairs_[k].j]++] = k;
-  }
-  pf_.resize(pairs_.size());
-  pt_.resize(pairs_.size());
+  second_.resize(np);
+  fill_.assign(second_begin_.begin(), second_begin_.end() - 1);
+  for (std::size_t k = 0; k < np; ++k) second_[fill_[pj_[k]]++] = static_cast<int>(k);
+  pf_.resize(np);
+  pt_.resize(np);
   xref_ = x_;
   ++builds_;
 }
 
 void System::finish_record(CollisionRecord& r, int si, int sj, const ContactHistory& h,
-                           double vn_end, const PairCoeffs& c) const {
+                           double vn_end, const PairCoeffs& c, double t) const {
   r.pair_type = pair_type(si, sj);
   r.t_start = h.t_start;
-  r.duration = t_ - h.t_start;
+  r.duration = t - h.t_start;
   r.normal_velocity = h.vn_impact;
   r.max_normal_force = h.max_fn;
   r.max_overlap = h.max_overlap;
@@ -402,199 +355,325 @@ void System::finish_record(CollisionRecord& r, int si, int sj, const ContactHist
   r.effective_radius = c.r_eff;
 }
 
-void System::compute_forces() {
+namespace {
+
+// First touch opens the collision record; every contact step updates its maxima.
+ContactResult touch(const Params& p, const PairCoeffs& c, ContactHistory& h,
+                    const Eigen::Vector3d& nrm, double alpha, const Eigen::Vector3d& vc, double t,
+                    double& ratio) {
+  if (!h.active) {
+    h = ContactHistory{};
+    h.active = 1;
+    h.t_start = t;
+    h.vn_impact = -vc.dot(nrm);
+  }
+  const ContactResult res = contact_force(p, c, h, nrm, alpha, vc, p.dt);
+  const double ftn = res.ft.norm();
+  h.max_fn = std::max(h.max_fn, res.fn);
+  h.max_overlap = std::max(h.max_overlap, alpha);
+  h.max_ft = std::max(h.max_ft, ftn);
+  if (res.fn > 0.0 && c.friction > 0.0) ratio = std::max(ratio, ftn / (c.friction * res.fn));
+  return res;
+}
+
+// q <- exp(dt w / 2) q for a constant space-frame w over the step. sin and cos of the half
+// angle h = |w| dt / 2 by their Taylor series in h^2 below h = 0.05 (the first omitted terms are
+// < 3e-20 relative, below double rounding), which covers every step of a DEM run (h ~ 1e-4)
+// without a square root or libm call; libm above. The product is renormalised by one Newton step
+// for 1/|q| (|q|^2 - 1 is ~1e-16, so one step is exact to rounding).
+void rotate(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
+  const double wn2 = w.squaredNorm();
+  if (!(wn2 > 0.0)) return;
+  const double h2 = 0.25 * dt * dt * wn2;
+  double s_over_w, c;  // sin(h) / |w|, cos(h)
+  if (h2 < 0.0025) {
+    // Horner forms of sin(h)/h and cos(h) to h^8 (constants: 1/3!, 1/5!, ... as products, since
+    // the compiler may not turn a division by 6.0 into a multiplication)
+    constexpr double s3 = -1.0 / 6.0, s5 = 1.0 / 120.0, s7 = -1.0 / 5040.0, s9 = 1.0 / 362880.0;
+    constexpr double c2 = -0.5, c4 = 1.0 / 24.0, c6 = -1.0 / 720.0, c8 = 1.0 / 40320.0;
+    s_over_w = 0.5 * dt * (1.0 + h2 * (s3 + h2 * (s5 + h2 * (s7 + h2 * s9))));
+    c = 1.0 + h2 * (c2 + h2 * (c4 + h2 * (c6 + h2 * c8)));
+  } else {
+    const double wn = std::sqrt(wn2), h = 0.5 * wn * dt;
+    s_over_w = std::sin(h) / wn;
+    c = std::cos(h);
+  }
+  const Eigen::Vector3d ax = w * s_over_w;
+  q = Eigen::Quaterniond(c, ax.x(), ax.y(), ax.z()) * q;
+  if (h2 < 0.0025)
+    q.coeffs() *= 0.5 * (3.0 - q.coeffs().squaredNorm());
+  else
+    q.normalize();
+}
+
+// 0 for finite components, NaN if any is NaN or infinite (0 * inf = NaN)
+double nonfinite(const Eigen::Vector3d& a) {
+  return 0.0 * a.x() + 0.0 * a.y() + 0.0 * a.z();
+}
+
+int thread_num() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+}  // namespace
+
+void System::magnet_forces(double t) {
+  const std::size_t nm = magnets_.size();
+  mx_.resize(nm);
+  mm_.resize(nm);
+  for (std::size_t k = 0; k < nm; ++k) {
+    mx_[k] = x_[magnets_[k]];
+    mm_[k] = q_[magnets_[k]] * mb_[magnets_[k]];
+  }
+  if (p_.dipole_dipole) {
+    dipoles_.compute(mx_, mm_, p_.dipole_cutoff, mf_, mt_);
+  } else {
+    mf_.assign(nm, Eigen::Vector3d::Zero());
+    mt_.assign(nm, Eigen::Vector3d::Zero());
+  }
+  if (field_.active())
+    for (std::size_t k = 0; k < nm; ++k) {
+      mt_[k] += mm_[k].cross(field_.B(mx_[k], t));                       // thesis eq 4.16 / 4.20
+      if (!field_.uniform()) mf_[k] += field_.force(mm_[k], mx_[k], t);  // thesis eq 4.19
+    }
+}
+
+void System::pair_forces(double t, std::vector<EndRec>& ended, double& ratio) {
+  const int np = static_cast<int>(pi_.size());
+  const bool vdw = p_.hamaker > 0.0;
+  const double vdw_cut = p_.vdw_cutoff, zmin = p_.vdw_min_sep, A = p_.hamaker;
+  const bool logc = p_.collision_log;
+  const std::uint64_t stride = static_cast<std::uint64_t>(size()) + 6;
+#pragma omp for schedule(dynamic, 512) nowait
+  for (int k = 0; k < np; ++k) {
+    const int i = pi_[k], j = pj_[k];
+    const Eigen::Vector3d d = x_[j] - x_[i];
+    const double r2 = d.squaredNorm();
+    const double rs = rad_[i] + rad_[j];
+    const double rc = rs + range_extra_;
+    if (!(r2 < rc * rc) && !pon_[k]) {
+      pf_[k].setZero();
+      pt_[k].setZero();
+      continue;
+    }
+    Eigen::Vector3d fo = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
+    const double r = std::sqrt(r2);
+    const Eigen::Vector3d nrm = d / r;
+    const double alpha = rs - r;
+    const PairCoeffs& c = pair_coeffs(sp_[i], sp_[j]);
+    ContactHistory& h = ph_[k];
+    if (alpha > 0.0) {
+      const Eigen::Vector3d vc =
+          (v_[j] - rad_[j] * w_[j].cross(nrm)) - (v_[i] + rad_[i] * w_[i].cross(nrm));
+      const ContactResult res = touch(p_, c, h, nrm, alpha, vc, t, ratio);
+      pon_[k] = 1;
+      fo = res.force_i;
+      to = nrm.cross(res.ft);
+    } else if (pon_[k]) {
+      if (logc) {
+        const Eigen::Vector3d vc =
+            (v_[j] - rad_[j] * w_[j].cross(nrm)) - (v_[i] + rad_[i] * w_[i].cross(nrm));
+        EndRec e{static_cast<std::uint64_t>(i) * stride + static_cast<std::uint64_t>(j), {}};
+        e.r.i = i;
+        e.r.j = j;
+        finish_record(e.r, sp_[i], sp_[j], h, vc.dot(nrm), c, t);
+        ended.push_back(std::move(e));
+      }
+      h = ContactHistory{};
+      pon_[k] = 0;
+    }
+    if (vdw && -alpha < vdw_cut) {
+      // thesis eq 4.3 (Hamaker 1937): F = A R1 R2 / (6 z^2 (R1 + R2)), attractive [N]
+      const double z = std::max(-alpha, zmin);
+      fo += A * c.r_eff / (6.0 * z * z) * nrm;
+    }
+    pf_[k] = fo;
+    pt_[k] = to;
+  }
+}
+
+void System::advance(long nsteps) {
   const int n = size();
-  const int np = static_cast<int>(pairs_.size());
-  const int nth = n_threads(p_, size());
-  const double dt = p_.dt;
+  const int nth = n_threads(p_, n);
+  const double dt = p_.dt, hdt = 0.5 * p_.dt;
+  const double lim = 0.25 * p_.skin * p_.skin;  // rebuild when a particle moved > skin/2
   const bool vdw = p_.hamaker > 0.0;
   const double vdw_cut = p_.vdw_cutoff, zmin = p_.vdw_min_sep, A = p_.hamaker;
   const bool logc = p_.collision_log;
   const std::uint64_t stride = static_cast<std::uint64_t>(n) + 6;
-  std::vector<Eigen::Vector3d> mspace(magnets_.size());
-  for (std::size_t k = 0; k < magnets_.size(); ++k) mspace[k] = q_[magnets_[k]] * mb_[magnets_[k]];
-  std::vector<EndRec> ended;
-  double ratio = max_ratio_;
+  const Eigen::Vector3d lo = p_.box_lo, hi = p_.box_hi, g = p_.gravity;
+  if (static_cast<int>(tend_.size()) < nth) tend_.resize(static_cast<std::size_t>(nth));
+  tratio_.assign(static_cast<std::size_t>(nth), 0.0);
+  const bool init = !forces_valid_;
+  const bool has_magnets = !magnets_.empty();
+  tbad_.assign(static_cast<std::size_t>(nth), n);
+  int moved = 0, bad = n;
+  bool stop = false;
 
 #pragma omp parallel num_threads(nth)
   {
-    std::vector<EndRec> my_end;
-    double my_ratio = 0.0;
-    auto contact = [&](ContactHistory& h, const PairCoeffs& c, const Eigen::Vector3d& nrm,
-                       double alpha, const Eigen::Vector3d& vc) {
-      if (!h.active) {
-        h = ContactHistory{};
-        h.active = 1;
-        h.t_start = t_;
-        h.vn_impact = -vc.dot(nrm);
-      }
-      const ContactResult res = contact_force(p_, c, h, nrm, alpha, vc, dt);
-      const double ftn = res.ft.norm();
-      h.max_fn = std::max(h.max_fn, res.fn);
-      h.max_overlap = std::max(h.max_overlap, alpha);
-      h.max_ft = std::max(h.max_ft, ftn);
-      if (res.fn > 0.0 && c.friction > 0.0)
-        my_ratio = std::max(my_ratio, ftn / (c.friction * res.fn));
-      return res;
-    };
-#pragma omp for schedule(static)
-    for (int k = 0; k < np; ++k) {
-      Pair& pr = pairs_[k];
-      const int i = pr.i, j = pr.j;
-      const Eigen::Vector3d d = x_[j] - x_[i];
-      const double r2 = d.squaredNorm();
-      const double rs = rad_[i] + rad_[j];
-      Eigen::Vector3d fo = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
-      const double rc = rs + range_extra_;
-      if (r2 < rc * rc || pr.h.active) {
-        const double r = std::sqrt(r2);
-        const Eigen::Vector3d nrm = d / r;
-        const double alpha = rs - r;
-        const PairCoeffs& c = pair_coeffs(sp_[i], sp_[j]);
-        if (alpha > 0.0) {
-          const Eigen::Vector3d vc =
-              (v_[j] - rad_[j] * w_[j].cross(nrm)) - (v_[i] + rad_[i] * w_[i].cross(nrm));
-          const ContactResult res = contact(pr.h, c, nrm, alpha, vc);
-          fo = res.force_i;
-          to = nrm.cross(res.ft);
-        } else if (pr.h.active) {
-          if (logc) {
-            const Eigen::Vector3d vc =
-                (v_[j] - rad_[j] * w_[j].cross(nrm)) - (v_[i] + rad_[i] * w_[i].cross(nrm));
-            EndRec e{static_cast<std::uint64_t>(i) * stride + static_cast<std::uint64_t>(j), {}};
-            e.r.i = i;
-            e.r.j = j;
-            finish_record(e.r, sp_[i], sp_[j], pr.h, vc.dot(nrm), c);
-            my_end.push_back(std::move(e));
-          }
-          pr.h = ContactHistory{};
-        }
-        if (vdw && -alpha < vdw_cut) {
-          // thesis eq 4.3 (Hamaker 1937): F = A R1 R2 / (6 z^2 (R1 + R2)), attractive [N]
-          const double z = std::max(-alpha, zmin);
-          fo += A * c.r_eff / (6.0 * z * z) * nrm;
-        }
-      }
-      pf_[k] = fo;
-      pt_[k] = to;
-    }
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
-      Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero(),
-                      Tt = Eigen::Vector3d::Zero();
-      for (int k = own_begin_[i]; k < own_begin_[i + 1]; ++k) {
-        F += pf_[k];
-        Tt += pt_[k];
-      }
-      for (int s = second_begin_[i]; s < second_begin_[i + 1]; ++s) {
-        const int k = second_[s];
-        F -= pf_[k];
-        Tt += pt_[k];
-      }
-      T += rad_[i] * Tt;  // tau = R n x F_t (both members, see contact.hpp)
-      const PairCoeffs& cw = pair_coeffs(sp_[i], -1);
-      for (int w = 0; w < 6; ++w) {
-        const int ax = w / 2;
-        const bool hi = (w % 2) == 1;
-        const double dist = hi ? p_.box_hi[ax] - x_[i][ax] : x_[i][ax] - p_.box_lo[ax];
-        Eigen::Vector3d nrm = Eigen::Vector3d::Zero();
-        nrm[ax] = hi ? 1.0 : -1.0;  // towards the wall
-        const double alpha = rad_[i] - dist;
-        ContactHistory& h = wall_[6 * static_cast<std::size_t>(i) + w];
-        if (alpha > 0.0) {
-          const Eigen::Vector3d vc = -(v_[i] + rad_[i] * w_[i].cross(nrm));  // wall at rest
-          const ContactResult res = contact(h, cw, nrm, alpha, vc);
-          F += res.force_i;
-          T += rad_[i] * nrm.cross(res.ft);
-        } else if (h.active) {
-          if (logc) {
-            const Eigen::Vector3d vc = -(v_[i] + rad_[i] * w_[i].cross(nrm));
-            EndRec e{static_cast<std::uint64_t>(i) * stride + static_cast<std::uint64_t>(n + w),
-                     {}};
-            e.r.i = i;
-            e.r.j = -1;
-            e.r.wall = w;
-            finish_record(e.r, sp_[i], -1, h, vc.dot(nrm), cw);
-            my_end.push_back(std::move(e));
-          }
-          h = ContactHistory{};
-        }
-        if (vdw && -alpha < vdw_cut) {
-          // thesis eq 4.4: sphere–plane F = A R / (6 z^2), attractive [N]
-          const double z = std::max(-alpha, zmin);
-          F += A * rad_[i] / (6.0 * z * z) * nrm;
-        }
-      }
-      F += mass_[i] * p_.gravity;
-      if (mb_[i].squaredNorm() > 0.0) {
-        const Eigen::Vector3d m = q_[i] * mb_[i];
-        if (field_.active()) {
-          T += m.cross(field_.B(x_[i], t_));  // thesis eq 4.16 / 4.20
-          F += field_.force(m, x_[i], t_);    // thesis eq 4.19 (non-uniform field only)
-        }
-        if (p_.dipole_dipole) {
-          const double rc2 = p_.dipole_cutoff * p_.dipole_cutoff;
-          for (std::size_t k = 0; k < magnets_.size(); ++k) {
-            const int j = magnets_[k];
-            if (j == i) continue;
-            const Eigen::Vector3d r = x_[i] - x_[j];
-            if (r.squaredNorm() >= rc2) continue;
-            F += dipole_force(m, mspace[k], r);
-            T += dipole_torque(m, mspace[k], r);
-          }
-        }
-      }
-      f_[i] = F;
-      tq_[i] = T;
-    }
-#pragma omp critical(dem_merge)
-    {
-      ended.insert(ended.end(), std::make_move_iterator(my_end.begin()),
-                   std::make_move_iterator(my_end.end()));
-      ratio = std::max(ratio, my_ratio);
-    }
-  }
-  max_ratio_ = ratio;
-  if (!ended.empty()) {
-    std::sort(ended.begin(), ended.end(),
-              [](const EndRec& a, const EndRec& b) { return a.key < b.key; });
-    for (auto& e : ended) log_.push_back(std::move(e.r));
-  }
-}
+    const int tid = thread_num();
+    std::vector<EndRec>& ended = tend_[static_cast<std::size_t>(tid)];
+    double& ratio = tratio_[static_cast<std::size_t>(tid)];
+    int& mybad = tbad_[static_cast<std::size_t>(tid)];
 
-void System::step() {
-  const int n = size();
-  const int nth = n_threads(p_, size());
-  const double dt = p_.dt, hdt = 0.5 * p_.dt;
-  if (!forces_valid_) {
-    if (need_rebuild()) build_neighbours();
-    compute_forces();
-    forces_valid_ = true;
-  }
-#pragma omp parallel for num_threads(nth) schedule(static)
-  for (int i = 0; i < n; ++i) {
-    v_[i] += (hdt / mass_[i]) * f_[i];
-    w_[i] += (hdt / inertia_[i]) * tq_[i];
-    x_[i] += dt * v_[i];
-    const double wn = w_[i].norm();
-    if (wn > 0.0) {  // q <- exp(dt w / 2) q, exact for constant space-frame w over the step
-      const double half = 0.5 * wn * dt;
-      const Eigen::Vector3d ax = w_[i] * (std::sin(half) / wn);
-      q_[i] = (Eigen::Quaterniond(std::cos(half), ax.x(), ax.y(), ax.z()) * q_[i]).normalized();
+    // Forces at the current positions with the current velocities; kick: finish the step with
+    // the second half kick and check the state.
+    auto forces = [&](double t, bool kick) {
+      if (has_magnets) {
+#pragma omp single nowait
+        magnet_forces(t);
+      }
+      pair_forces(t, ended, ratio);
+#pragma omp barrier
+#pragma omp for schedule(static)
+      for (int i = 0; i < n; ++i) {
+        Eigen::Vector3d F = Eigen::Vector3d::Zero(), Tt = Eigen::Vector3d::Zero();
+        for (int k = own_begin_[i]; k < own_begin_[i + 1]; ++k) {
+          F += pf_[k];
+          Tt += pt_[k];
+        }
+        for (int s = second_begin_[i]; s < second_begin_[i + 1]; ++s) {
+          const int k = second_[s];
+          F -= pf_[k];
+          Tt += pt_[k];
+        }
+        const double R = rad_[i];
+        Eigen::Vector3d T = R * Tt;  // tau = R n x F_t (both members, see contact.hpp)
+        const Eigen::Vector3d& xi = x_[i];
+        // walls: only within reach of one (contact or vdW range), or closing a contact
+        const double reach = R + (vdw ? vdw_cut : 0.0);
+        const bool walls = (wmask_[i] != 0) | (xi.x() - lo.x() < reach) |
+                           (xi.y() - lo.y() < reach) | (xi.z() - lo.z() < reach) |
+                           (hi.x() - xi.x() < reach) | (hi.y() - xi.y() < reach) |
+                           (hi.z() - xi.z() < reach);
+        for (int w = 0; walls && w < 6; ++w) {
+          const int ax = w / 2;
+          const bool up = (w % 2) == 1;
+          const double dist = up ? hi[ax] - xi[ax] : xi[ax] - lo[ax];
+          const double alpha = R - dist;
+          const bool on = (wmask_[i] >> w) & 1;
+          const bool near = vdw && -alpha < vdw_cut;
+          if (!(alpha > 0.0) && !on && !near) continue;
+          Eigen::Vector3d nrm = Eigen::Vector3d::Zero();
+          nrm[ax] = up ? 1.0 : -1.0;  // towards the wall
+          const PairCoeffs& cw = pair_coeffs(sp_[i], -1);
+          ContactHistory& h = wall_[6 * static_cast<std::size_t>(i) + w];
+          if (alpha > 0.0) {
+            const Eigen::Vector3d vc = -(v_[i] + R * w_[i].cross(nrm));  // wall at rest
+            const ContactResult res = touch(p_, cw, h, nrm, alpha, vc, t, ratio);
+            wmask_[i] |= static_cast<std::uint8_t>(1u << w);
+            F += res.force_i;
+            T += R * nrm.cross(res.ft);
+          } else if (on) {
+            if (logc) {
+              const Eigen::Vector3d vc = -(v_[i] + R * w_[i].cross(nrm));
+              EndRec e{static_cast<std::uint64_t>(i) * stride + static_cast<std::uint64_t>(n + w),
+                       {}};
+              e.r.i = i;
+              e.r.j = -1;
+              e.r.wall = w;
+              finish_record(e.r, sp_[i], -1, h, vc.dot(nrm), cw, t);
+              ended.push_back(std::move(e));
+            }
+            h = ContactHistory{};
+            wmask_[i] &= static_cast<std::uint8_t>(~(1u << w));
+          }
+          if (near) {
+            // thesis eq 4.4: sphere–plane F = A R / (6 z^2), attractive [N]
+            const double z = std::max(-alpha, zmin);
+            F += A * R / (6.0 * z * z) * nrm;
+          }
+        }
+        F += mass_[i] * g;
+        const int mi = mag_index_[i];
+        if (mi >= 0) {
+          F += mf_[mi];
+          T += mt_[mi];
+        }
+        f_[i] = F;
+        tq_[i] = T;
+        if (kick) {
+          v_[i] += (hdt * inv_mass_[i]) * F;
+          w_[i] += (hdt * inv_inertia_[i]) * T;
+          // a non-finite force or torque makes v or w non-finite in the kick
+          const double z = nonfinite(x_[i]) + nonfinite(v_[i]) + nonfinite(w_[i]);
+          if (z != z) mybad = std::min(mybad, i);
+        }
+      }
+    };
+
+    // contacts that ended, in a fixed order; the largest friction ratio; diagnostics
+    auto finish = [&]() {
+      std::size_t total = 0;
+      for (int k = 0; k < nth; ++k) total += tend_[static_cast<std::size_t>(k)].size();
+      if (total > 0) {
+        std::vector<EndRec> all;
+        all.reserve(total);
+        for (int k = 0; k < nth; ++k) {
+          auto& e = tend_[static_cast<std::size_t>(k)];
+          all.insert(all.end(), std::make_move_iterator(e.begin()),
+                     std::make_move_iterator(e.end()));
+          e.clear();
+        }
+        std::sort(all.begin(), all.end(),
+                  [](const EndRec& a, const EndRec& b) { return a.key < b.key; });
+        for (auto& e : all) log_.push_back(std::move(e.r));
+      }
+      for (int k = 0; k < nth; ++k) {
+        max_ratio_ = std::max(max_ratio_, tratio_[k]);
+        bad = std::min(bad, tbad_[k]);
+      }
+    };
+
+    if (init) {
+#pragma omp single
+      {
+        bool far = xref_.size() != x_.size();
+        for (int i = 0; i < n && !far; ++i) far = (x_[i] - xref_[i]).squaredNorm() > lim;
+        if (far) build_neighbours();
+      }
+      forces(t_, false);
+#pragma omp single
+      {
+        finish();
+        forces_valid_ = true;
+      }
     }
-  }
-  t_ = static_cast<double>(step_ + 1) * dt;
-  ++step_;
-  if (need_rebuild()) build_neighbours();
-  compute_forces();
-  int bad = n;
-#pragma omp parallel for num_threads(nth) schedule(static) reduction(min : bad)
-  for (int i = 0; i < n; ++i) {
-    v_[i] += (hdt / mass_[i]) * f_[i];
-    w_[i] += (hdt / inertia_[i]) * tq_[i];
-    if (!(x_[i].allFinite() && v_[i].allFinite() && w_[i].allFinite() && f_[i].allFinite() &&
-          tq_[i].allFinite()))
-      bad = std::min(bad, i);
+    for (long s = 0; s < nsteps; ++s) {
+      // first half kick and drift; flags a rebuild
+#pragma omp for schedule(static) reduction(| : moved)
+      for (int i = 0; i < n; ++i) {
+        v_[i] += (hdt * inv_mass_[i]) * f_[i];
+        w_[i] += (hdt * inv_inertia_[i]) * tq_[i];
+        x_[i] += dt * v_[i];
+        rotate(q_[i], w_[i], dt);
+        if ((x_[i] - xref_[i]).squaredNorm() > lim) moved |= 1;
+      }
+      if (moved) {
+#pragma omp single
+        build_neighbours();
+      }
+      const double t = static_cast<double>(step_ + 1) * dt;
+      forces(t, true);
+#pragma omp single
+      {
+        t_ = t;
+        ++step_;
+        moved = 0;
+        finish();
+        if (bad < n) {
+          stop = true;
+        } else if (diag_interval_ > 0 && step_ % diag_interval_ == 0) {
+          sample_diagnostics();
+        }
+      }
+      if (stop) break;
+    }
   }
   if (bad < n) {
     std::ostringstream os;
@@ -602,11 +681,14 @@ void System::step() {
        << "') at step " << step_ << " (t = " << t_ << " s)";
     throw std::runtime_error(os.str());
   }
-  if (diag_interval_ > 0 && step_ % diag_interval_ == 0) sample_diagnostics();
+}
+
+void System::step() {
+  advance(1);
 }
 
 void System::run(long nsteps) {
-  for (long s = 0; s < nsteps; ++s) step();
+  if (nsteps > 0) advance(nsteps);
 }
 
 double System::kinetic_energy() const {
@@ -626,9 +708,10 @@ double System::gravity_energy() const {
 }
 double System::contact_energy() const {
   double e = 0.0;
-  for (const Pair& pr : pairs_) {
-    const double alpha = rad_[pr.i] + rad_[pr.j] - (x_[pr.j] - x_[pr.i]).norm();
-    if (alpha > 0.0) e += normal_elastic_energy(p_, pair_coeffs(sp_[pr.i], sp_[pr.j]), pr.h, alpha);
+  for (std::size_t k = 0; k < pi_.size(); ++k) {
+    const int i = pi_[k], j = pj_[k];
+    const double alpha = rad_[i] + rad_[j] - (x_[j] - x_[i]).norm();
+    if (alpha > 0.0) e += normal_elastic_energy(p_, pair_coeffs(sp_[i], sp_[j]), ph_[k], alpha);
   }
   for (int i = 0; i < size(); ++i)
     for (int w = 0; w < 6; ++w) {
@@ -644,8 +727,10 @@ double System::contact_energy() const {
 
 std::vector<std::pair<int, int>> System::contact_pairs() const {
   std::vector<std::pair<int, int>> out;
-  for (const Pair& pr : pairs_)
-    if ((x_[pr.j] - x_[pr.i]).norm() < rad_[pr.i] + rad_[pr.j]) out.emplace_back(pr.i, pr.j);
+  for (std::size_t k = 0; k < pi_.size(); ++k) {
+    const int i = pi_[k], j = pj_[k];
+    if ((x_[j] - x_[i]).norm() < rad_[i] + rad_[j]) out.emplace_back(i, j);
+  }
   std::sort(out.begin(), out.end());
   return out;
 }
@@ -723,7 +808,7 @@ void System::sample_diagnostics() {
 }
 
 void System::save(std::ostream& os) const {
-  os.write("MAICDEM1", 8);
+  os.write("MAICDEM2", 8);
   const std::int64_t n = size(), ns = ns_;
   write_pod(os, n);
   write_pod(os, ns);
@@ -740,7 +825,9 @@ void System::save(std::ostream& os) const {
   write_vec(os, xref_);
   write_vec(os, q_);
   write_vec(os, sp_);
-  write_vec(os, pairs_);
+  write_vec(os, pi_);
+  write_vec(os, pj_);
+  write_vec(os, ph_);
   write_vec(os, own_begin_);
   write_vec(os, second_begin_);
   write_vec(os, second_);
@@ -773,7 +860,9 @@ void System::save(std::ostream& os) const {
 void System::load(std::istream& is) {
   char magic[8];
   is.read(magic, 8);
-  if (!is || std::memcmp(magic, "MAICDEM1", 8) != 0)
+  // version 1 stored the pairs as one array of {i, j, history}
+  const bool v1 = is && std::memcmp(magic, "MAICDEM1", 8) == 0;
+  if (!is || (!v1 && std::memcmp(magic, "MAICDEM2", 8) != 0))
     throw std::runtime_error("dem: not a DEM checkpoint");
   std::int64_t n = 0, ns = 0;
   read_pod(is, n);
@@ -793,7 +882,26 @@ void System::load(std::istream& is) {
   read_vec(is, xref_);
   read_vec(is, q_);
   read_vec(is, sp_);
-  read_vec(is, pairs_);
+  if (v1) {
+    struct PairV1 {
+      int i, j;
+      ContactHistory h;
+    };
+    std::vector<PairV1> old;
+    read_vec(is, old);
+    pi_.resize(old.size());
+    pj_.resize(old.size());
+    ph_.resize(old.size());
+    for (std::size_t k = 0; k < old.size(); ++k) {
+      pi_[k] = old[k].i;
+      pj_[k] = old[k].j;
+      ph_[k] = old[k].h;
+    }
+  } else {
+    read_vec(is, pi_);
+    read_vec(is, pj_);
+    read_vec(is, ph_);
+  }
   read_vec(is, own_begin_);
   read_vec(is, second_begin_);
   read_vec(is, second_);
@@ -802,21 +910,16 @@ void System::load(std::istream& is) {
   read_pod(is, max_ratio_);
   if (static_cast<std::int64_t>(x_.size()) != n)
     throw std::runtime_error("dem: corrupt checkpoint");
-  mass_.clear();
-  inertia_.clear();
-  rad_.clear();
-  magnets_.clear();
-  for (int i = 0; i < static_cast<int>(n); ++i) {
+  if (wall_.size() != 6 * x_.size() || pj_.size() != pi_.size() || ph_.size() != pi_.size())
+    throw std::runtime_error("dem: corrupt checkpoint");
+  for (int i = 0; i < static_cast<int>(n); ++i)
     if (sp_[i] < 0 || sp_[i] >= ns_) throw std::runtime_error("dem: corrupt checkpoint");
-    const Species& s = p_.species[sp_[i]];
-    const double m = sphere_mass(s);
-    mass_.push_back(m);
-    inertia_.push_back(0.4 * m * s.radius * s.radius);
-    rad_.push_back(s.radius);
-    if (s.dipole != 0.0) magnets_.push_back(i);
-  }
-  pf_.resize(pairs_.size());
-  pt_.resize(pairs_.size());
+  derive_per_particle();
+  pon_.resize(ph_.size());
+  for (std::size_t k = 0; k < ph_.size(); ++k)
+    pon_[k] = static_cast<std::uint8_t>(ph_[k].active != 0);
+  pf_.resize(pi_.size());
+  pt_.resize(pi_.size());
   std::uint64_t nl = 0;
   read_pod(is, nl);
   log_.resize(nl);

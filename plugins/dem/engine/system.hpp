@@ -8,17 +8,20 @@
 //   Spheres: J = (2/5) m R^2 (isotropic, so the space-frame w needs no gyroscopic term). The
 //   dipole is fixed in the body: m(t) = R(q) m_body.
 //
-// Neighbours: a half Verlet list (pairs i < j with |r_ij| < R_i + R_j + vdw_cutoff + skin) built
-// from a cell list (counting sort, cells >= the largest pair range); rebuilt when a particle has
-// moved more than skin/2. Contact history lives in the list entries and is carried over at a
-// rebuild (hash map keyed by the ordered pair). Wall history: 6 slots per particle.
+// Neighbours: a half Verlet list (pairs i < j with |r_ij| < R_i + R_j + vdw_cutoff + skin), held
+// as structure-of-arrays (index arrays apart from the contact histories), found by the two-level
+// hashed cell search of neighbour_search.hpp (small spheres in cells sized for them, the big ones
+// in a coarse grid: the 2.36 mm : 200 um mixture is not binned at the magnets' size), rebuilt when
+// a particle has moved more than skin/2. Contact histories are carried over at a rebuild by
+// merging the old and new sorted lists. Wall history: 6 slots per particle, plus a bit mask of
+// the active ones so that particles away from the walls skip them.
 //
-// Threads (OpenMP): pair forces are computed per pair (each pair owns its history and output
-// slot), then each particle sums its pairs in a fixed order (own pairs by index, then pairs
-// where it is second). The result is BITWISE identical for any thread count. Magnet–magnet
-// forces: all pairs among the magnets, each magnet summing its own partners (O(M^2), computed
-// twice per pair; intended for M up to a few hundred: at M = 50 that is 2450 pair evaluations a
-// step, the cost of ~1000 contacts; beyond ~500 magnets a cut-off cell list would win).
+// Threads (OpenMP): run(n) is one parallel region for all n steps. Pair forces are computed per
+// pair (each pair owns its history and output slot), then each particle sums its pairs in a fixed
+// order (own pairs by index, then pairs where it is second). Magnet–magnet forces: all pairs
+// among the magnets, each pair once, in a fixed order by one thread while the others start on the
+// contacts (dipole_pairs.hpp; O(M^2), intended for M up to a few hundred). The result is BITWISE
+// identical for any thread count, and for any skin.
 #pragma once
 
 #include <Eigen/Core>
@@ -31,7 +34,9 @@
 #include <vector>
 
 #include "engine/contact.hpp"
+#include "engine/dipole_pairs.hpp"
 #include "engine/magnetics.hpp"
+#include "engine/neighbour_search.hpp"
 #include "engine/params.hpp"
 
 namespace maic::dem {
@@ -87,7 +92,7 @@ class System {
   std::vector<std::pair<int, int>> contact_pairs_brute_force() const;
   double max_friction_ratio() const { return max_ratio_; }  // max |F_t|/(mu F_N) so far
   long neighbour_builds() const { return builds_; }
-  std::size_t neighbour_pairs() const { return pairs_.size(); }
+  std::size_t neighbour_pairs() const { return pi_.size(); }
 
   // --- collision log ---
   const std::vector<CollisionRecord>& collisions() const { return log_; }
@@ -112,21 +117,24 @@ class System {
   std::string pair_type(int si, int sj) const;
 
  private:
-  struct Pair {
-    int i, j;
-    ContactHistory h;
+  struct EndRec {  // a contact that ended this step, sorted by key = i (n + 6) + j|n+wall
+    std::uint64_t key;
+    CollisionRecord r;
   };
   void add_particle(int s, const Eigen::Vector3d& x, const Eigen::Vector3d& v,
                     const Eigen::Vector3d& w, const Eigen::Quaterniond& q,
                     const Eigen::Vector3d& mb);
   void check_time_step() const;
-  bool need_rebuild() const;
+  void derive_per_particle();  // masses, radii, magnet index, activity masks from the state
   void build_neighbours();
-  void compute_forces();
+  void advance(long nsteps);  // nsteps velocity-Verlet steps in one OpenMP region
+  // pair forces into pf_/pt_ (orphaned worksharing: called inside advance's region)
+  void pair_forces(double t, std::vector<EndRec>& ended, double& ratio);
+  void magnet_forces(double t);  // dipole–dipole (serial, fixed order) and the field at t
   void sample_diagnostics();
   int coeff_index(int si, int sj) const { return si * (ns_ + 1) + (sj < 0 ? ns_ : sj); }
   void finish_record(CollisionRecord& r, int si, int sj, const ContactHistory& h, double vn_end,
-                     const PairCoeffs& c) const;
+                     const PairCoeffs& c, double t) const;
 
   Params p_;
   int ns_ = 0;
@@ -137,19 +145,38 @@ class System {
   double t_ = 0.0;
   long step_ = 0;
   bool forces_valid_ = false;
+  // particles (state; checkpointed)
   std::vector<Eigen::Vector3d> x_, v_, w_, f_, tq_, mb_, xref_;
   std::vector<Eigen::Quaterniond> q_;
   std::vector<int> sp_;
-  std::vector<double> mass_, inertia_, rad_;
-  std::vector<int> magnets_;
+  // per particle, derived from the species (not checkpointed)
+  std::vector<double> mass_, inertia_, rad_, inv_mass_, inv_inertia_;
+  std::vector<int> magnets_;    // particle index of each magnet
+  std::vector<int> mag_index_;  // magnet number of each particle, -1 if none
 
-  std::vector<Pair> pairs_;
-  std::vector<int> own_begin_;  // pairs with first index i: [own_begin_[i], own_begin_[i+1])
+  // neighbour pairs, structure of arrays: (pi_[k], pj_[k]) sorted, i < j
+  NeighbourSearch search_;
+  std::vector<std::int32_t> pi_, pj_;
+  std::vector<ContactHistory> ph_;  // contact history per pair (checkpointed)
+  std::vector<std::uint8_t> pon_;   // ph_[k].active, kept apart so that far pairs stay cheap
+  std::vector<int> own_begin_;      // pairs with first index i: [own_begin_[i], own_begin_[i+1])
   std::vector<int> second_begin_, second_;  // CSR: pairs where i is second
   std::vector<Eigen::Vector3d> pf_, pt_;    // per-pair force on i, n x F_t
   std::vector<ContactHistory> wall_;        // 6 per particle
+  std::vector<std::uint8_t> wmask_;         // bit w: wall_[6 i + w].active
+  std::vector<std::int32_t> npi_, npj_;     // rebuild scratch
+  std::vector<ContactHistory> nph_;
+  std::vector<int> fill_;
   long builds_ = 0;
   double max_ratio_ = 0.0;
+
+  // magnets: space-frame moments, positions, dipole forces and torques, field at this step
+  std::vector<Eigen::Vector3d> mx_, mm_, mf_, mt_;
+  DipolePairs dipoles_;
+
+  std::vector<std::vector<EndRec>> tend_;  // per thread
+  std::vector<double> tratio_;             // per thread
+  std::vector<int> tbad_;                  // per thread: first non-finite particle (n: none)
 
   std::vector<CollisionRecord> log_;
   int diag_interval_ = 0, diag_cells_ = 5;

@@ -1,0 +1,205 @@
+// The engine's hot-loop kernels against slow references: the two-level hashed neighbour search
+// against all pairs, the vectorised dipole pair sums against magnetics.hpp's per-pair formulas
+// (and Newton's third law, angular momentum), and the quaternion drift against exact rotation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <utility>
+#include <vector>
+
+#include "engine/dipole_pairs.hpp"
+#include "engine/neighbour_search.hpp"
+#include "engine/system.hpp"
+
+using namespace maic::dem;
+using Eigen::Vector3d;
+
+namespace {
+
+struct Lcg {  // portable uniform [0, 1)
+  std::uint64_t s;
+  double operator()() {
+    s = s * 6364136223846793005ull + 1442695040888963407ull;
+    return static_cast<double>(s >> 11) * 0x1.0p-53;
+  }
+};
+
+std::vector<std::pair<int, int>> brute_pairs(const std::vector<Vector3d>& x,
+                                             const std::vector<double>& r, double extra) {
+  std::vector<std::pair<int, int>> out;
+  for (int i = 0; i < static_cast<int>(x.size()); ++i)
+    for (int j = i + 1; j < static_cast<int>(x.size()); ++j) {
+      const double rc = r[i] + r[j] + extra;
+      if ((x[j] - x[i]).squaredNorm() < rc * rc) out.emplace_back(i, j);
+    }
+  return out;
+}
+
+std::vector<std::pair<int, int>> search_pairs(NeighbourSearch& ns, const std::vector<Vector3d>& x,
+                                              const std::vector<double>& r, double extra,
+                                              int threads) {
+  std::vector<std::int32_t> pi, pj;
+  std::vector<int> begin;
+  ns.find(x, r, extra, pi, pj, begin, threads);
+  std::vector<std::pair<int, int>> out;
+  EXPECT_EQ(begin.size(), x.size() + 1);
+  for (std::size_t i = 0; i + 1 < begin.size(); ++i)
+    for (int k = begin[i]; k < begin[i + 1]; ++k) {
+      EXPECT_EQ(pi[k], static_cast<int>(i));
+      out.emplace_back(pi[k], pj[k]);
+    }
+  return out;
+}
+
+}  // namespace
+
+TEST(DemKernels, NeighbourSearchEqualsAllPairs) {
+  // thesis mixture sizes (R 1.18 mm, 100 um) plus a 150 um class (same level as 100 um), in a
+  // dilute box, a dense settled layer (many small spheres per big cell), and a single size
+  for (int layout = 0; layout < 3; ++layout) {
+    Lcg u{77u + static_cast<unsigned>(layout)};
+    std::vector<Vector3d> x;
+    std::vector<double> r;
+    const int n = layout == 1 ? 6000 : 2500;
+    for (int k = 0; k < n; ++k) {
+      const double rad = layout == 2 ? 1e-4 : (k % 50 == 0 ? 1.18e-3 : (k % 3 ? 1e-4 : 1.5e-4));
+      const double h = layout == 1 ? 1.5e-3 : 0.06;  // the dense layer is 1.5 mm thick
+      x.emplace_back(0.025 * u(), 0.025 * u(), h * u());
+      r.push_back(rad);
+    }
+    x.emplace_back(-1e-3, 0.0125, 1e-3);  // a sphere pushed through a wall
+    r.push_back(1e-4);
+    const double extra = 1e-4;
+    const auto ref = brute_pairs(x, r, extra);
+    NeighbourSearch ns;
+    const auto one = search_pairs(ns, x, r, extra, 1);
+    const auto two = search_pairs(ns, x, r, extra, 2);
+    EXPECT_EQ(one, ref) << "layout " << layout;
+    EXPECT_EQ(two, ref) << "layout " << layout;
+    EXPECT_GT(ref.size(), 10u);
+    EXPECT_EQ(ns.big_count(), layout == 2 ? 0 : n / 50);
+    // the two levels test far fewer candidates than all pairs
+    EXPECT_LT(ns.candidates(), x.size() * x.size() / 20);
+  }
+}
+
+TEST(DemKernels, DipolePairsMatchPerPairFormulas) {
+  Lcg u{5};
+  std::vector<Vector3d> x, m;
+  for (int k = 0; k < 13; ++k) {
+    x.emplace_back(0.02 * u(), 0.02 * u(), 0.03 * u());
+    m.push_back(2.6e-4 * Vector3d(u() - 0.5, u() - 0.5, u() - 0.5).normalized());
+  }
+  DipolePairs dp;
+  for (double cutoff : {std::numeric_limits<double>::infinity(), 0.012}) {
+    std::vector<Vector3d> f, t;
+    dp.compute(x, m, cutoff, f, t);
+    Vector3d fsum = Vector3d::Zero(), lsum = Vector3d::Zero();
+    double fscale = 0.0, lscale = 0.0;
+    int skipped = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      Vector3d fr = Vector3d::Zero(), tr = Vector3d::Zero();
+      for (std::size_t j = 0; j < x.size(); ++j) {
+        if (j == i) continue;
+        const Vector3d r = x[i] - x[j];
+        if (r.norm() >= cutoff) {
+          ++skipped;
+          continue;
+        }
+        fr += dipole_force(m[i], m[j], r);
+        tr += dipole_torque(m[i], m[j], r);
+      }
+      EXPECT_LT((f[i] - fr).norm(), 1e-12 * fr.norm()) << i;
+      EXPECT_LT((t[i] - tr).norm(), 1e-12 * tr.norm()) << i;
+      fsum += f[i];
+      lsum += t[i] + x[i].cross(f[i]);
+      fscale += f[i].norm();
+      lscale += t[i].norm() + x[i].cross(f[i]).norm();
+    }
+    // Newton's third law and conservation of angular momentum (spin + orbital)
+    EXPECT_LT(fsum.norm(), 1e-13 * fscale);
+    EXPECT_LT(lsum.norm(), 1e-12 * lscale);
+    if (std::isfinite(cutoff)) {
+      EXPECT_GT(skipped, 10);
+    }
+  }
+}
+
+TEST(DemKernels, FreeRotationIsExact) {
+  // a torque-free sphere (isotropic inertia) spins at constant w: after time t its body, and the
+  // dipole fixed in it, are turned by |w| t about w. Two regimes of the integrator's rotation:
+  // |w| dt / 2 = 0.005 (series) and 0.1 (libm sin/cos).
+  for (double half : {0.005, 0.1}) {
+    Species mg;
+    mg.name = "magnet";
+    mg.radius = 1e-3;
+    mg.density = 4700;
+    mg.dipole = 2.6e-4;
+    mg.material.kn = 10.0;
+    Params p;
+    p.species = {mg};
+    p.wall.kn = 10.0;
+    p.gravity = Vector3d::Zero();
+    p.dt = 2e-6;
+    System sys(p);
+    ParticleInit pi;
+    pi.x = Vector3d(0.01, 0.01, 0.02);
+    const Vector3d axis = Vector3d(0.3, -0.4, 0.87).normalized();
+    const double wn = 2.0 * half / p.dt;
+    pi.omega = wn * axis;
+    pi.dipole_dir = Vector3d(1.0, 0.2, -0.1).normalized();
+    sys.insert({pi});
+    const long steps = 2000;
+    sys.run(steps);
+    const Vector3d expect =
+        Eigen::AngleAxisd(wn * p.dt * steps, axis) * (mg.dipole * pi.dipole_dir);
+    EXPECT_LT((sys.dipole(0) - expect).norm(), 1e-11 * mg.dipole) << half;
+    EXPECT_NEAR(sys.orientation(0).norm(), 1.0, 1e-14);
+    EXPECT_LT((sys.omega(0) - pi.omega).norm(), 1e-12 * wn);
+  }
+}
+
+TEST(DemKernels, SkinDoesNotChangeTheTrajectory) {
+  // The skin only decides how often the list is rebuilt: far pairs add exact zeros, and contact
+  // histories are carried across rebuilds. A 2 um skin (a rebuild every few steps) and a 200 um
+  // skin must give the same collisions and the same state, bit for bit.
+  auto make = [](double skin) {
+    Species mg, h;
+    mg.name = "magnet";
+    mg.radius = 1.18e-3;
+    mg.density = 4700;
+    mg.dipole = 2.6e-4;
+    mg.material.kn = 200.0;
+    h.name = "host";
+    h.radius = 2e-4;
+    h.density = 1190;
+    h.material.kn = 50.0;
+    Params p;
+    p.species = {mg, h};
+    p.wall.kn = 200.0;
+    p.box_hi = Vector3d(0.01, 0.01, 0.015);
+    p.dt = 2e-6;
+    p.skin = skin;
+    p.threads = 1;
+    p.hamaker = 1e-19;
+    p.vdw_cutoff = 5e-6;
+    System s(p);
+    s.insert_random({10, 600}, 9);
+    for (int i = 0; i < s.size(); ++i)
+      s.set_velocity(i, 0.5 * Vector3d(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i)));
+    s.run(1500);
+    return s;
+  };
+  const System a = make(2e-6), b = make(2e-4);
+  EXPECT_GT(a.neighbour_builds(), 10 * b.neighbour_builds());
+  ASSERT_GT(a.collisions().size(), 50u);
+  ASSERT_EQ(a.collisions().size(), b.collisions().size());
+  for (std::size_t k = 0; k < a.collisions().size(); ++k) {
+    EXPECT_EQ(a.collisions()[k].i, b.collisions()[k].i);
+    EXPECT_EQ(a.collisions()[k].max_normal_force, b.collisions()[k].max_normal_force);
+  }
+  for (int i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.position(i), b.position(i)) << i;
+    EXPECT_EQ(a.omega(i), b.omega(i)) << i;
+  }
+}

@@ -34,10 +34,24 @@ SpeedSnapshot speed_snapshot(const dem::System& sys, double t) {
   return s;
 }
 
-// Every output time counts from the field's switch-on (t_on = the settling time).
-void stamp_time_origin(Table& t, double t_on) {
+// Every output time counts from the field's switch-on (t_on = the settling time); the box and
+// the particle counts after any scale-up.
+void stamp(Table& t, const dem::System& sys, double t_on) {
   t.meta["time"] = "after the field is switched on; settle = " + fmt(t_on) +
                    " s before (field off, negative times)";
+  const auto& p = sys.params();
+  const Eigen::Vector3d L = p.box_hi - p.box_lo;
+  t.meta["box"] = fmt(L.x()) + " x " + fmt(L.y()) + " x " + fmt(L.z()) + " m";
+  std::vector<int> n(p.species.size(), 0);
+  for (int i = 0; i < sys.size(); ++i) ++n[sys.species_of(i)];
+  std::string c;
+  for (std::size_t k = 0; k < n.size(); ++k) {
+    if (k) c += ", ";
+    c += p.species[k].name;
+    c += " ";
+    c += std::to_string(n[k]);
+  }
+  t.meta["particles"] = c;
 }
 
 void run_device(RunContext& ctx) {
@@ -108,9 +122,11 @@ void run_device(RunContext& ctx) {
   Table dist =
       speed_distributions_table(species, snaps, static_cast<int>(ctx.integer("speed_bins")),
                                 ctx.real("speed_max"), ctx.real("spin_max"));
-  for (Table* t : {&density, &speeds, &dist}) stamp_time_origin(*t, t_on);
-  ctx.set_output("collisions", collisions_table(*sys, w, ctx.params()));
-  ctx.set_output("collision_counts", collision_counts_table(*sys, w));
+  Table col = collisions_table(*sys, w, ctx.params());
+  Table counts_t = collision_counts_table(*sys, w);
+  for (Table* t : {&col, &counts_t, &density, &speeds, &dist}) stamp(*t, *sys, t_on);
+  ctx.set_output("collisions", std::move(col));
+  ctx.set_output("collision_counts", std::move(counts_t));
   ctx.set_output("number_density", std::move(density));
   ctx.set_output("mean_speeds", std::move(speeds));
   ctx.set_output("speed_distributions", std::move(dist));

@@ -213,6 +213,29 @@ TEST(DemDevicePlugin, SettlingKeepsTheFieldOffAndTimesCountFromTheSwitchOn) {
   EXPECT_NE(c.meta.at("settle").find("0.01 s"), std::string::npos);
 }
 
+// Thesis sec. 4.3.3: the scaled box keeps the particles per volume (all lengths) or per floor
+// area (constant height).
+TEST(DemDevicePlugin, BoxScaleUpKeepsParticlesPerVolume) {
+  for (const char* mode : {"all", "horizontal"}) {
+    Value::Map p = small_box();
+    Value::Map host{{"name", Value("host")},
+                    {"count", Value(3)},
+                    {"radius", Value("0.2 mm")},
+                    {"density", Value("1.19 g/cm^3")},
+                    {"stiffness", Value("1000 N/m")}};
+    dem_test::param(p, "species") = Value(Value::List{Value(host)});
+    dem_test::param(p, "box_scale") = Value(2.0);
+    dem_test::param(p, "scale_mode") = Value(mode);
+    dem_test::param(p, "duration") = Value("0.1 ms");
+    dem_test::param(p, "time_step") = Value("0.5 us");
+    auto out = maic::invoke(device(), p);
+    const Table& s = std::get<Table>(out.at("mean_speeds"));
+    const bool all = std::string(mode) == "all";
+    EXPECT_EQ(s.meta.at("box"), all ? "0.008 x 0.008 x 0.016 m" : "0.008 x 0.008 x 0.008 m");
+    EXPECT_EQ(s.meta.at("particles"), all ? "host 24" : "host 12");
+  }
+}
+
 TEST(DemDevicePlugin, OverlappingOrOutsidePlacedParticlesAreInputErrors) {
   const Value particles = maic::parse_yaml_text(
       "- {species: host, position: [2 mm, 2 mm, 2 mm]}\n"

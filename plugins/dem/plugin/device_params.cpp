@@ -2,6 +2,7 @@
 // translation into engine parameters (engine/params.hpp). The species list is in species.cpp.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,20 @@ Eigen::Vector3d parse_box(const Value& tree) {
     check(L[d] > 0 && std::isfinite(L[d]), tree, "box", keys[d], "(0, inf) m", L[d]);
   }
   return L;
+}
+
+Eigen::Vector3d device_box(const Params& p) {
+  Eigen::Vector3d L = parse_box(p.value("box"));
+  const double s = p.real("box_scale");
+  L.x() *= s;
+  L.y() *= s;
+  if (p.string("scale_mode") == "all") L.z() *= s;
+  return L;
+}
+
+double volume_ratio(const Params& p) {
+  const double s = p.real("box_scale");
+  return p.string("scale_mode") == "all" ? s * s * s : s * s;
 }
 
 bool is_walton_braun(const Params& p) {
@@ -90,13 +105,13 @@ std::vector<double> parse_speed_times(const Params& p) {
 
 void validate_device(const Params& p) {
   const auto species = parse_species(p.value("species"), is_walton_braun(p));
-  parse_particles(p.value("particles"), species, parse_box(p.value("box")));
+  parse_particles(p.value("particles"), species, device_box(p));
   parse_speed_times(p);
   if (p.given("stats_window") && p.real("stats_window") > p.real("duration"))
     throw InputError(p.value("stats_window").where(),
                      "stats_window: " + fmt(p.real("stats_window")) +
                          " s is longer than the duration " + fmt(p.real("duration")) + " s");
-  const double box_z = parse_box(p.value("box")).z();
+  const double box_z = device_box(p).z();
   if (p.real("insert_height") > box_z)
     throw InputError(p.value("insert_height").where(),
                      "insert_height: " + fmt(p.real("insert_height")) +
@@ -111,15 +126,17 @@ dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts
   const auto species = parse_species(p.value("species"), is_walton_braun(p));
   for (const auto& s : species) {
     e.species.push_back(s.species);
-    counts.push_back(s.count);
+    counts.push_back(static_cast<int>(std::lround(s.count * volume_ratio(p))));
   }
   e.box_lo = Eigen::Vector3d::Zero();
-  e.box_hi = parse_box(p.value("box"));
+  e.box_hi = device_box(p);
   placed = parse_particles(p.value("particles"), species, e.box_hi);
   e.gravity = Eigen::Vector3d(0.0, 0.0, -p.real("gravity"));
   e.model = is_walton_braun(p) ? dem::NormalModel::WaltonBraun : dem::NormalModel::HertzMindlin;
   e.wall = wall_material(p);
   e.field = field_params(p);
+  e.dipole_cutoff = p.real("dipole_cutoff") > 0.0 ? p.real("dipole_cutoff")
+                                                  : std::numeric_limits<double>::infinity();
   e.hamaker = p.real("hamaker");
   e.vdw_cutoff = p.real("vdw_cutoff");
   e.dt = p.real("time_step");
@@ -138,6 +155,15 @@ std::vector<ParamSpec> device_param_specs() {
                   "restitution? (0.8), friction? (0.5), stiffness (Walton-Braun K1, N/m; required "
                   "for walton_braun), dipole_moment? (A m^2 or emu; 0)}. Pair names are "
                   "'<a>-<b>' in list order, walls 'wall'"),
+      Param::real("box_scale", dim::none,
+                  "Scale-up of the box (thesis sec. 4.3.3): its lengths times box_scale (x, y "
+                  "and z, or x and y only, see scale_mode), the species counts times the volume "
+                  "ratio (constant particles per volume; rounded); insert_height is kept")
+          .range(0.1, 100)
+          .def(1.0),
+      Param::choice("scale_mode", {"all", "horizontal"},
+                    "box_scale acts on all three lengths, or on x and y at constant height")
+          .def("all"),
       Param::tree("particles",
                   "Explicitly placed particles, list of {species (a name), position [x, y, z], "
                   "velocity? [..] (0), angular_velocity? [..] (0), dipole_direction? [..] (z)}; "
@@ -171,6 +197,12 @@ std::vector<ParamSpec> device_param_specs() {
       Param::real("gravity", dim::acceleration, "Gravity, along -z")
           .non_negative()
           .def("9.81 m/s^2"),
+      Param::real("dipole_cutoff", dim::length,
+                  "Dipole-dipole forces between magnets closer than this (centre distance); 0: "
+                  "all pairs. The pair force falls as r^-4: at 4 diameters it is 0.4 % of the "
+                  "contact value")
+          .non_negative()
+          .def(0.0),
       Param::real("hamaker", dim::energy, "Hamaker constant of the vdW force (0: off)")
           .non_negative()
           .def(0.0),

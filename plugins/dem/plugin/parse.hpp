@@ -38,6 +38,10 @@ std::vector<dem::ParticleInit> parse_particles(const Value& tree,
 // The `box` mapping {x, y, z} [m].
 Eigen::Vector3d parse_box(const Value& tree);
 
+// The box after box_scale / scale_mode [m], and the factor on the species counts.
+Eigen::Vector3d device_box(const Params& p);
+double volume_ratio(const Params& p);
+
 bool is_walton_braun(const Params& p);
 
 // Cross-parameter checks of dem.device, run by `maic validate`.

@@ -18,6 +18,7 @@ include(GNUInstallDirs)
 # One directory for every in-tree plugin module, so the build tree works without install.
 set(MAIC_BUILD_PLUGIN_DIR ${CMAKE_BINARY_DIR}/plugins)
 set(MAIC_INSTALL_PLUGIN_DIR ${CMAKE_INSTALL_LIBDIR}/maic/plugins)
+set(MAIC_INSTALL_REPORT_DIR ${CMAKE_INSTALL_DATADIR}/maic/report)  # `maic report`'s program
 
 add_compile_options(-Wall -Wextra)
 
@@ -40,6 +41,7 @@ add_subdirectory(core)
 add_subdirectory(schemas)
 add_subdirectory(libs)
 add_subdirectory(plugins)
+add_subdirectory(report)
 
 if(MAIC_BUILD_TESTS)
   enable_testing()

@@ -12,10 +12,11 @@
 #include "executor.hpp"
 #include "graph.hpp"
 #include "hdf5_store.hpp"
+#include "maic/suggest.hpp"
 #include "maic/version.hpp"
 #include "registry.hpp"
+#include "report_command.hpp"
 #include "resolve.hpp"
-#include "maic/suggest.hpp"
 #include "workflow.hpp"
 
 namespace fs = std::filesystem;
@@ -187,6 +188,17 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
   show_cmd->add_option("name", show, "Component name, e.g. io.read_csv")->required();
   add_plugin_path(show_cmd);
 
+  ReportOptions report_opts;
+  auto* report = app.add_subcommand(
+      "report", "Plot DIR/results.h5 into PNGs and an HTML page (default DIR/report/index.html)");
+  report->add_option("dir", report_opts.dir, "Output directory of `maic run` (holds results.h5)")
+      ->required();
+  report->add_option("-o,--output", report_opts.output,
+                     "Directory for the page and its plots (default: DIR/report)");
+  report->add_option("--python", report_opts.python,
+                     "Python 3 to run the report with (default: MAIC_PYTHON, else the first "
+                     "python3 that has matplotlib and h5py)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -195,6 +207,7 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
 
   try {
     if (plugins->parsed()) return cmd_plugins(common, show);
+    if (report->parsed()) return cmd_report(report_opts, cancel);
 
     std::unique_ptr<Registry> registry;
     Plan plan;

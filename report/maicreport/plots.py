@@ -1,0 +1,473 @@
+"""The plots, each chosen by the columns a table has (not by which component wrote it), so that
+any workflow's results.h5 gets the plots its tables support and no others.
+
+Recognised tables (first match wins):
+  quality         t, Q                        coating quality Q(t) (coating.alonso_quality)
+  collision log   pair, normal_velocity,      velocity and peak-force distributions per pair
+                  max_normal_force            (dem.device, io.read_csv with schema collisions)
+  bonds           max_normal_force, F_vdw_<t> contact radius / depth and vdW force per contact
+                                              theory against the separation force
+                                              (impact.guest_host)
+  number density  time, species, cell,        mean and final vertical profile per species
+                  fraction                    (dem.device)
+  mean speeds     time, species, translational   against time (dem.device)
+  speed histograms  time, species, translational_lower/_upper/_count   per species and time
+  MD history      time, relative_velocity     relative velocity (and separation) against time
+                                              (md.collision)
+"""
+
+import re
+
+import matplotlib
+
+matplotlib.use("Agg")  # files only: no display, and the same pixels everywhere
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+from matplotlib.ticker import NullLocator  # noqa: E402
+
+from .series import curves, fmt  # noqa: E402
+
+MAX_SERIES = 8  # lines in one axes before the rest are left out (and the caption says so)
+MAX_FIGURES = 4  # figures per table and kind (sweep groups beyond are left out, said so)
+
+plt.rcParams.update({"figure.dpi": 100, "savefig.dpi": 100, "font.size": 10,
+                     "axes.grid": True, "grid.alpha": 0.3})
+
+
+class Figure:
+    def __init__(self, kind, source, file, title, caption):
+        self.kind = kind  # e.g. "quality", "collision_force"
+        self.source = source  # node.port
+        self.file = file  # file name inside the output directory
+        self.title = title
+        self.caption = caption
+
+
+def _safe(name):
+    return re.sub(r"[^A-Za-z0-9_.-]", "_", name)
+
+
+class Canvas:
+    """Names and writes the PNG files of one report."""
+
+    def __init__(self, out_dir):
+        self.out_dir = out_dir
+        self.figures = []
+
+    def save(self, fig, table, kind, title, caption, index=None):
+        name = f"{_safe(table.node)}.{_safe(table.port)}.{kind}"
+        name += f".{index + 1}.png" if index is not None else ".png"
+        fig.suptitle(title, fontsize=11)
+        fig.tight_layout()
+        # No Software/time metadata: the same results give byte-identical PNGs.
+        fig.savefig(self.out_dir / name, format="png", metadata={"Software": None})
+        plt.close(fig)
+        self.figures.append(Figure(kind, table.source, name, title, caption))
+
+
+def _log_x(ax):
+    # No minor ticks: on histograms spanning many decades they cost most of the drawing time.
+    ax.set_xscale("log")
+    ax.xaxis.set_minor_locator(NullLocator())
+
+
+def _label(text, unit):
+    return text if unit in ("1", "") else f"{text} [{unit}]"
+
+
+def _left_out(shown, total, what):
+    return f" Only the first {shown} of {total} {what} are shown." if total > shown else ""
+
+
+def _log_bins(arrays, per_decade=10, max_bins=60):
+    """Log-spaced edges over the positive values of all arrays (None when there are none):
+    collision speeds and forces span decades."""
+    pos = [a[np.isfinite(a) & (a > 0)] for a in arrays]
+    pos = np.concatenate(pos) if pos else np.array([])
+    if pos.size == 0:
+        return None
+    lo, hi = pos.min(), pos.max()
+    if lo == hi:
+        lo, hi = lo / 1.5, hi * 1.5
+    n = int(np.clip(np.ceil(np.log10(hi / lo) * per_decade), 5, max_bins))
+    return np.logspace(np.log10(lo), np.log10(hi), n + 1)
+
+
+def _step_hist(ax, values, bins, label):
+    """A step histogram of the positive values; zeros and non-finite ones are counted in the
+    label, since a log axis cannot show them."""
+    values = np.asarray(values, dtype=float)
+    finite = np.isfinite(values)
+    zeros = int(np.sum(finite & (values <= 0)))
+    bad = int(np.sum(~finite))
+    extra = [f"{zeros} ≤ 0"] if zeros else []
+    extra += [f"{bad} non-finite"] if bad else []
+    text = f"{label} (n = {len(values)}{', ' + ', '.join(extra) if extra else ''})"
+    pos = values[finite & (values > 0)]
+    if bins is not None and pos.size:
+        ax.hist(pos, bins=bins, histtype="step", linewidth=1.5, label=text)
+    else:
+        ax.plot([], [], label=text)
+
+
+def _groups(table, by=(), x=None):
+    """The table's sweep groups (one figure each), each with its curves split by `by`."""
+    sweep_curves = curves(table, x=None, distinguish=False) if table.sweep else None
+    if not sweep_curves:
+        return [(None, "", curves(table, x=x, by=by))]
+    out = []
+    for g in sweep_curves:
+        sub = _Subset(table, g.rows)
+        out.append((g, g.label, curves(sub, x=x, by=by)))
+    return out
+
+
+class _Subset:
+    """A view of some rows of a table, with the same interface as Table for curves()."""
+
+    def __init__(self, table, rows):
+        self.node, self.port, self.names = table.node, table.port, table.names
+        self.columns = {k: v[rows] for k, v in table.columns.items()}
+        self.units, self.meta, self.sweep = table.units, table.meta, []
+        self.source = table.source
+
+    @property
+    def rows(self):
+        return len(next(iter(self.columns.values()))) if self.columns else 0
+
+    def has(self, *names):
+        return all(n in self.columns for n in names)
+
+    def is_text(self, name):
+        return self.columns[name].dtype == object
+
+    def unit(self, name):
+        return self.units.get(name, "1")
+
+
+def _for_groups(canvas, table, kind, draw, by=(), x=None):
+    groups = _groups(table, by=by, x=x)
+    for i, (g, glabel, cs) in enumerate(groups[:MAX_FIGURES]):
+        sub = _Subset(table, g.rows) if g is not None else table
+        title, caption = draw(sub, cs, glabel)
+        caption += _left_out(MAX_FIGURES, len(groups), "sweep points") if i == 0 else ""
+        canvas.save(plt.gcf(), table, kind, title, caption, index=i if len(groups) > 1 else None)
+
+
+# --- quality ---------------------------------------------------------------------------------
+
+
+def is_quality(t):
+    return t.has("t", "Q") and not t.is_text("t") and not t.is_text("Q")
+
+
+def plot_quality(canvas, t, results):
+    # One axes for every curve: the curves of a sweep are compared, not looked at apart. The
+    # bounds a component may add (Q_hex, Q_rnd: Q with the extreme site counts) are drawn thin
+    # in the curve's colour.
+    cs = curves(t, x="t")
+    bounds = [n for n in t.names if n.startswith("Q_") and not t.is_text(n)]
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for k, c in enumerate(cs[:MAX_SERIES]):
+        x = t.columns["t"][c.rows]
+        ax.plot(x, t.columns["Q"][c.rows], "o-" if len(c.rows) < 30 else "-", color=f"C{k}",
+                markersize=3, label=c.label or "Q")
+        for b, style in zip(bounds, ("--", ":", "-.")):
+            ax.plot(x, t.columns[b][c.rows], style, color=f"C{k}", linewidth=0.9,
+                    label=f"{c.label}: {b}" if c.label else b)
+    x = t.columns["t"].astype(float)
+    pos = x[x > 0]
+    if pos.size and pos.max() / pos.min() > 100:
+        ax.set_xscale("log")  # requested times often run from seconds to hours
+    ax.set_xlabel(_label("t", t.unit("t")))
+    ax.set_ylabel("Q (coated fraction of the host surface)")
+    ax.set_ylim(0, 1.02)
+    ax.legend(fontsize=8)
+    caption = (f"Q against time from {t.source} ({t.rows} rows, {len(cs)} curve(s))"
+               + (f"; thin lines: {', '.join(bounds)}" if bounds else "") + "."
+               + _left_out(MAX_SERIES, len(cs), "curves"))
+    canvas.save(fig, t, "quality", "Coating quality Q(t)", caption)
+
+
+# --- collision log ---------------------------------------------------------------------------
+
+
+def is_collision_log(t):
+    return t.has("pair", "normal_velocity", "max_normal_force") and t.is_text("pair")
+
+
+def plot_collisions(canvas, t, results):
+    stiffness = "; ".join(f"{k} = {v}" for k, v in sorted(t.meta.items())
+                          if k.startswith("stiffness") or k == "contact_model")
+    for column, kind, what in (("normal_velocity", "collision_velocity", "normal impact velocity"),
+                               ("max_normal_force", "collision_force", "peak normal force")):
+
+        def draw(sub, cs, glabel, column=column, what=what, kind=kind):
+            fig, ax = plt.subplots(figsize=(8, 4.5))
+            data = [sub.columns[column][c.rows] for c in cs[:MAX_SERIES]]
+            bins = _log_bins(data)
+            for c, d in zip(cs, data):
+                _step_hist(ax, d, bins, c.label.replace("pair = ", "") or "all")
+            _log_x(ax)
+            ax.set_xlabel(_label(what, sub.unit(column)))
+            ax.set_ylabel("collisions per bin")
+            ax.legend(fontsize=8)
+            counts = ", ".join(f"{c.label.replace('pair = ', '')} {len(c.rows)}" for c in cs)
+            title = f"Collision {what} distribution" + (f" — {glabel}" if glabel else "")
+            caption = (f"{sub.rows} collisions in {t.source} ({counts}); log-spaced bins."
+                       + (f" The peak force depends on the contact stiffness: {stiffness}."
+                          if stiffness and kind == "collision_force" else "")
+                       + _left_out(MAX_SERIES, len(cs), "pairs"))
+            return title, caption
+
+        _for_groups(canvas, t, kind, draw, by=("pair",))
+
+
+# --- guest-host bonds ------------------------------------------------------------------------
+
+
+def _theories(t):
+    return [n[len("F_vdw_"):] for n in t.names
+            if n.startswith("F_vdw_") and not re.fullmatch(r"F_vdw_q\d+", n)]
+
+
+def is_bonds(t):
+    return t.has("max_normal_force") and bool(_theories(t))
+
+
+def _separation_force(results, t, sub, theory):
+    """The separation force a theory's attraction is compared with: the bond summary's row for
+    the theory (same node, same sweep point) when there is one, else the table's F_sep_<theory>
+    column; None when neither exists."""
+    for s in results.tables:
+        if s.node != t.node or not s.has("theory", "F_sep") or not s.is_text("theory"):
+            continue
+        for i in range(s.rows):
+            if s.columns["theory"][i] != theory:
+                continue
+            if all(c in sub.columns and sub.rows and sub.columns[c][0] == s.columns[c][i]
+                   for c in s.sweep):
+                name = s.columns["separation_theory"][i] if s.has("separation_theory") else theory
+                return float(s.columns["F_sep"][i]), f"F_sep ({name})"
+    col = f"F_sep_{theory}"
+    if col in sub.columns and sub.rows:
+        return float(np.median(sub.columns[col])), f"F_sep ({theory})"
+    return None
+
+
+def plot_bonds(canvas, t, results):
+    theories = _theories(t)
+    radii = [n for n in t.names if (n.startswith("a_") or n == "r_p") and t.unit(n) == "m"]
+    depths = [n for n in t.names if (n.startswith("H_") or n.startswith("delta_"))
+              and t.unit(n) == "m"]
+    try:
+        guest_radius = float(t.meta.get("guest_radius", "nan"))
+    except ValueError:
+        guest_radius = float("nan")
+
+    def deformation(sub, cs, glabel):
+        panels = [p for p in ((radii, "contact radius"), (depths, "depth / approach")) if p[0]]
+        fig, axes = plt.subplots(1, len(panels), figsize=(5 * len(panels) + 1, 4.5), squeeze=False)
+        for ax, (cols, what) in zip(axes[0], panels):
+            data = [sub.columns[c] for c in cols]
+            bins = _log_bins(data)
+            for c, d in zip(cols, data):
+                _step_hist(ax, d, bins, c)
+            if np.isfinite(guest_radius) and what == "contact radius":
+                ax.axvline(guest_radius, color="k", linestyle="--", linewidth=1,
+                           label=f"guest radius {fmt(guest_radius, 'm')}")
+            _log_x(ax)
+            ax.set_xlabel(_label(what, "m"))
+            ax.set_ylabel("collisions per bin")
+            ax.legend(fontsize=7)
+        title = "Guest deformation per contact theory" + (f" — {glabel}" if glabel else "")
+        caption = (f"{sub.rows} collisions in {t.source}: contact radius and depth of a guest "
+                   "carrying each collision's peak force, per theory; log-spaced bins.")
+        return title, caption
+
+    def vdw(sub, cs, glabel):
+        n = len(theories)
+        cols_n = min(3, n)
+        rows_n = (n + cols_n - 1) // cols_n
+        fig, axes = plt.subplots(rows_n, cols_n, figsize=(4 * cols_n + 1, 3.3 * rows_n + 0.6),
+                                 squeeze=False)
+        data = [sub.columns["F_vdw_" + th] for th in theories]
+        seps = [_separation_force(results, t, sub, th) for th in theories]
+        bins = _log_bins(data + [np.array([s[0]]) for s in seps if s])
+        notes = []
+        for k, (th, d, sep) in enumerate(zip(theories, data, seps)):
+            ax = axes[k // cols_n][k % cols_n]
+            _step_hist(ax, d, bins, f"F_vdw_{th}")
+            if sep:
+                ax.axvline(sep[0], color="C3", linestyle="--", linewidth=1.2,
+                           label=f"{sep[1]} = {fmt(sep[0], 'N')}")
+            bonded = f"bonded_{th}"
+            if bonded in sub.columns and sub.rows:
+                frac = float(np.mean(sub.columns[bonded]))
+                ax.set_title(f"{th}: bonded {100 * frac:.3g} %", fontsize=10)
+                notes.append(f"{th} {100 * frac:.3g} %")
+            else:
+                ax.set_title(th, fontsize=10)
+            _log_x(ax)
+            ax.set_xlabel(_label("vdW attraction", "N"), fontsize=9)
+            ax.legend(fontsize=7)
+        for k in range(n, rows_n * cols_n):
+            axes[k // cols_n][k % cols_n].set_visible(False)
+        title = "vdW force per theory against the separation force" + (
+            f" — {glabel}" if glabel else "")
+        caption = (f"{sub.rows} collisions in {t.source}: the vdW attraction with each theory's "
+                   "contact radius; the dashed line is the force that separates the guest "
+                   "(a guest stays bonded when its attraction exceeds it)."
+                   + (f" Bonded: {', '.join(notes)}." if notes else ""))
+        return title, caption
+
+    if radii or depths:
+        _for_groups(canvas, t, "deformation", deformation)
+    _for_groups(canvas, t, "vdw_force", vdw)
+
+
+# --- DEM observables -------------------------------------------------------------------------
+
+
+def is_number_density(t):
+    return t.has("time", "species", "cell", "fraction") and t.is_text("species")
+
+
+def plot_number_density(canvas, t, results):
+    def draw(sub, cs, glabel):
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        for k, c in enumerate(cs[:MAX_SERIES]):
+            cell = sub.columns["cell"][c.rows].astype(int)
+            frac = sub.columns["fraction"][c.rows].astype(float)
+            time = sub.columns["time"][c.rows].astype(float)
+            cells = np.unique(cell)
+            mean = np.array([frac[cell == j].mean() for j in cells])
+            last = time == time.max()
+            final = np.array([frac[last & (cell == j)].mean() if np.any(last & (cell == j))
+                              else np.nan for j in cells])
+            name = c.label.replace("species = ", "")
+            ax.plot(mean, cells, "o-", color=f"C{k}", label=f"{name}: mean over time")
+            ax.plot(final, cells, "s--", color=f"C{k}", alpha=0.7,
+                    label=f"{name}: at t = {fmt(time.max(), sub.unit('time'))}")
+        ax.set_xlabel("fraction of the species in the cell")
+        ax.set_ylabel("cell (0 = bottom)")
+        ax.legend(fontsize=8)
+        samples = len(np.unique(sub.columns["time"])) if sub.rows else 0
+        title = "Number density per species" + (f" — {glabel}" if glabel else "")
+        caption = (f"{t.source}: {samples} samples; {t.meta.get('cells', '')}".rstrip("; ")
+                   + "." + _left_out(MAX_SERIES, len(cs), "species"))
+        return title, caption
+
+    _for_groups(canvas, t, "number_density", draw, by=("species",))
+
+
+def is_speed_distributions(t):
+    return (t.has("time", "species", "translational_lower", "translational_upper",
+                  "translational_count") and t.is_text("species"))
+
+
+def plot_speed_distributions(canvas, t, results):
+    parts = [p for p in ("translational", "rotational")
+             if t.has(p + "_lower", p + "_upper", p + "_count")]
+
+    def draw(sub, cs, glabel):
+        fig, axes = plt.subplots(1, len(parts), figsize=(5 * len(parts) + 1, 4), squeeze=False)
+        for ax, part in zip(axes[0], parts):
+            for c in cs[:MAX_SERIES]:
+                lower = sub.columns[part + "_lower"][c.rows].astype(float)
+                upper = sub.columns[part + "_upper"][c.rows].astype(float)
+                counts = sub.columns[part + "_count"][c.rows].astype(float)
+                order = np.argsort(lower, kind="stable")
+                edges = np.append(lower[order], upper[order][-1])
+                ax.stairs(counts[order], edges, label=c.label.replace("species = ", ""))
+            ax.set_xlabel(_label(f"|{'v' if part == 'translational' else 'omega'}|",
+                                 sub.unit(part + "_lower")))
+            ax.set_ylabel("particles per bin")
+            ax.legend(fontsize=8)
+        title = "Particle speed distributions" + (f" — {glabel}" if glabel else "")
+        caption = (f"{t.source}: histograms of the particle speeds per species and sample time."
+                   + _left_out(MAX_SERIES, len(cs), "histograms"))
+        return title, caption
+
+    _for_groups(canvas, t, "speed_distributions", draw, by=("species", "time"))
+
+
+def is_mean_speeds(t):
+    return t.has("time", "species", "translational") and t.is_text("species")
+
+
+def plot_mean_speeds(canvas, t, results):
+    cols = [c for c in ("translational", "rotational") if c in t.columns]
+
+    def draw(sub, cs, glabel):
+        fig, axes = plt.subplots(1, len(cols), figsize=(5 * len(cols) + 1, 4), squeeze=False)
+        for ax, col in zip(axes[0], cols):
+            for c in cs[:MAX_SERIES]:
+                ax.plot(sub.columns["time"][c.rows], sub.columns[col][c.rows],
+                        label=c.label.replace("species = ", ""))
+            ax.set_xlabel(_label("time", sub.unit("time")))
+            ax.set_ylabel(_label(f"mean {col} speed", sub.unit(col)))
+            ax.legend(fontsize=8)
+        title = "Mean speeds per species" + (f" — {glabel}" if glabel else "")
+        return title, f"{t.source} ({t.rows} rows)." + _left_out(MAX_SERIES, len(cs), "species")
+
+    _for_groups(canvas, t, "mean_speeds", draw, by=("species",))
+
+
+# --- MD --------------------------------------------------------------------------------------
+
+
+def is_md_history(t):
+    return t.has("time", "relative_velocity") and not t.is_text("relative_velocity")
+
+
+def plot_md_history(canvas, t, results):
+    cols = ["relative_velocity"] + (["separation"] if "separation" in t.columns else [])
+
+    def draw(sub, cs, glabel):
+        fig, axes = plt.subplots(1, len(cols), figsize=(5 * len(cols) + 1, 4), squeeze=False)
+        for ax, col in zip(axes[0], cols):
+            for c in cs[:MAX_SERIES]:
+                ax.plot(sub.columns["time"][c.rows], sub.columns[col][c.rows],
+                        label=c.label or None)
+            ax.set_xlabel(_label("time", sub.unit("time")))
+            ax.set_ylabel(_label(col.replace("_", " "), sub.unit(col)))
+            if any(c.label for c in cs):
+                ax.legend(fontsize=8)
+        title = "MD relative velocity against time" + (f" — {glabel}" if glabel else "")
+        caption = (f"{t.source}: centre-of-mass relative speed (and separation) of the two "
+                   f"particles, {t.rows} samples." + _left_out(MAX_SERIES, len(cs), "runs"))
+        return title, caption
+
+    # One axes for every run: the runs of a velocity sweep are compared on one time axis.
+    title, caption = draw(t, curves(t, x="time"), "")
+    canvas.save(plt.gcf(), t, "md_relative_velocity", title, caption)
+
+
+PLOTTERS = [
+    (is_quality, plot_quality),
+    (is_collision_log, plot_collisions),
+    (is_bonds, plot_bonds),
+    (is_number_density, plot_number_density),
+    (is_mean_speeds, plot_mean_speeds),
+    (is_speed_distributions, plot_speed_distributions),
+    (is_md_history, plot_md_history),
+]
+
+
+def plot_all(results, out_dir):
+    """Draws every recognised table; returns the figures, the sources plotted and the problems."""
+    canvas = Canvas(out_dir)
+    plotted, problems = set(), []
+    # In the order of PLOTTERS (the product's answer, Q(t), first), each table once. A table
+    # that cannot be drawn is reported on the page; it does not cost the others their plots.
+    for matches, plot in PLOTTERS:
+        for table in results.tables:
+            if table.rows and table.source not in plotted and matches(table):
+                plotted.add(table.source)
+                try:
+                    plot(canvas, table, results)
+                except Exception as e:  # noqa: BLE001 - any failure is reported, not fatal
+                    problems.append(f"{table.source}: cannot plot ({type(e).__name__}: {e})")
+                    plt.close("all")
+    return canvas.figures, plotted, problems

@@ -1,0 +1,125 @@
+"""Adds coating outputs written by hand, in the core's layout (core/src/hdf5_store.hpp), to a
+copy of a results.h5: a dense Q(t) whose exact inverse is known, to check the report's levels of
+Q, and a file the report did not see written by maic.
+
+The curves are Alonso's quality, Q(t) = 1 - exp(-2 P_t gamma_t t / N) (thesis sec. 4.4.2, with
+gamma_t a per-host rate, ERRATA I38), at the thesis's numbers as issue 6 quotes them:
+N_hex = (2 pi / sqrt 3)(D/d + 1)^2 = 3,634,858 and N = 2,839,733; N = N_hex / lambda^2 here;
+P_t = 0.15 (Rogers bonded fraction); gamma_t = 2 * 968 / 1000 / 0.1 s (968 host-host collisions
+of 1000 hosts in 0.1 s, each collision counted on both hosts). The coating time is sec. 4.4.1's
+t_coat = dt * A_hosts / sum(A) = 0.1 s * 1.256e-4 m^2 / 1.288e-7 m^2 = 97.5 s.
+"""
+
+import math
+import shutil
+
+import h5py
+import numpy as np
+
+N_HEX = 3634858.0
+P_T = 0.15
+GAMMA_T = 2 * 968 / 1000 / 0.1  # 1/s per host
+LAMBDAS = [1.1, 4.0 / 3.0]
+P_T_CONSTANT = 0.3  # the constant-P_t variant, a separate node
+N_CONSTANT = 2839733.0
+T_END = 4.0e6  # s: Q passes 0.99 within it for every curve
+SAMPLES = 401
+COATING_TIME = 0.1 * 1.256e-4 / 1.288e-7
+
+
+def alonso_q(t, p_t, gamma_t, n):
+    return 1.0 - np.exp(-2.0 * p_t * gamma_t * t / n)
+
+
+def t_at_q(q, p_t, gamma_t, n):
+    """The exact inverse of alonso_q."""
+    return -n * math.log(1.0 - q) / (2.0 * p_t * gamma_t)
+
+
+def curves():
+    """(label values, P_t, gamma_t, N) of every quality curve written."""
+    out = [({"lambda": lam}, P_T, GAMMA_T, N_HEX / lam**2) for lam in LAMBDAS]
+    out.append(({}, P_T_CONSTANT, GAMMA_T, N_CONSTANT))
+    return out
+
+
+def _string_attr(obj, name, value):
+    obj.attrs.create(name, value, dtype=h5py.string_dtype())
+
+
+def _table(parent, name, columns, meta=None):
+    """columns: [(name, values, unit)]"""
+    g = parent.create_group(name)
+    _string_attr(g, "kind", "table")
+    _string_attr(g, "columns", "\n".join(c[0] for c in columns))
+    for key, value in (meta or {}).items():
+        _string_attr(g, "meta:" + key, value)
+    for cname, values, unit in columns:
+        if values and isinstance(values[0], str):
+            ds = g.create_dataset(cname, data=np.array(values, dtype=object),
+                                  dtype=h5py.string_dtype())
+        else:
+            ds = g.create_dataset(cname, data=np.asarray(values))
+        _string_attr(ds, "unit", unit)
+
+
+def _scalar(parent, name, value, unit):
+    ds = parent.create_dataset(name, data=np.float64(value))
+    _string_attr(ds, "kind", "scalar")
+    _string_attr(ds, "unit", unit)
+
+
+def _record(prov_nodes, node, component, sweep=None):
+    g = prov_nodes.create_group(node)
+    for key, value in (("component", component), ("component_version", "1"),
+                       ("library_path", "(synthetic, tests/report/coating_results.py)"),
+                       ("library_version", "0"), ("library_hash", ""), ("status", "ran"),
+                       ("error", "")):
+        _string_attr(g, key, value)
+    g.attrs["instances"] = np.int64(len(next(iter(sweep.values()))) if sweep else 1)
+    g.attrs["threads"] = np.int64(1)
+    g.attrs["wall_seconds"] = 0.0
+    g.create_dataset("warnings", data=np.array([], dtype=object), dtype=h5py.string_dtype())
+    g.create_group("params")
+    sg = g.create_group("sweep")
+    for key, values in (sweep or {}).items():
+        _string_attr(sg.create_dataset(key, data=np.asarray(values, dtype=float)), "unit", "1")
+
+
+def write(source, target):
+    """Copies results file `source` to `target` and adds the nodes synthetic_area,
+    synthetic_quality (swept over lambda) and synthetic_quality_const."""
+    shutil.copyfile(source, target)
+    t = np.linspace(0.0, T_END, SAMPLES)
+    with h5py.File(target, "r+") as f:
+        nodes, prov = f["nodes"], f["provenance/nodes"]
+
+        area = nodes.create_group("synthetic_area")
+        _scalar(area, "coating_time", COATING_TIME, "s")
+        _table(area, "terms", [("window", [0.1], "s"), ("host_area", [1.256e-4], "m^2"),
+                               ("contact_area", [1.288e-7], "m^2"),
+                               ("count", ["one host per patch"], "1"),
+                               ("coating_time", [COATING_TIME], "s")])
+        _record(prov, "synthetic_area", "coating.contact_area_time")
+
+        rows = {k: [] for k in ("t", "Q", "N", "P_t", "gamma_t", "lambda")}
+        for lam in LAMBDAS:
+            n = N_HEX / lam**2
+            rows["t"] += list(t)
+            rows["Q"] += list(alonso_q(t, P_T, GAMMA_T, n))
+            rows["N"] += [n] * SAMPLES
+            rows["P_t"] += [P_T] * SAMPLES
+            rows["gamma_t"] += [GAMMA_T] * SAMPLES
+            rows["lambda"] += [lam] * SAMPLES
+        units = {"t": "s", "gamma_t": "1/s"}
+        quality = nodes.create_group("synthetic_quality")
+        _table(quality, "quality", [(k, v, units.get(k, "1")) for k, v in rows.items()])
+        _record(prov, "synthetic_quality", "coating.alonso_quality", sweep={"lambda": LAMBDAS})
+
+        const = nodes.create_group("synthetic_quality_const")
+        _table(const, "quality", [("t", list(t), "s"),
+                                  ("Q", list(alonso_q(t, P_T_CONSTANT, GAMMA_T, N_CONSTANT)), "1"),
+                                  ("N", [N_CONSTANT] * SAMPLES, "1"),
+                                  ("P_t", [P_T_CONSTANT] * SAMPLES, "1"),
+                                  ("gamma_t", [GAMMA_T] * SAMPLES, "1/s")])
+        _record(prov, "synthetic_quality_const", "coating.alonso_quality")

@@ -1,0 +1,572 @@
+"""Tests of `maic report`, one step per ctest (see CMakeLists.txt):
+
+  results       run tests/report/small.yaml with this build's maic (every scale and the coating
+                components), then add hand-written coating outputs (coating_results.py) to a
+                copy: WORK/small and WORK/full
+  page          the page of WORK/full: well-formed HTML, every <img> a valid PNG of the size the
+                page states, every expected plot, the key numbers equal to the file's (and the
+                Q levels to Alonso's exact inverse), the provenance, byte-identical reruns
+  errors        missing DIR or results.h5, no usable Python, a module missing, a file that is not
+                a results file, a run that failed: clear errors, no partial reports
+  any_workflow  the reports of workflows/quickstart.yaml and workflows/impact_chapter3.yaml
+  render        headless Chromium screenshots: the plots appear on the rendered page
+  installed     `cmake --install` into a scratch prefix; the installed maic writes the report
+
+usage: test_report.py --maic EXE --source SRC --work WORK [--build BUILD] STEP
+"""
+
+import argparse
+import html.parser
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+import zlib
+from pathlib import Path
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import coating_results  # noqa: E402
+
+FULL_KINDS = {"quality", "collision_velocity", "collision_force", "deformation", "vdw_force",
+              "number_density", "mean_speeds", "speed_distributions", "md_relative_velocity"}
+
+
+class Failure(Exception):
+    pass
+
+
+def check(cond, message):
+    if not cond:
+        raise Failure(message)
+
+
+def run(cmd, expect=None, **kw):
+    p = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, **kw)
+    if expect is not None and p.returncode != expect:
+        raise Failure(f"{' '.join(map(str, cmd))}: exit {p.returncode}, expected {expect}\n"
+                      f"stdout:\n{p.stdout}\nstderr:\n{p.stderr}")
+    return p
+
+
+# --- HTML -------------------------------------------------------------------------------------
+
+VOID = {"area", "base", "br", "col", "embed", "hr", "img", "input", "link", "meta", "source",
+        "track", "wbr"}
+
+
+class Node:
+    def __init__(self, tag, attrs, parent):
+        self.tag, self.attrs, self.parent = tag, dict(attrs), parent
+        self.children = []  # Nodes and strings
+
+    def text(self):
+        return "".join(c if isinstance(c, str) else c.text() for c in self.children)
+
+    def walk(self):
+        yield self
+        for c in self.children:
+            if isinstance(c, Node):
+                yield from c.walk()
+
+
+class StrictParser(html.parser.HTMLParser):
+    """Builds a tree and fails on any end tag that does not close the open element: the page
+    must be well-formed, not merely parseable by a forgiving browser."""
+
+    def __init__(self):
+        super().__init__(convert_charrefs=True)
+        self.root = Node("#root", {}, None)
+        self.cur = self.root
+        self.doctype = None
+
+    def handle_decl(self, decl):
+        self.doctype = decl
+
+    def handle_starttag(self, tag, attrs):
+        n = Node(tag, attrs, self.cur)
+        self.cur.children.append(n)
+        if tag not in VOID:
+            self.cur = n
+
+    def handle_startendtag(self, tag, attrs):
+        self.cur.children.append(Node(tag, attrs, self.cur))
+
+    def handle_endtag(self, tag):
+        if tag in VOID:
+            raise Failure(f"end tag </{tag}> of a void element (line {self.getpos()[0]})")
+        if self.cur.tag != tag:
+            raise Failure(f"</{tag}> closes <{self.cur.tag}> (line {self.getpos()[0]})")
+        self.cur = self.cur.parent
+
+    def handle_data(self, data):
+        self.cur.children.append(data)
+
+
+def parse_page(path):
+    p = StrictParser()
+    p.feed(path.read_text(encoding="utf-8"))
+    p.close()
+    check(p.cur is p.root, f"{path}: <{p.cur.tag}> is never closed")
+    check(p.doctype and p.doctype.lower() == "doctype html", f"{path}: no <!DOCTYPE html>")
+    tops = [c for c in p.root.children if isinstance(c, Node)]
+    check([t.tag for t in tops] == ["html"], f"{path}: one <html> element expected")
+    check([c.tag for c in tops[0].children if isinstance(c, Node)] == ["head", "body"],
+          f"{path}: <html> must hold <head> then <body>")
+    check(any(n.tag == "title" and n.text().strip() for n in p.root.walk()), "no <title>")
+    check(any(n.tag == "meta" and n.attrs.get("charset", "").lower() == "utf-8"
+              for n in p.root.walk()), "no <meta charset=utf-8>")
+    return p.root
+
+
+def tables_after_headings(root):
+    """{h3 text: first table after it} for the key-number and table sections."""
+    out, heading = {}, None
+    for n in root.walk():
+        if n.tag == "h3":
+            heading = " ".join(n.text().split())
+        elif n.tag == "table" and heading is not None:
+            out.setdefault(heading, n)
+            heading = None
+    return out
+
+
+def rows_of(table):
+    rows = []
+    for tr in (n for n in table.walk() if n.tag == "tr"):
+        rows.append([c for c in tr.children if isinstance(c, Node) and c.tag in ("td", "th")])
+    return rows
+
+
+# --- PNG --------------------------------------------------------------------------------------
+
+
+def png_info(path):
+    """Checks that `path` is a complete PNG (signature, chunk CRCs, IHDR first, IEND last,
+    image data that inflates to exactly the size IHDR declares); returns (width, height)."""
+    data = path.read_bytes()
+    check(data[:8] == b"\x89PNG\r\n\x1a\n", f"{path}: no PNG signature")
+    pos, chunks, idat = 8, [], b""
+    while pos < len(data):
+        check(pos + 12 <= len(data), f"{path}: truncated chunk at byte {pos}")
+        length = int.from_bytes(data[pos:pos + 4], "big")
+        kind = data[pos + 4:pos + 8]
+        body = data[pos + 8:pos + 8 + length]
+        crc = int.from_bytes(data[pos + 8 + length:pos + 12 + length], "big")
+        check(len(body) == length, f"{path}: truncated {kind!r} chunk")
+        check(zlib.crc32(kind + body) == crc, f"{path}: bad CRC in {kind!r} chunk")
+        chunks.append(kind)
+        if kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    check(chunks and chunks[0] == b"IHDR" and chunks[-1] == b"IEND",
+          f"{path}: chunks {chunks[:3]}... must start with IHDR and end with IEND")
+    ihdr = data[16:29]
+    w, h = int.from_bytes(ihdr[0:4], "big"), int.from_bytes(ihdr[4:8], "big")
+    depth, color, interlace = ihdr[8], ihdr[9], ihdr[12]
+    channels = {0: 1, 2: 3, 3: 1, 4: 2, 6: 4}[color]
+    check(depth == 8 and interlace == 0, f"{path}: unexpected bit depth/interlace")
+    raw = zlib.decompress(idat)
+    check(len(raw) == h * (1 + w * channels), f"{path}: image data is {len(raw)} bytes, "
+          f"expected {h * (1 + w * channels)} for {w}x{h}")
+    check(w > 100 and h > 100, f"{path}: {w}x{h} is too small for a plot")
+    return w, h
+
+
+def check_page(out_dir):
+    """Well-formed page whose images all exist inside out_dir as valid PNGs of the stated size,
+    with no PNG left unreferenced. Returns (root, {kind: [figure nodes]})."""
+    index = out_dir / "index.html"
+    check(index.is_file(), f"no {index}")
+    root = parse_page(index)
+    srcs = []
+    for img in (n for n in root.walk() if n.tag == "img"):
+        src = img.attrs.get("src", "")
+        check(src and "/" not in src and not src.startswith("."), f"<img src='{src}'>")
+        srcs.append(src)
+        w, h = png_info(out_dir / src)
+        check((str(w), str(h)) == (img.attrs.get("width"), img.attrs.get("height")),
+              f"{src}: {w}x{h} but the page says {img.attrs.get('width')}x"
+              f"{img.attrs.get('height')}")
+        check(img.attrs.get("alt"), f"{src}: no alt text")
+    pngs = sorted(p.name for p in out_dir.glob("*.png"))
+    check(sorted(srcs) == pngs, f"PNG files {pngs} differ from the page's images {sorted(srcs)}")
+    kinds = {}
+    for fig in (n for n in root.walk() if n.tag == "figure"):
+        kinds.setdefault(fig.attrs.get("data-plot"), []).append(fig)
+    return root, kinds
+
+
+# --- steps ------------------------------------------------------------------------------------
+
+
+def step_results(a):
+    small = a.work / "small"
+    if a.work.exists():
+        shutil.rmtree(a.work)
+    a.work.mkdir(parents=True)
+    run([a.maic, "run", a.source / "tests/report/small.yaml", "-o", small, "--no-cache", "-q"],
+        expect=0)
+    full = a.work / "full"
+    full.mkdir()
+    coating_results.write(small / "results.h5", full / "results.h5")
+    print(f"wrote {small}/results.h5 and {full}/results.h5")
+
+
+def _value(cell):
+    check("data-value" in cell.attrs, f"cell '{cell.text()}' carries no data-value")
+    return float(cell.attrs["data-value"])
+
+
+def step_page(a):
+    full = a.work / "full"
+    check((full / "results.h5").is_file(), f"no {full}/results.h5: run the `results` step first")
+    out1 = a.work / "page"
+    if out1.exists():
+        shutil.rmtree(out1)
+    p = run([a.maic, "report", full, "-o", out1], expect=0)
+    check("index.html" in p.stdout, f"no path printed: {p.stdout}")
+    root, kinds = check_page(out1)
+    missing = FULL_KINDS - set(kinds)
+    check(not missing, f"plots missing from the page: {sorted(missing)}")
+    text = " ".join(root.text().split())
+
+    with h5py.File(full / "results.h5") as f:
+        # Every output is listed in the inventory.
+        for node in f["nodes"]:
+            for port in f["nodes"][node]:
+                check(f"{node}.{port}" in text, f"{node}.{port} is not on the page")
+        run_attrs = {k: (v.decode() if isinstance(v, bytes) else v)
+                     for k, v in f["provenance"].attrs.items()}
+        workflow = f["provenance/workflow"].asstr()[()]
+        vcrit = float(f["nodes/sticking/critical_velocity/v_crit"][0])
+        summary = f["nodes/bonds/bond_summary"]
+        bonded = {(s, float(z)): float(x) for s, z, x in zip(
+            summary["theory"].asstr()[()], summary["vdw_separation"][()],
+            summary["fraction_bonded"][()])}
+        pairs = list(f["nodes/log/table/pair"].asstr()[()])
+        coating_times = {f"{n}.coating_time": float(f[f"nodes/{n}/coating_time"][()])
+                         for n in ("area", "kinetic")}
+        swept = f["nodes/area_counts/coating_time"]
+        swept_times = dict(zip(swept["patch_count"].asstr()[()], swept["coating_time"][()]))
+        q = f["nodes/quality/quality"]
+        real_q = list(zip(q["lambda"][()], q["t"][()], q["Q"][()], q["Q_hex"][()]))
+    for key in ("workflow_name", "git_commit", "start_time", "command_line"):
+        check(str(run_attrs[key]) in text, f"provenance {key} '{run_attrs[key]}' not on the page")
+    pres = [n for n in root.walk() if n.tag == "pre"]
+    check(any(n.text() == workflow for n in pres), "the verbatim workflow is not on the page")
+
+    tables = tables_after_headings(root)
+
+    # The scalars: the coating times, at full precision; the hand-written one as printed.
+    scalars = {r[0].text(): r[1] for r in rows_of(tables["Scalar outputs"])[1:]}
+    for name, want in coating_times.items():
+        check(_value(scalars[name]) == want, f"{name}: {scalars[name].text()}, file {want}")
+    check(_value(scalars["synthetic_area.coating_time"]) == coating_results.COATING_TIME,
+          f"coating time {scalars['synthetic_area.coating_time'].text()}")
+    check(scalars["synthetic_area.coating_time"].text() == "97.52 s",
+          f"coating time shown as '{scalars['synthetic_area.coating_time'].text()}'")
+
+    # A swept scalar (stored as a table): one value per sweep point, beside the swept value.
+    rows = rows_of(tables["coating_time per sweep point (area_counts.coating_time)"])[1:]
+    check({r[0].text(): _value(r[1]) for r in rows} == swept_times,
+          f"swept coating times {[[c.text() for c in r] for r in rows]} != {swept_times}")
+
+    # The coating plugin's Q at its requested times: every row, in the file's order per curve.
+    shown = []
+    for r in rows_of(tables["Coating quality at a few times (quality.quality)"])[1:]:
+        lam = float(r[0].text().split("=")[1])
+        shown.append((lam, _value(r[1]), _value(r[2]), _value(r[3])))
+    check(len(shown) == len(real_q), f"{len(shown)} Q rows shown, the file has {len(real_q)}")
+    for got, want in zip(shown, real_q):
+        check(abs(got[0] - want[0]) < 1e-3 * want[0] and got[1:] == tuple(want[1:]),
+              f"Q row {got} != file {want}")
+
+    # The levels of Q against the exact inverse of Alonso's Q: the report interpolates between
+    # samples, so this fails if it picks the wrong samples, curve or column.
+    reach = {}
+    for heading, table in tables.items():
+        if heading.startswith("Time to reach a coating quality"):
+            src = heading.split("(")[-1].rstrip(")")
+            header = [c.text() for c in rows_of(table)[0]]
+            for r in rows_of(table)[1:]:
+                reach[(src, r[0].text())] = dict(zip(header[1:], r[1:]))
+    expected = {("synthetic_quality.quality", "lambda = 1.1"): coating_results.curves()[0],
+                ("synthetic_quality.quality", "lambda = 1.333"): coating_results.curves()[1],
+                ("synthetic_quality_const.quality", "—"): coating_results.curves()[2]}
+    check(set(expected) <= set(reach), f"quality curves on the page: {sorted(reach)}")
+    # Linear interpolation of Q = 1 - exp(-k t) between samples dt apart misplaces a level by
+    # at most dt^2 k / 8 (|Q''/Q'| = k), about 0.4 % of dt here; a wrong sample costs dt.
+    dt = coating_results.T_END / (coating_results.SAMPLES - 1)
+    for key, (_, p_t, gamma_t, n) in expected.items():
+        k = 2 * p_t * gamma_t / n
+        for level in (0.5, 0.9, 0.99):
+            want = coating_results.t_at_q(level, p_t, gamma_t, n)
+            got = _value(reach[key][f"t at Q = {level:g}"])
+            check(abs(got - want) <= 1.01 * dt**2 * k / 8,
+                  f"{key}: t at Q = {level}: {got} s, Alonso's inverse gives {want} s")
+
+    # Critical velocity and bonded fractions: the file's numbers, at full precision.
+    cv = rows_of(tables["Critical sticking velocity (sticking.critical_velocity)"])
+    col = [c.text() for c in cv[0]].index("v_crit [m/s]")
+    check(_value(cv[1][col]) == vcrit, f"v_crit {cv[1][col].text()} != {vcrit}")
+    bf = rows_of(tables["Bonded fraction per contact theory (bonds.bond_summary)"])
+    header = [c.text() for c in bf[0]]
+    seen = 0
+    for r in bf[1:]:
+        key = (r[header.index("theory")].text(), _value(r[header.index("vdw_separation [m]")]))
+        check(_value(r[header.index("fraction_bonded")]) == bonded[key], f"bonded {key}")
+        seen += 1
+    check(seen == len(bonded), f"{seen} bonded fractions shown, the file has {len(bonded)}")
+
+    # The collision plots' captions count the rows of each pair.
+    caption = " ".join(next(k for k in kinds["collision_force"]
+                            if k.attrs["data-source"] == "log.table").text().split())
+    for pair in sorted(set(pairs)):
+        check(f"{pair} {pairs.count(pair)}" in caption,
+              f"caption does not count {pairs.count(pair)} {pair}: {caption}")
+    # One figure per sweep point of the bonds (two vdW separations).
+    check(len(kinds["vdw_force"]) == 2 and len(kinds["deformation"]) == 2,
+          "expected one vdW and one deformation figure per vdw_separation")
+
+    # A rerun replaces its own report, with the same bytes: same results, same page.
+    out2 = a.work / "page-first"
+    if out2.exists():
+        shutil.rmtree(out2)
+    shutil.copytree(out1, out2)
+    run([a.maic, "report", full, "-o", out1], expect=0)
+    files1 = sorted(p.name for p in out1.iterdir())
+    check(files1 == sorted(p.name for p in out2.iterdir()), "the rerun wrote different files")
+    for name in files1:
+        check((out1 / name).read_bytes() == (out2 / name).read_bytes(),
+              f"{name} differs between two reports of the same results")
+    shutil.rmtree(out2)
+
+    # A directory it did not write is refused and left untouched.
+    foreign = a.work / "foreign"
+    foreign.mkdir(exist_ok=True)
+    (foreign / "mine.txt").write_text("keep")
+    p = run([a.maic, "report", full, "-o", foreign], expect=2)
+    check("not a report written by maic report" in p.stderr, p.stderr)
+    check([x.name for x in foreign.iterdir()] == ["mine.txt"], "the foreign dir was changed")
+    print(f"ok: {len(list(out1.glob('*.png')))} plots, kinds {sorted(kinds)}")
+
+
+def step_errors(a):
+    a.work.mkdir(parents=True, exist_ok=True)
+    scratch = Path(tempfile.mkdtemp(prefix="errors-", dir=a.work))
+    try:
+        _errors(a, scratch)
+    finally:
+        shutil.rmtree(scratch)
+
+
+def _errors(a, d):
+    p = run([a.maic, "report", d / "nope"], expect=2)
+    check("no such directory" in p.stderr and "maic run" in p.stderr, p.stderr)
+    empty = d / "empty"
+    empty.mkdir()
+    p = run([a.maic, "report", empty], expect=2)
+    check("results.h5' not found" in p.stderr and "maic run" in p.stderr, p.stderr)
+    check(not (empty / "report").exists(), "a report dir was created for a missing results.h5")
+
+    # A results file is needed for the Python checks to be reached.
+    good = d / "good"
+    good.mkdir()
+    coating_results.write(a.work / "small" / "results.h5", good / "results.h5")
+
+    p = run([a.maic, "report", good, "--python", d / "no-python"], expect=1)
+    for word in ("cannot run", "python3-matplotlib", "python3-h5py", "apt-get install"):
+        check(word in p.stderr, f"'{word}' not in: {p.stderr}")
+
+    # A Python whose h5py does not import: the message names that module's package only.
+    fake = d / "fake-modules" / "h5py"
+    fake.mkdir(parents=True)
+    (fake / "__init__.py").write_text("raise ImportError('h5py hidden by the test')\n")
+    wrapper = d / "python-without-h5py"
+    wrapper.write_text(f"#!/bin/sh\nPYTHONPATH={fake.parent} exec {sys.executable} \"$@\"\n")
+    wrapper.chmod(0o755)
+    p = run([a.maic, "report", good, "--python", wrapper], expect=1)
+    check("cannot import h5py" in p.stderr and "python3-h5py" in p.stderr, p.stderr)
+    check("python3-matplotlib" not in p.stderr, f"matplotlib named though present: {p.stderr}")
+    # MAIC_PYTHON is honoured the same way.
+    env = dict(os.environ, MAIC_PYTHON=str(wrapper))
+    p = run([a.maic, "report", good], expect=1, env=env)
+    check("cannot import h5py" in p.stderr, p.stderr)
+    # The program run directly says the same.
+    p = run([wrapper, a.source / "report" / "maic_report.py", good], expect=3)
+    check("h5py" in p.stderr and "python3-h5py" in p.stderr, p.stderr)
+    check(not (good / "report").exists(), "a report dir was created without h5py")
+
+    # Not HDF5; HDF5 but not a results file: exit 2, nothing written.
+    bad = d / "bad"
+    bad.mkdir()
+    (bad / "results.h5").write_text("not hdf5\n")
+    p = run([a.maic, "report", bad], expect=2)
+    check("not a readable HDF5 file" in p.stderr, p.stderr)
+    other = d / "other"
+    other.mkdir()
+    with h5py.File(other / "results.h5", "w") as f:
+        f.create_dataset("x", data=[1.0])
+    p = run([a.maic, "report", other], expect=2)
+    check("not a maic results file" in p.stderr, p.stderr)
+    for x in (bad, other):
+        check(sorted(p.name for p in x.iterdir()) == ["results.h5"], f"{x}: partial output left")
+
+    # A table that has a plot's columns but cannot be drawn (text fractions): a warning and a
+    # note on the page, the other plots still drawn.
+    odd = d / "odd"
+    odd.mkdir()
+    coating_results.write(a.work / "small" / "results.h5", odd / "results.h5")
+    with h5py.File(odd / "results.h5", "r+") as f:
+        g = f["nodes"].create_group("odd")
+        coating_results._table(g, "number_density", [
+            ("time", [0.0, 1.0], "s"), ("species", ["host", "host"], "1"),
+            ("cell", [0, 1], "1"), ("fraction", ["half", "half"], "1")])
+    p = run([a.maic, "report", odd], expect=0)
+    check("warning: odd.number_density: cannot plot" in p.stderr, p.stderr)
+    root, kinds = check_page(odd / "report")
+    check("odd.number_density: cannot plot" in root.text(), "the plot problem is not on the page")
+    check("quality" in kinds, "a table that cannot be drawn cost the others their plots")
+
+    # A run with a failed node (its input file is missing at run time): the page says so and
+    # names it.
+    wf = d / "failing.yaml"
+    wf.write_text(f"""maic: 1
+name: report-failing
+seed: 1
+nodes:
+  log:
+    plugin: io.read_csv
+    params: {{path: {d / 'missing.csv'}, schema: collisions}}
+  export:
+    plugin: io.write_csv
+    params: {{path: x.csv}}
+    inputs: {{table: log.table}}
+""")
+    run([a.maic, "run", wf, "-o", d / "failed", "--no-cache", "-q"], expect=1)
+    run([a.maic, "report", d / "failed"], expect=0)
+    root, _ = check_page(d / "failed" / "report")
+    banner = [n for n in root.walk() if n.attrs.get("class") == "failed"]
+    check(banner and "log" in banner[0].text(), "no failure banner naming node 'log'")
+    print("ok: every error is clear and leaves nothing behind")
+
+
+def step_any_workflow(a):
+    a.work.mkdir(parents=True, exist_ok=True)
+    cases = {"quickstart.yaml": {"collision_velocity", "collision_force"},
+             "impact_chapter3.yaml": {"deformation", "vdw_force", "collision_velocity",
+                                      "collision_force"}}
+    for name, want in cases.items():
+        out = a.work / ("wf-" + Path(name).stem)
+        if out.exists():
+            shutil.rmtree(out)
+        # The workflows write CSV files relative to the output dir; run from a scratch cwd.
+        run([a.maic, "run", a.source / "workflows" / name, "-o", out, "--no-cache", "-q"],
+            expect=0)
+        run([a.maic, "report", out], expect=0)
+        root, kinds = check_page(out / "report")
+        check(set(kinds) == want, f"{name}: plots {sorted(kinds)}, expected {sorted(want)}")
+        print(f"ok: {name}: {sorted(kinds)}")
+
+
+def _chromium():
+    for name in ("chromium", "chromium-browser", "google-chrome"):
+        path = shutil.which(name)
+        if path:
+            return path
+    raise Failure("no chromium: the render check needs Debian's chromium package "
+                  "(scripts/setup.sh installs it)")
+
+
+def _screenshot(browser, page, png, profile):
+    cmd = [browser, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+           "--no-first-run", f"--user-data-dir={profile}", "--window-size=1200,9000",
+           f"--screenshot={png}", page.resolve().as_uri()]
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+    check(p.returncode == 0 and png.is_file(), f"chromium failed ({p.returncode}):\n{p.stderr}")
+
+
+def _plot_pixels(png):
+    """Pixels of matplotlib's first colour (C0, #1f77b4): the page's own style never uses it, so
+    they come from rendered plots only."""
+    import matplotlib.image
+
+    img = matplotlib.image.imread(png)[..., :3]
+    target = np.array([0x1F, 0x77, 0xB4]) / 255.0
+    return int(np.sum(np.all(np.abs(img - target) < 0.06, axis=-1))), img
+
+
+def step_render(a):
+    page = a.work / "render"
+    run([a.maic, "report", a.work / "full", "-o", page], expect=0)
+    browser = _chromium()
+    scratch = Path(tempfile.mkdtemp(prefix="render-", dir=a.work))
+    try:
+        shot = a.work / "render-screenshot.png"
+        _screenshot(browser, page / "index.html", shot, scratch / "profile")
+        png_info(shot)
+        blue, img = _plot_pixels(shot)
+        dark = int(np.sum(np.all(img < 0.3, axis=-1)))
+        print(f"screenshot {shot}: {blue} plot-colour pixels, {dark} text pixels")
+        check(dark > 2000, "the rendered page shows (almost) no text")
+        check(blue > 2000, "the rendered page shows no plots")
+        # Control: the same page with its images gone must fail the plot check above.
+        broken = scratch / "broken"
+        shutil.copytree(page, broken)
+        for png in broken.glob("*.png"):
+            png.unlink()
+        control = scratch / "control.png"
+        _screenshot(browser, broken / "index.html", control, scratch / "profile2")
+        blue_control, _ = _plot_pixels(control)
+        check(blue_control < blue / 20,
+              f"without its images the page still shows {blue_control} plot pixels")
+        print(f"ok: control without images: {blue_control} plot-colour pixels")
+    finally:
+        shutil.rmtree(scratch)
+
+
+def step_installed(a):
+    check(a.build is not None, "--build is needed for the installed step")
+    scratch = a.work / "installed"
+    if scratch.exists():
+        shutil.rmtree(scratch)
+    prefix = scratch / "prefix"
+    run(["cmake", "--install", a.build, "--prefix", prefix], expect=0)
+    program = prefix / "share" / "maic" / "report" / "maic_report.py"
+    check(program.is_file(), f"not installed: {program}")
+    # The installed maic, moved: it must find its program beside itself, not in the source tree.
+    moved = scratch / "moved"
+    shutil.move(prefix, moved)
+    out = scratch / "out"
+    run([moved / "bin" / "maic", "report", a.work / "full", "-o", out], expect=0)
+    check_page(out)
+    caches = list((moved / "share").rglob("__pycache__"))
+    check(not caches, f"bytecode written into the prefix: {caches}")
+    shutil.rmtree(scratch)
+    print("ok: the installed, moved maic writes the report")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--maic", type=Path, required=True)
+    ap.add_argument("--source", type=Path, required=True)
+    ap.add_argument("--work", type=Path, required=True)
+    ap.add_argument("--build", type=Path)
+    ap.add_argument("step", choices=["results", "page", "errors", "any_workflow", "render",
+                                     "installed"])
+    a = ap.parse_args()
+    a.work = a.work.resolve()
+    try:
+        globals()["step_" + a.step](a)
+    except Failure as e:
+        print(f"FAIL: {e}", file=sys.stderr)
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -31,7 +31,8 @@ struct NodeRun {
   State state = State::Waiting;
   std::size_t next = 0, running = 0, finished = 0;
   bool announced = false, any_ran = false;
-  std::vector<h5::DatumMap> parts;
+  std::vector<h5::DatumMap> parts;  // kept after the join when a consumer takes them one by one
+  std::vector<std::map<std::string, std::string>> part_hashes;
   std::vector<std::string> keys;
   std::vector<std::uint64_t> seeds;
   std::vector<std::pair<std::string, std::string>> input_hashes;
@@ -74,12 +75,6 @@ Column sweep_column(const std::string& name, const ParamSpec& spec, const Value&
   }
 }
 
-const ParamSpec& spec_of(const Component& c, const std::string& name) {
-  for (const auto& s : c.params)
-    if (s.name == name) return s;
-  throw Error("no parameter " + name);
-}
-
 // Joins the instances of a swept node into one table per port, adding the swept parameters.
 h5::DatumMap join_sweep(const PlanNode& node, const std::vector<h5::DatumMap>& parts) {
   if (!node.swept()) return parts.front();
@@ -99,7 +94,7 @@ h5::DatumMap join_sweep(const PlanNode& node, const std::vector<h5::DatumMap>& p
     }
     for (std::size_t a = 0; a < node.sweep_names.size(); ++a) {
       const std::string& name = node.sweep_names[a];
-      const ParamSpec& spec = spec_of(c, name);
+      const ParamSpec& spec = *node.sweep_specs[a];
       // A component that already reports the swept value in a column of that name (every row
       // equal to the swept value) needs no second copy; any other column of that name keeps
       // its meaning and the swept value goes in "sweep.<name>".
@@ -141,6 +136,10 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
   std::vector<NodeRun> runs(n);
   std::vector<std::size_t> rank(n);  // position in topological order: the scheduling priority
   for (std::size_t i = 0; i < plan.order.size(); ++i) rank[plan.order[i]] = i;
+  std::vector<char> keep_parts(n, 0);
+  for (const auto& node : plan.nodes)
+    for (const auto& in : node.inputs)
+      if (in.stride) keep_parts[in.source] = 1;
 
   fs::create_directories(opts.out_dir);
   Cache cache(opts.use_cache ? (opts.cache_dir.empty() ? opts.out_dir / ".cache" : opts.cache_dir)
@@ -158,6 +157,7 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
     NodeRun& r = runs[v];
     const PlanNode& node = plan.nodes[v];
     for (const auto& in : node.inputs) {
+      if (in.stride) continue;  // taken per instance, when the instance starts
       const Datum& d = runs[in.source].outputs.at(in.source_port);
       r.inputs[in.port] = &d;
       r.input_hashes.emplace_back(in.port, runs[in.source].output_hashes.at(in.source_port));
@@ -224,7 +224,15 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
                               node_threads[pick]);
       }
       const std::uint64_t seed = derive_seed(plan.workflow.seed, node.name(), idx);
+      auto inputs = r.inputs;
       std::vector<std::pair<std::string, std::string>> key_inputs = r.input_hashes;
+      for (const auto& in : node.inputs) {
+        if (!in.stride) continue;
+        const NodeRun& src = runs[in.source];
+        inputs[in.port] = &src.parts[idx / in.stride].at(in.source_port);
+        key_inputs.emplace_back(in.port, src.part_hashes[idx / in.stride].at(in.source_port));
+      }
+      std::sort(key_inputs.begin(), key_inputs.end());
       std::string key_error;
       if (node.ref.component->cache_extra) {
         try {
@@ -234,8 +242,8 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
           key_error = e.what();
         }
       }
-      const std::string key = cache_key(*node.ref.component, node.instances[idx], seed,
-                                        node_threads[pick], key_inputs);
+      const std::string key =
+          cache_key(*node.ref.component, node.instances[idx], seed, node_threads[pick], key_inputs);
       const std::string label =
           node.swept() ? fmt::format("{}[{}]", node.name(), idx) : node.name();
       lock.unlock();
@@ -255,7 +263,7 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
         }
       } else {
         try {
-          InstanceContext ctx(*node.ref.component, node.instances[idx], r.inputs, seed,
+          InstanceContext ctx(*node.ref.component, node.instances[idx], std::move(inputs), seed,
                               node_threads[pick], plan.workflow.dir(), opts.out_dir, label,
                               &progress, &cancel);
           try {
@@ -310,9 +318,15 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
           std::string join_error;
           h5::DatumMap joined;
           std::map<std::string, std::string> hashes;
+          std::vector<std::map<std::string, std::string>> part_hashes;
           try {
             joined = join_sweep(node, r.parts);
             for (const auto& [port, d] : joined) hashes[port] = hash_datum(d);
+            if (keep_parts[pick])
+              for (const auto& part : r.parts) {
+                auto& h = part_hashes.emplace_back();
+                for (const auto& [port, d] : part) h[port] = hash_datum(d);
+              }
           } catch (const std::exception& e) {
             join_error = e.what();
           }
@@ -325,7 +339,8 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
           } else {
             r.outputs = std::move(joined);
             r.output_hashes = std::move(hashes);
-            r.parts.clear();
+            r.part_hashes = std::move(part_hashes);
+            if (!keep_parts[pick]) r.parts.clear();
             r.state = State::Done;
             progress.node_finished(
                 node.name(), r.any_ran ? "done" : "reused", r.seconds,
@@ -369,17 +384,21 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
         rec.seeds.push_back(r.seeds[i]);
         rec.cache_keys.push_back(r.keys[i]);
       }
+    const auto own_sweep = node.sweep_names.begin() + static_cast<std::ptrdiff_t>(node.own_sweep);
     for (const auto& [k, val] : node.instances.front().all()) {
-      if (std::find(node.sweep_names.begin(), node.sweep_names.end(), k) != node.sweep_names.end())
-        continue;
+      if (std::find(own_sweep, node.sweep_names.end(), k) != node.sweep_names.end()) continue;
       rec.params.emplace_back(k, val);
     }
     for (const auto& spec : node.ref.component->params)
       if (spec.type == ParamType::Real) rec.param_units[spec.name] = spec.dimension.si_unit();
+    if (node.foreach != kNoNode) rec.foreach = plan.nodes[node.foreach].name();
     for (std::size_t a = 0; a < node.sweep_names.size(); ++a) {
       Value::List values;
       for (const auto& point : node.sweep_point) values.push_back(point[a]);
       rec.sweep.emplace_back(node.sweep_names[a], Value(std::move(values)));
+      // An inherited parameter's unit is its own node's, whatever this component calls the name.
+      if (node.sweep_specs[a]->type == ParamType::Real)
+        rec.sweep_units[node.sweep_names[a]] = node.sweep_specs[a]->dimension.si_unit();
     }
     switch (r.state) {
       case State::Done:

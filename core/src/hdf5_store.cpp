@@ -268,6 +268,7 @@ void write_node_record(Writer& w, hid_t parent, const NodeRecord& n) {
   w.attr(g, "library_hash", n.library_hash);
   w.attr(g, "status", n.status);
   w.attr(g, "error", n.error);
+  w.attr(g, "foreach", n.foreach);
   w.attr_num(g, "instances", std::int64_t{n.instances});
   w.attr_num(g, "threads", std::int64_t{n.threads});
   w.attr_num(g, "wall_seconds", n.wall_seconds);
@@ -282,9 +283,12 @@ void write_node_record(Writer& w, hid_t parent, const NodeRecord& n) {
   for (const auto& [name, value] : n.params)
     write_values(w, params, checked_name(name, "parameter"), {value}, true, unit_of(name));
   Group sweep = w.group(g, "sweep");
-  for (const auto& [name, value] : n.sweep)
+  for (const auto& [name, value] : n.sweep) {
+    auto su = n.sweep_units.find(name);
     write_values(w, sweep, checked_name(name, "parameter"),
-                 value.is_list() ? value.as_list() : Value::List{value}, false, unit_of(name));
+                 value.is_list() ? value.as_list() : Value::List{value}, false,
+                 su != n.sweep_units.end() ? &su->second : unit_of(name));
+  }
 }
 
 // Writes `file` + ".tmp-<pid>" and renames it into place, so readers never see a partial file.

@@ -41,7 +41,11 @@ struct NodeRecord {
   // (as int64 0/1) and strings; Tree values as their canonical text.
   std::vector<std::pair<std::string, Value>> params;
   std::map<std::string, std::string> param_units;    // name -> SI unit for Real params
-  std::vector<std::pair<std::string, Value>> sweep;  // swept name -> list of SI values
+  std::vector<std::pair<std::string, Value>> sweep;  // swept name -> its SI value per instance
+  // Units of the swept reals, when they differ from param_units: a sweep inherited through
+  // foreach is a parameter of the upstream component.
+  std::map<std::string, std::string> sweep_units;
+  std::string foreach;  // the node whose instances this one follows (empty: none)
 };
 
 struct RunRecord {

@@ -165,6 +165,7 @@ static void expand_sweep(PlanNode& node, const Component& c, Diagnostics& diag) 
       }
     }
     node.sweep_names.push_back(k);
+    node.sweep_specs.push_back(spec);
     axes.push_back(std::move(axis));
   }
   std::size_t total = 1;
@@ -181,6 +182,110 @@ static void expand_sweep(PlanNode& node, const Component& c, Diagnostics& diag) 
   }
 }
 
+// Whether node `target` is upstream of node `v`: `v`'s inputs come from it, directly or through
+// other nodes. `preds` are the graph's as written.
+static bool is_upstream(std::size_t target, std::size_t v,
+                        const std::vector<std::vector<std::size_t>>& preds) {
+  std::vector<char> seen(preds.size(), 0);
+  std::vector<std::size_t> todo = preds[v];
+  while (!todo.empty()) {
+    std::size_t u = todo.back();
+    todo.pop_back();
+    if (u == target) return true;
+    if (seen[u]) continue;
+    seen[u] = 1;
+    todo.insert(todo.end(), preds[u].begin(), preds[u].end());
+  }
+  return false;
+}
+
+// Checks that `foreach` names a node upstream of this one and records it.
+static void check_foreach(Plan& plan, std::size_t v,
+                          const std::map<std::string, std::size_t>& by_name, Diagnostics& diag) {
+  PlanNode& node = plan.nodes[v];
+  const std::string& want = node.decl.foreach;
+  const Location& where = node.decl.foreach_where;
+  if (want.empty()) return;
+  auto it = by_name.find(want);
+  if (it == by_name.end() || it->second == v) {
+    std::vector<std::string> others;
+    for (const auto& n : plan.nodes)
+      if (n.name() != node.name()) others.push_back(n.name());
+    if (it == by_name.end())
+      diag.error(where, fmt::format("foreach refers to missing node '{}'{}", want,
+                                    did_you_mean(want, others)));
+    else
+      diag.error(where, fmt::format("node '{}' cannot run foreach over itself: name the upstream "
+                                    "node whose instances it follows",
+                                    want));
+    return;
+  }
+  if (!is_upstream(it->second, v, plan.preds)) {
+    std::vector<std::string> upstream;
+    for (std::size_t u = 0; u < plan.nodes.size(); ++u)
+      if (is_upstream(u, v, plan.preds)) upstream.push_back(plan.nodes[u].name());
+    diag.error(where,
+               fmt::format("foreach node '{}' is not upstream of '{}'{}: none of its inputs come "
+                           "from it, directly or through other nodes; {}",
+                           want, node.name(), did_you_mean(want, upstream),
+                           upstream.empty() ? fmt::format("'{}' has no inputs", node.name())
+                                            : fmt::format("upstream of '{}': {}", node.name(),
+                                                          fmt::join(upstream, ", "))));
+    return;
+  }
+  node.foreach = it->second;
+}
+
+// Gives a node its instance structure: the foreach node's instances, outermost, times its own
+// sweep points. The foreach node's structure must already be known.
+static void expand_foreach(Plan& plan, std::size_t v, Diagnostics& diag) {
+  PlanNode& node = plan.nodes[v];
+  if (node.foreach == kNoNode) {
+    if (node.swept()) node.sweep_axes = {v};
+    return;
+  }
+  const PlanNode& src = plan.nodes[node.foreach];
+  if (!src.ref.component) return;  // its plugin is unknown: already reported
+  for (const auto& own : node.sweep_names) {
+    if (std::find(src.sweep_names.begin(), src.sweep_names.end(), own) == src.sweep_names.end())
+      continue;
+    auto k = std::find_if(node.decl.sweep.begin(), node.decl.sweep.end(),
+                          [&](const auto& kv) { return kv.first == own; });
+    diag.error(k->second.key_where(),
+               fmt::format("'{}' is already swept upstream and comes with 'foreach: {}'; sweep it "
+                           "in one place",
+                           own, src.name()));
+  }
+  const std::vector<Params> own_instances = std::move(node.instances);
+  const std::vector<std::vector<Value>> own_points = std::move(node.sweep_point);
+  node.instances.clear();
+  node.sweep_point.clear();
+  const std::size_t outer = src.instances.size();
+  for (std::size_t o = 0; o < outer; ++o)
+    for (std::size_t i = 0; i < own_instances.size(); ++i) {
+      node.instances.push_back(own_instances[i]);
+      std::vector<Value> point =
+          src.sweep_point.empty() ? std::vector<Value>{} : src.sweep_point[o];
+      if (!own_points.empty())
+        point.insert(point.end(), own_points[i].begin(), own_points[i].end());
+      if (!point.empty()) node.sweep_point.push_back(std::move(point));
+    }
+  node.own_sweep = src.sweep_names.size();
+  node.sweep_names.insert(node.sweep_names.begin(), src.sweep_names.begin(), src.sweep_names.end());
+  node.sweep_specs.insert(node.sweep_specs.begin(), src.sweep_specs.begin(), src.sweep_specs.end());
+  node.sweep_axes = src.sweep_axes;
+  if (!own_points.empty()) node.sweep_axes.push_back(v);
+}
+
+// Whether `node` takes input `src` per instance: `src`'s instances are a leading part of the
+// node's instance structure (it is the foreach node, or runs over the same instances as it or
+// as one of the nodes it follows).
+static bool takes_per_instance(const PlanNode& node, const PlanNode& src) {
+  return node.foreach != kNoNode && !src.sweep_axes.empty() &&
+         src.sweep_axes.size() <= node.sweep_axes.size() &&
+         std::equal(src.sweep_axes.begin(), src.sweep_axes.end(), node.sweep_axes.begin());
+}
+
 // A swept node gives tables: its scalar outputs become one-column tables, and every table
 // gains the swept parameters as columns (unless the component already reports them).
 static std::vector<PortSpec> effective_outputs(const PlanNode& node, const Component& c) {
@@ -194,9 +299,10 @@ static std::vector<PortSpec> effective_outputs(const PlanNode& node, const Compo
           p.name, {ColumnSpec{p.name, ColumnType::Float64, p.dimension.si_unit(), p.doc}}, p.doc};
     }
     if (!e.schema.accepts_any()) {
-      for (const auto& sname : node.sweep_names) {
+      for (std::size_t a = 0; a < node.sweep_names.size(); ++a) {
+        const std::string& sname = node.sweep_names[a];
         if (e.schema.find(sname)) continue;
-        const ParamSpec* spec = find_spec(c, sname);
+        const ParamSpec* spec = node.sweep_specs[a];
         e.schema.columns.push_back(ColumnSpec{
             sname, sweep_column_type(*spec),
             spec->type == ParamType::Real ? spec->dimension.si_unit() : "1", "swept parameter"});
@@ -243,7 +349,12 @@ static void wire_inputs(Plan& plan, std::size_t idx,
     }
     const PlanNode& src = plan.nodes[src_it->second];
     if (!src.ref.component) continue;  // its plugin is unknown: already reported
+    // Taken per instance, an output is what the component gives, not the joined table.
+    const bool per_instance = takes_per_instance(node, src);
     const PortSpec* out = src.output(in.source_port);
+    if (out && per_instance)
+      out = &*std::find_if(src.ref.component->outputs.begin(), src.ref.component->outputs.end(),
+                           [&](const PortSpec& p) { return p.name == in.source_port; });
     if (!out) {
       std::vector<std::string> outs;
       for (const auto& p : src.outputs) outs.push_back(p.name);
@@ -274,7 +385,9 @@ static void wire_inputs(Plan& plan, std::size_t idx,
         continue;
       }
     }
-    node.inputs.push_back(PlanInput{in.port, src_it->second, in.source_port});
+    node.inputs.push_back(
+        PlanInput{in.port, src_it->second, in.source_port,
+                  per_instance ? node.instances.size() / src.instances.size() : 0});
   }
   for (const auto& p : c.inputs) {
     bool wired = std::any_of(node.decl.inputs.begin(), node.decl.inputs.end(),
@@ -329,22 +442,33 @@ Plan build_plan(Workflow wf, Registry& registry, Diagnostics& diag) {
                            [&](const InputError& d) { return d.formatted() == e.formatted(); }))
             diag.errors.push_back(e);
     }
-    node.outputs = effective_outputs(node, c);
   }
-  for (std::size_t i = 0; i < plan.nodes.size(); ++i)
-    if (plan.nodes[i].ref.component) wire_inputs(plan, i, by_name, diag);
 
+  // The graph as written: wires to bad ports count too, so that a cycle through them is found.
   std::vector<Edge> edges;
-  for (std::size_t i = 0; i < plan.nodes.size(); ++i)
-    for (const auto& in : plan.nodes[i].inputs) edges.emplace_back(in.source, i);
   for (const auto& decl : plan.workflow.nodes)
     for (const auto& in : decl.inputs)
       if (auto it = by_name.find(in.source_node); it != by_name.end())
-        edges.emplace_back(it->second, by_name[decl.name]);  // cycles through bad wires count too
+        edges.emplace_back(it->second, by_name[decl.name]);
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
   std::vector<std::size_t> cycle;
   plan.order = topological_order(plan.nodes.size(), edges, cycle);
+  plan.preds.assign(plan.nodes.size(), {});
+  plan.succs.assign(plan.nodes.size(), {});
+  for (const auto& [a, b] : edges) {
+    plan.preds[b].push_back(a);
+    plan.succs[a].push_back(b);
+  }
+  for (std::size_t i = 0; i < plan.nodes.size(); ++i) check_foreach(plan, i, by_name, diag);
+  // Upstream first, so that a foreach node's own structure is known when it is followed.
+  for (std::size_t v : plan.order)
+    if (plan.nodes[v].ref.component) expand_foreach(plan, v, diag);
+  for (auto& node : plan.nodes)
+    if (node.ref.component) node.outputs = effective_outputs(node, *node.ref.component);
+  for (std::size_t i = 0; i < plan.nodes.size(); ++i)
+    if (plan.nodes[i].ref.component) wire_inputs(plan, i, by_name, diag);
+
   if (!cycle.empty()) {
     std::vector<std::string> names;
     for (auto v : cycle) names.push_back(plan.nodes[v].name());
@@ -352,12 +476,6 @@ Plan build_plan(Workflow wf, Registry& registry, Diagnostics& diag) {
     diag.error(plan.nodes[cycle.front()].decl.where,
                fmt::format("cycle: {}", fmt::join(names, " -> ")));
     return plan;
-  }
-  plan.preds.assign(plan.nodes.size(), {});
-  plan.succs.assign(plan.nodes.size(), {});
-  for (const auto& [a, b] : edges) {
-    plan.preds[b].push_back(a);
-    plan.succs[a].push_back(b);
   }
   for (std::size_t v : plan.order)
     for (std::size_t p : plan.preds[v])

@@ -24,13 +24,28 @@ struct PlanInput {
   std::string port;
   std::size_t source = 0;  // index into Plan::nodes
   std::string source_port;
+  // 0: the source's joined output. Otherwise the input is taken per instance (foreach): instance
+  // i of the consumer receives instance i / stride of the source, as the component gave it.
+  std::size_t stride = 0;
 };
+
+inline constexpr std::size_t kNoNode = static_cast<std::size_t>(-1);
 
 struct PlanNode {
   NodeDecl decl;
   ComponentRef ref;
-  std::vector<Params> instances;                // one per sweep point (one if not swept)
-  std::vector<std::string> sweep_names;         // in the order written
+  // One per instance: the foreach node's instances (outermost) times the own sweep points; one
+  // if neither.
+  std::vector<Params> instances;
+  std::size_t foreach = kNoNode;  // index into Plan::nodes
+  // The nodes whose sweeps span the instances, outermost first: the foreach node's, then this
+  // node if it has a sweep of its own. Two nodes with the same axes have matching instances.
+  std::vector<std::size_t> sweep_axes;
+  // The swept parameters that become columns: inherited through foreach, then the own ones in
+  // the order written (from own_sweep on); each with its declaration (in the node that sweeps it).
+  std::vector<std::string> sweep_names;
+  std::vector<const ParamSpec*> sweep_specs;
+  std::size_t own_sweep = 0;
   std::vector<std::vector<Value>> sweep_point;  // per instance: SI values of sweep_names
   std::vector<PlanInput> inputs;
   std::vector<PortSpec> outputs;  // what the node as a whole gives (a swept scalar is a table)

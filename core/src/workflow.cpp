@@ -120,7 +120,7 @@ static NodeDecl parse_node(const std::string& name, const Value& v, Diagnostics&
     diag.error(v.where(), fmt::format("node '{}' must be a mapping with a 'plugin' key", name));
     return node;
   }
-  check_keys(v, {"plugin", "params", "sweep", "inputs", "doc"}, "node", diag);
+  check_keys(v, {"plugin", "params", "sweep", "foreach", "inputs", "doc"}, "node", diag);
   if (const Value* p = v.find("plugin"); p && p->is_string()) {
     node.plugin = p->as_string();
     node.plugin_where = p->where();
@@ -145,6 +145,15 @@ static NodeDecl parse_node(const std::string& name, const Value& v, Diagnostics&
         else
           node.sweep.emplace_back(k, list);
       }
+    }
+  }
+  if (const Value* f = v.find("foreach")) {
+    if (f->is_string() && !f->as_string().empty()) {
+      node.foreach = f->as_string();
+      node.foreach_where = f->where();
+    } else {
+      diag.error(f->where(),
+                 fmt::format("'foreach' must name an upstream node, got {}", f->brief()));
     }
   }
   if (const Value* i = v.find("inputs")) parse_inputs(*i, node, diag);

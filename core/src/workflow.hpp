@@ -26,8 +26,10 @@ struct NodeDecl {
   Location where;
   std::string plugin;  // "library.component"
   Location plugin_where;
-  Value::Map params;  // as written, with locations
-  Value::Map sweep;   // parameter -> list of values
+  Value::Map params;    // as written, with locations
+  Value::Map sweep;     // parameter -> list of values
+  std::string foreach;  // run once per instance of this node (empty: not)
+  Location foreach_where;
   std::vector<InputDecl> inputs;
 };
 

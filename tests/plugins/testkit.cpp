@@ -60,6 +60,17 @@ void run_scale(RunContext& ctx) {
   ctx.set_output("out", Scalar{ctx.scalar("length").value * ctx.real("factor"), "m"});
 }
 
+// Two tables and a length, reported by size: which rows each input brought shows whether it
+// came per instance (foreach) or joined.
+void run_pair(RunContext& ctx) {
+  double sum_a = 0;
+  for (double v : ctx.table("a").f64("x")) sum_a += v;
+  ctx.set_output("rows_a", Scalar{static_cast<double>(ctx.table("a").rows()), "1"});
+  ctx.set_output("sum_a", Scalar{sum_a, "m"});
+  ctx.set_output("rows_b", Scalar{static_cast<double>(ctx.table("b").rows()), "1"});
+  ctx.set_output("length", Scalar{ctx.scalar("length").value, "m"});
+}
+
 void run_noop(RunContext& ctx) {
   ctx.set_output("out", Scalar{ctx.has_input("in") ? ctx.scalar("in").value + 1.0 : 0.0, "1"});
 }
@@ -157,6 +168,20 @@ Library make_library() {
                 {Port::scalar("length", dim::length, "A length")},
                 {Port::scalar("out", dim::length, "factor * length")},
                 run_scale,
+                nullptr});
+  const Schema xs{"samples", {{"x", ColumnType::Float64, "m", ""}}, ""};
+  lib.components.push_back(
+      Component{"testkit.pair",
+                "1",
+                "Reports the sizes of two tables and a length",
+                {},
+                {Port::table("a", xs, "First table"), Port::table("b", xs, "Second table"),
+                 Port::scalar("length", dim::length, "A length")},
+                {Port::scalar("rows_a", dim::none, "Rows of a"),
+                 Port::scalar("sum_a", dim::length, "Sum of x in a"),
+                 Port::scalar("rows_b", dim::none, "Rows of b"),
+                 Port::scalar("length", dim::length, "The length")},
+                run_pair,
                 nullptr});
   PortSpec noop_in = Port::scalar("in", dim::none, "Previous count");
   noop_in.optional = true;

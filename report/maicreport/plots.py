@@ -23,7 +23,7 @@ import matplotlib
 matplotlib.use("Agg")  # files only: no display, and the same pixels everywhere
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
-from matplotlib.ticker import NullLocator  # noqa: E402
+from matplotlib.ticker import MaxNLocator, NullLocator  # noqa: E402
 
 from .series import curves, fmt  # noqa: E402
 
@@ -351,6 +351,7 @@ def plot_number_density(canvas, t, results):
                     label=f"{name}: at t = {fmt(time.max(), sub.unit('time'))}")
         ax.set_xlabel("fraction of the species in the cell")
         ax.set_ylabel("cell (0 = bottom)")
+        ax.yaxis.set_major_locator(MaxNLocator(integer=True))
         ax.legend(fontsize=8)
         samples = len(np.unique(sub.columns["time"])) if sub.rows else 0
         title = "Number density per species" + (f" — {glabel}" if glabel else "")

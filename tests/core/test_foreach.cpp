@@ -208,8 +208,9 @@ nodes:
 )");
   Result r = run(d, wf);
   EXPECT_EQ(r.status, 1) << r.out;
-  EXPECT_NE(r.out.find("'bad' (testkit.fail): bad[0]: the probe broke"), std::string::npos)
-      << r.out;
+  // Which instance fails first depends on the scheduling; each names itself.
+  EXPECT_NE(r.out.find("'bad' (testkit.fail): bad["), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("]: the probe broke"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[after] skipped"), std::string::npos) << r.out;
   const fs::path res = d.path() / "out" / "results.h5";
   EXPECT_EQ(h5::read_node(res, "total").count("sum"), 1u);

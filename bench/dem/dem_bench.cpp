@@ -7,6 +7,7 @@
 // Output, one line per thread count:
 //   threads=T particles=N steps=S seconds=X us_per_particle_step=Y contacts_per_particle=C
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -18,6 +19,14 @@
 #include "engine/system.hpp"
 
 using namespace maic::dem;
+
+namespace {
+double cpu_seconds() {  // process CPU time, all threads: less sensitive to other jobs than wall
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 5) {
@@ -128,14 +137,18 @@ int main(int argc, char** argv) {
     std::istringstream is(blob);
     sys.load(is);
     const long b0 = sys.neighbour_builds();
+    const double c0 = cpu_seconds();
     const auto t0 = std::chrono::steady_clock::now();
     sys.run(ntime);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double cpu = cpu_seconds() - c0;
     const double cpp = 2.0 * static_cast<double>(sys.contact_pairs().size()) / sys.size();
     std::printf(
         "threads=%d particles=%d steps=%ld seconds=%.4f us_per_particle_step=%.4f "
-        "contacts_per_particle=%.3f neighbour_pairs_per_particle=%.3f builds=%ld\n",
-        th, sys.size(), ntime, s, 1e6 * s / (static_cast<double>(ntime) * sys.size()), cpp,
+        "cpu_us_per_particle_step=%.4f contacts_per_particle=%.3f "
+        "neighbour_pairs_per_particle=%.3f builds=%ld\n",
+        th, sys.size(), ntime, s, 1e6 * s / (static_cast<double>(ntime) * sys.size()),
+        1e6 * cpu / (static_cast<double>(ntime) * sys.size()), cpp,
         static_cast<double>(sys.neighbour_pairs()) / sys.size(), sys.neighbour_builds() - b0);
   }
   return 0;

@@ -91,6 +91,9 @@ PairCoeffs make_pair_coeffs(const Params& p, const Material& a, const Material& 
     const double cc = p.damping == HertzDamping::Exact ? hertz_c_exact(c.restitution)
                                                        : hertz_c_liggghts(c.restitution);
     c.beta = cc / std::sqrt(5.0);
+    constexpr double k2s56 = 1.8257418583505538;  // 2 sqrt(5/6)
+    c.gn_c = k2s56 * c.beta * std::sqrt(2.0 * c.e_eff * m_eff);
+    c.gt_c = k2s56 * c.beta * std::sqrt(8.0 * c.g_eff * m_eff);
     // Undamped Hertz collision time at v_ref: t_c = tau_c (m*/(k v^{1/2}))^{2/5},
     // k = 4/3 E* sqrt(R*), tau_c = dimensionless duration (2.943...).
     static const double tau_c = [] {
@@ -190,6 +193,7 @@ ContactResult contact_force(const Params& p, const PairCoeffs& c, ContactHistory
   if (p.model == NormalModel::WaltonBraun) {
     r.fn = walton_braun_normal(h, alpha, c.k1, c.k2);
     r.ft = walton_tangential(h, n, vt * dt, r.fn, c.k0, c.friction, p.walton_gamma);
+    r.ftn = r.ft.norm();
   } else {
     // Hertz normal with damping (Hertz 1882; Tsuji et al. 1992; LIGGGHTS 'hertz'):
     //   S_n = 2 E* sqrt(R* alpha), k_n = 4/3 E* sqrt(R* alpha) [N/m],
@@ -198,28 +202,31 @@ ContactResult contact_force(const Params& p, const PairCoeffs& c, ContactHistory
     //   shear history s += vt dt (rotated into the tangent plane, magnitude kept),
     //   F_t = S_t s + gamma_t vt, gamma_t = 2 sqrt(5/6) beta sqrt(S_t m*), |F_t| <= mu F_n.
     const double sq = std::sqrt(c.r_eff * alpha);
-    const double sn = 2.0 * c.e_eff * sq;
     const double st = 8.0 * c.g_eff * sq;
     const double kn = 4.0 / 3.0 * c.e_eff * sq;
-    constexpr double k2s56 = 1.8257418583505538;  // 2 sqrt(5/6)
-    const double gn = k2s56 * c.beta * std::sqrt(sn * c.m_eff);
-    const double gt = k2s56 * c.beta * std::sqrt(st * c.m_eff);
+    // gamma_n = 2 sqrt(5/6) beta sqrt(S_n m*) = gn_c (R* alpha)^(1/4), gamma_t likewise
+    const double q4 = std::sqrt(sq);
+    const double gn = c.gn_c * q4;
+    const double gt = c.gt_c * q4;
     r.fn = kn * alpha - gn * vn;
+    // rotate the shear history into the current tangent plane, keeping its magnitude
     Eigen::Vector3d s = h.t;
-    const double smag = s.norm();
+    const double s2 = s.squaredNorm();
     s -= n * n.dot(s);
-    const double sp = s.norm();
-    if (sp > 0.0) s *= smag / sp;
+    const double sp2 = s.squaredNorm();
+    if (sp2 > 0.0) s *= std::sqrt(s2 / sp2);
     s += vt * dt;
     Eigen::Vector3d ft = st * s + gt * vt;
     const double lim = c.friction * std::max(r.fn, 0.0);
-    const double ftn = ft.norm();
+    double ftn = ft.norm();
     if (ftn > lim) {
       ft *= (ftn > 0.0 ? lim / ftn : 0.0);
+      ftn = lim;
       s = (ft - gt * vt) / st;
     }
     h.t = s;
     r.ft = ft;
+    r.ftn = ftn;
   }
   h.fn_prev = std::max(r.fn, 0.0);
   r.force_i = -r.fn * n + r.ft;

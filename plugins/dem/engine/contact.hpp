@@ -31,13 +31,18 @@ struct PairCoeffs {
   // Hertz–Mindlin (Hertz 1882; Mindlin 1949; damping Tsuji et al. 1992 / LIGGGHTS 'hertz')
   double e_eff = 0.0, g_eff = 0.0;  // E*, G* [Pa]
   double beta = 0.0;                // gamma_n = 2 sqrt(5/6) beta sqrt(S_n m*) [-]
-  double collision_time = 0.0;      // t_c used by the time-step check [s]
+  // 2 sqrt(5/6) beta sqrt(2 E* m*) and 2 sqrt(5/6) beta sqrt(8 G* m*): gamma_n, gamma_t divided by
+  // (R* alpha)^(1/4), so that a contact takes one square root for both [N s/m^(3/2)]
+  double gn_c = 0.0, gt_c = 0.0;
+  double collision_time = 0.0;  // t_c used by the time-step check [s]
 };
 
 PairCoeffs make_pair_coeffs(const Params& p, const Material& a, const Material& b, double m_eff,
                             double r_eff);
 
-// Per-contact history (trivially copyable: checkpointed as raw bytes).
+// Per-contact mechanical memory (trivially copyable: checkpointed as raw bytes). 56 bytes: the
+// force loop streams one per neighbour pair, so the collision-log accumulators live apart
+// (ContactLog).
 struct ContactHistory {
   Eigen::Vector3d t = Eigen::Vector3d::Zero();  // Walton: friction force on i [N];
                                                 // Mindlin: shear displacement [m]
@@ -46,15 +51,22 @@ struct ContactHistory {
   double tstar = 0.0;  // Walton turning point T* (signed along the current friction) [N]
   int dir = 1;         // Walton: +1 T increasing, -1 decreasing
   int active = 0;      // 1 while in contact
-  // collision-log accumulators
-  double t_start = 0.0, vn_impact = 0.0, max_fn = 0.0, max_overlap = 0.0, max_ft = 0.0,
-         vn_last = 0.0;
+};
+
+// Collision-log accumulators of an open contact (trivially copyable).
+struct ContactLog {
+  double t_start = 0.0;      // first touch [s]
+  double vn_impact = 0.0;    // approach speed along the normal at first touch [m/s]
+  double max_fn = 0.0;       // [N]
+  double max_overlap = 0.0;  // [m]
+  double max_ft = 0.0;       // [N]
 };
 
 struct ContactResult {
   Eigen::Vector3d force_i = Eigen::Vector3d::Zero();  // total contact force on i [N]
   Eigen::Vector3d ft = Eigen::Vector3d::Zero();       // tangential part on i [N]
   double fn = 0.0;                                    // normal force (repulsive > 0) [N]
+  double ftn = 0.0;                                   // |ft| [N]
 };
 
 // Walton–Braun normal force (thesis eq 4.5; Walton & Braun 1986) [N]:

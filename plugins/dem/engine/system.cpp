@@ -167,37 +167,43 @@ void System::add_particle(int s, const Eigen::Vector3d& x, const Eigen::Vector3d
   mb_.push_back(mb);
   sp_.push_back(s);
   wall_.resize(wall_.size() + 6);
-  derive_per_particle();
+  wl_.resize(wl_.size() + 6);
+  derive_particle(x_.size() - 1);
   forces_valid_ = false;
   xref_.clear();  // force a neighbour rebuild
 }
 
 void System::derive_per_particle() {
   const std::size_t n = x_.size();
-  mass_.resize(n);
-  inertia_.resize(n);
-  rad_.resize(n);
-  inv_mass_.resize(n);
-  inv_inertia_.resize(n);
-  mag_index_.assign(n, -1);
+  mass_.clear();
+  inertia_.clear();
+  rad_.clear();
+  inv_mass_.clear();
+  inv_inertia_.clear();
+  mag_index_.clear();
   magnets_.clear();
-  wmask_.assign(n, 0);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Species& sp = p_.species[static_cast<std::size_t>(sp_[i])];
-    const double m = sphere_mass(sp);
-    mass_[i] = m;
-    inertia_[i] = 0.4 * m * sp.radius * sp.radius;  // solid sphere J = 2/5 m R^2
-    rad_[i] = sp.radius;
-    inv_mass_[i] = 1.0 / m;
-    inv_inertia_[i] = 1.0 / inertia_[i];
-    if (sp.dipole != 0.0) {
-      mag_index_[i] = static_cast<int>(magnets_.size());
-      magnets_.push_back(static_cast<int>(i));
-    }
-    for (int w = 0; w < 6; ++w)
-      if (wall_.size() > 6 * i + static_cast<std::size_t>(w) && wall_[6 * i + w].active)
-        wmask_[i] |= static_cast<std::uint8_t>(1u << w);
+  wmask_.clear();
+  for (std::size_t i = 0; i < n; ++i) derive_particle(i);
+}
+
+void System::derive_particle(std::size_t i) {  // appends particle i's derived values
+  const Species& sp = p_.species[static_cast<std::size_t>(sp_[i])];
+  const double m = sphere_mass(sp);
+  mass_.push_back(m);
+  inertia_.push_back(0.4 * m * sp.radius * sp.radius);  // solid sphere J = 2/5 m R^2
+  rad_.push_back(sp.radius);
+  inv_mass_.push_back(1.0 / m);
+  inv_inertia_.push_back(1.0 / inertia_.back());
+  mag_index_.push_back(-1);
+  if (sp.dipole != 0.0) {
+    mag_index_.back() = static_cast<int>(magnets_.size());
+    magnets_.push_back(static_cast<int>(i));
   }
+  std::uint8_t mask = 0;
+  for (int w = 0; w < 6; ++w)
+    if (wall_[6 * i + static_cast<std::size_t>(w)].active)
+      mask |= static_cast<std::uint8_t>(1u << w);
+  wmask_.push_back(mask);
 }
 
 void System::insert(const std::vector<ParticleInit>& ps) {
@@ -312,7 +318,7 @@ void System::build_neighbours() {
   // carry the contact histories over: old and new lists are both sorted by (i, j)
   const std::size_t np = npi_.size(), no = pi_.size();
   nph_.assign(np, ContactHistory{});
-  pon_.assign(np, 0);
+  npl_.assign(np, ContactLog{});
   for (std::size_t k = 0, o = 0; k < np && o < no; ++k) {
     const auto key = [](std::int32_t i, std::int32_t j) {
       return (static_cast<std::uint64_t>(i) << 32) | static_cast<std::uint32_t>(j);
@@ -321,12 +327,13 @@ void System::build_neighbours() {
     while (o < no && key(pi_[o], pj_[o]) < kn) ++o;
     if (o < no && key(pi_[o], pj_[o]) == kn) {
       nph_[k] = ph_[o];
-      pon_[k] = static_cast<std::uint8_t>(ph_[o].active != 0);
+      npl_[k] = pl_[o];
     }
   }
   pi_.swap(npi_);
   pj_.swap(npj_);
   ph_.swap(nph_);
+  pl_.swap(npl_);
   // CSR of the pairs where a particle is the second member (pair-index order)
   const int n = size();
   second_begin_.assign(static_cast<std::size_t>(n) + 1, 0);
@@ -337,19 +344,20 @@ void System::build_neighbours() {
   for (std::size_t k = 0; k < np; ++k) second_[fill_[pj_[k]]++] = static_cast<int>(k);
   pf_.resize(np);
   pt_.resize(np);
+  pfl_.assign(np, 0);
   xref_ = x_;
   ++builds_;
 }
 
-void System::finish_record(CollisionRecord& r, int si, int sj, const ContactHistory& h,
-                           double vn_end, const PairCoeffs& c, double t) const {
+void System::finish_record(CollisionRecord& r, int si, int sj, const ContactLog& lg, double vn_end,
+                           const PairCoeffs& c, double t) const {
   r.pair_type = pair_type(si, sj);
-  r.t_start = h.t_start;
-  r.duration = t - h.t_start;
-  r.normal_velocity = h.vn_impact;
-  r.max_normal_force = h.max_fn;
-  r.max_overlap = h.max_overlap;
-  r.max_tangential_force = h.max_ft;
+  r.t_start = lg.t_start;
+  r.duration = t - lg.t_start;
+  r.normal_velocity = lg.vn_impact;
+  r.max_normal_force = lg.max_fn;
+  r.max_overlap = lg.max_overlap;
+  r.max_tangential_force = lg.max_ft;
   r.rebound_velocity = vn_end;
   r.reduced_mass = c.m_eff;
   r.effective_radius = c.r_eff;
@@ -357,22 +365,29 @@ void System::finish_record(CollisionRecord& r, int si, int sj, const ContactHist
 
 namespace {
 
-// First touch opens the collision record; every contact step updates its maxima.
-ContactResult touch(const Params& p, const PairCoeffs& c, ContactHistory& h,
+// First touch starts the history (and opens the collision record: lg, when logging); every
+// contact step updates the record's maxima.
+ContactResult touch(const Params& p, const PairCoeffs& c, ContactHistory& h, ContactLog* lg,
                     const Eigen::Vector3d& nrm, double alpha, const Eigen::Vector3d& vc, double t,
                     double& ratio) {
   if (!h.active) {
     h = ContactHistory{};
     h.active = 1;
-    h.t_start = t;
-    h.vn_impact = -vc.dot(nrm);
+    if (lg) {
+      *lg = ContactLog{};
+      lg->t_start = t;
+      lg->vn_impact = -vc.dot(nrm);
+    }
   }
   const ContactResult res = contact_force(p, c, h, nrm, alpha, vc, p.dt);
-  const double ftn = res.ft.norm();
-  h.max_fn = std::max(h.max_fn, res.fn);
-  h.max_overlap = std::max(h.max_overlap, alpha);
-  h.max_ft = std::max(h.max_ft, ftn);
-  if (res.fn > 0.0 && c.friction > 0.0) ratio = std::max(ratio, ftn / (c.friction * res.fn));
+  if (lg) {
+    lg->max_fn = std::max(lg->max_fn, res.fn);
+    lg->max_overlap = std::max(lg->max_overlap, alpha);
+    lg->max_ft = std::max(lg->max_ft, res.ftn);
+  }
+  // largest |F_t| / (mu F_N) so far (the division only when it may grow)
+  const double mufn = c.friction * res.fn;
+  if (mufn > 0.0 && res.ftn > ratio * mufn) ratio = std::max(ratio, res.ftn / mufn);
   return res;
 }
 
@@ -442,7 +457,7 @@ void System::magnet_forces(double t) {
     }
 }
 
-void System::pair_forces(double t, std::vector<EndRec>& ended, double& ratio) {
+void System::pair_forces(long stepno, double t, std::vector<EndRec>& ended, double& ratio) {
   const int np = static_cast<int>(pi_.size());
   const bool vdw = p_.hamaker > 0.0;
   const double vdw_cut = p_.vdw_cutoff, zmin = p_.vdw_min_sep, A = p_.hamaker;
@@ -455,9 +470,12 @@ void System::pair_forces(double t, std::vector<EndRec>& ended, double& ratio) {
     const double r2 = d.squaredNorm();
     const double rs = rad_[i] + rad_[j];
     const double rc = rs + range_extra_;
-    if (!(r2 < rc * rc) && !pon_[k]) {
-      pf_[k].setZero();
-      pt_[k].setZero();
+    // ph_ is read for every pair, far ones too: a sequential stream that the hardware
+    // prefetches (a separate "active" byte array, reading only the histories in range, measured
+    // 1.6x slower on the dense 20,000-sphere case)
+    ContactHistory& h = ph_[k];
+    if (!(r2 < rc * rc) && !h.active) {
+      pfl_[k] = 0;
       continue;
     }
     Eigen::Vector3d fo = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
@@ -465,26 +483,24 @@ void System::pair_forces(double t, std::vector<EndRec>& ended, double& ratio) {
     const Eigen::Vector3d nrm = d / r;
     const double alpha = rs - r;
     const PairCoeffs& c = pair_coeffs(sp_[i], sp_[j]);
-    ContactHistory& h = ph_[k];
     if (alpha > 0.0) {
       const Eigen::Vector3d vc =
           (v_[j] - rad_[j] * w_[j].cross(nrm)) - (v_[i] + rad_[i] * w_[i].cross(nrm));
-      const ContactResult res = touch(p_, c, h, nrm, alpha, vc, t, ratio);
-      pon_[k] = 1;
+      const ContactResult res = touch(p_, c, h, logc ? &pl_[k] : nullptr, nrm, alpha, vc, t, ratio);
       fo = res.force_i;
       to = nrm.cross(res.ft);
-    } else if (pon_[k]) {
+    } else if (h.active) {
       if (logc) {
         const Eigen::Vector3d vc =
             (v_[j] - rad_[j] * w_[j].cross(nrm)) - (v_[i] + rad_[i] * w_[i].cross(nrm));
-        EndRec e{static_cast<std::uint64_t>(i) * stride + static_cast<std::uint64_t>(j), {}};
+        EndRec e{
+            stepno, static_cast<std::uint64_t>(i) * stride + static_cast<std::uint64_t>(j), {}};
         e.r.i = i;
         e.r.j = j;
-        finish_record(e.r, sp_[i], sp_[j], h, vc.dot(nrm), c, t);
+        finish_record(e.r, sp_[i], sp_[j], pl_[k], vc.dot(nrm), c, t);
         ended.push_back(std::move(e));
       }
       h = ContactHistory{};
-      pon_[k] = 0;
     }
     if (vdw && -alpha < vdw_cut) {
       // thesis eq 4.3 (Hamaker 1937): F = A R1 R2 / (6 z^2 (R1 + R2)), attractive [N]
@@ -493,6 +509,7 @@ void System::pair_forces(double t, std::vector<EndRec>& ended, double& ratio) {
     }
     pf_[k] = fo;
     pt_[k] = to;
+    pfl_[k] = 1;
   }
 }
 
@@ -506,41 +523,64 @@ void System::advance(long nsteps) {
   const bool logc = p_.collision_log;
   const std::uint64_t stride = static_cast<std::uint64_t>(n) + 6;
   const Eigen::Vector3d lo = p_.box_lo, hi = p_.box_hi, g = p_.gravity;
-  if (static_cast<int>(tend_.size()) < nth) tend_.resize(static_cast<std::size_t>(nth));
-  tratio_.assign(static_cast<std::size_t>(nth), 0.0);
+  const auto nt = static_cast<std::size_t>(nth);
+  if (tend_.size() < nt) tend_.resize(nt);
+  tratio_.assign(nt, 0.0);
+  tbad_.assign(nt, n);
+  tmoved_.assign(nt, 0);
   const bool init = !forces_valid_;
   const bool has_magnets = !magnets_.empty();
-  tbad_.assign(static_cast<std::size_t>(nth), n);
-  int moved = 0, bad = n;
-  bool stop = false;
+  const long step0 = step_;
+  long done = 0;  // steps completed (written by one thread at the end)
 
+  // Synchronisation: two barriers a step (after the pair forces; after the particle loop,
+  // which finishes step s with the second half kick and starts step s+1 with the first half
+  // kick and the drift). Flags (rebuild, non-finite) are per thread, written before a barrier and
+  // read by every thread after it; ended contacts are kept per thread and merged once at the end.
 #pragma omp parallel num_threads(nth)
   {
-    const int tid = thread_num();
-    std::vector<EndRec>& ended = tend_[static_cast<std::size_t>(tid)];
-    double& ratio = tratio_[static_cast<std::size_t>(tid)];
-    int& mybad = tbad_[static_cast<std::size_t>(tid)];
+    const auto tid = static_cast<std::size_t>(thread_num());
+    std::vector<EndRec>& ended = tend_[tid];
+    double& ratio = tratio_[tid];
 
-    // Forces at the current positions with the current velocities; kick: finish the step with
-    // the second half kick and check the state.
-    auto forces = [&](double t, bool kick) {
+    // first half kick and drift of one particle; flags a rebuild
+    auto drift = [&](int i) {
+      v_[i] += (hdt * inv_mass_[i]) * f_[i];
+      w_[i] += (hdt * inv_inertia_[i]) * tq_[i];
+      x_[i] += dt * v_[i];
+      rotate(q_[i], w_[i], dt);
+      if ((x_[i] - xref_[i]).squaredNorm() > lim) tmoved_[tid] = 1;
+    };
+    auto any_moved = [&]() {
+      int m = 0;
+      for (std::size_t k = 0; k < nt; ++k) m |= tmoved_[k];
+      return m != 0;
+    };
+
+    // Forces at step stepno (time t) from the pair list; kick: finish the step (second half kick,
+    // finiteness check); fuse: then start the next step (first half kick, drift).
+    auto forces = [&](long stepno, double t, bool kick, bool fuse) {
       if (has_magnets) {
 #pragma omp single nowait
         magnet_forces(t);
       }
-      pair_forces(t, ended, ratio);
+      pair_forces(stepno, t, ended, ratio);
 #pragma omp barrier
+      tmoved_[tid] = 0;  // every thread read the flags before the barrier above
 #pragma omp for schedule(static)
       for (int i = 0; i < n; ++i) {
         Eigen::Vector3d F = Eigen::Vector3d::Zero(), Tt = Eigen::Vector3d::Zero();
-        for (int k = own_begin_[i]; k < own_begin_[i + 1]; ++k) {
-          F += pf_[k];
-          Tt += pt_[k];
-        }
+        for (int k = own_begin_[i]; k < own_begin_[i + 1]; ++k)
+          if (pfl_[k]) {
+            F += pf_[k];
+            Tt += pt_[k];
+          }
         for (int s = second_begin_[i]; s < second_begin_[i + 1]; ++s) {
           const int k = second_[s];
-          F -= pf_[k];
-          Tt += pt_[k];
+          if (pfl_[k]) {
+            F -= pf_[k];
+            Tt += pt_[k];
+          }
         }
         const double R = rad_[i];
         Eigen::Vector3d T = R * Tt;  // tau = R n x F_t (both members, see contact.hpp)
@@ -562,22 +602,25 @@ void System::advance(long nsteps) {
           Eigen::Vector3d nrm = Eigen::Vector3d::Zero();
           nrm[ax] = up ? 1.0 : -1.0;  // towards the wall
           const PairCoeffs& cw = pair_coeffs(sp_[i], -1);
-          ContactHistory& h = wall_[6 * static_cast<std::size_t>(i) + w];
+          const std::size_t slot = 6 * static_cast<std::size_t>(i) + static_cast<std::size_t>(w);
+          ContactHistory& h = wall_[slot];
           if (alpha > 0.0) {
             const Eigen::Vector3d vc = -(v_[i] + R * w_[i].cross(nrm));  // wall at rest
-            const ContactResult res = touch(p_, cw, h, nrm, alpha, vc, t, ratio);
+            const ContactResult res =
+                touch(p_, cw, h, logc ? &wl_[slot] : nullptr, nrm, alpha, vc, t, ratio);
             wmask_[i] |= static_cast<std::uint8_t>(1u << w);
             F += res.force_i;
             T += R * nrm.cross(res.ft);
           } else if (on) {
             if (logc) {
               const Eigen::Vector3d vc = -(v_[i] + R * w_[i].cross(nrm));
-              EndRec e{static_cast<std::uint64_t>(i) * stride + static_cast<std::uint64_t>(n + w),
+              EndRec e{stepno,
+                       static_cast<std::uint64_t>(i) * stride + static_cast<std::uint64_t>(n + w),
                        {}};
               e.r.i = i;
               e.r.j = -1;
               e.r.wall = w;
-              finish_record(e.r, sp_[i], -1, h, vc.dot(nrm), cw, t);
+              finish_record(e.r, sp_[i], -1, wl_[slot], vc.dot(nrm), cw, t);
               ended.push_back(std::move(e));
             }
             h = ContactHistory{};
@@ -602,32 +645,15 @@ void System::advance(long nsteps) {
           w_[i] += (hdt * inv_inertia_[i]) * T;
           // a non-finite force or torque makes v or w non-finite in the kick
           const double z = nonfinite(x_[i]) + nonfinite(v_[i]) + nonfinite(w_[i]);
-          if (z != z) mybad = std::min(mybad, i);
+          if (z != z) tbad_[tid] = std::min(tbad_[tid], i);
         }
+        if (fuse) drift(i);
       }
     };
-
-    // contacts that ended, in a fixed order; the largest friction ratio; diagnostics
-    auto finish = [&]() {
-      std::size_t total = 0;
-      for (int k = 0; k < nth; ++k) total += tend_[static_cast<std::size_t>(k)].size();
-      if (total > 0) {
-        std::vector<EndRec> all;
-        all.reserve(total);
-        for (int k = 0; k < nth; ++k) {
-          auto& e = tend_[static_cast<std::size_t>(k)];
-          all.insert(all.end(), std::make_move_iterator(e.begin()),
-                     std::make_move_iterator(e.end()));
-          e.clear();
-        }
-        std::sort(all.begin(), all.end(),
-                  [](const EndRec& a, const EndRec& b) { return a.key < b.key; });
-        for (auto& e : all) log_.push_back(std::move(e.r));
-      }
-      for (int k = 0; k < nth; ++k) {
-        max_ratio_ = std::max(max_ratio_, tratio_[k]);
-        bad = std::min(bad, tbad_[k]);
-      }
+    auto first_bad = [&]() {
+      int b = n;
+      for (std::size_t k = 0; k < nt; ++k) b = std::min(b, tbad_[k]);
+      return b;
     };
 
     if (init) {
@@ -636,44 +662,64 @@ void System::advance(long nsteps) {
         bool far = xref_.size() != x_.size();
         for (int i = 0; i < n && !far; ++i) far = (x_[i] - xref_[i]).squaredNorm() > lim;
         if (far) build_neighbours();
-      }
-      forces(t_, false);
-#pragma omp single
-      {
-        finish();
         forces_valid_ = true;
       }
+      forces(step0, t_, false, false);
     }
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) drift(i);
     for (long s = 0; s < nsteps; ++s) {
-      // first half kick and drift; flags a rebuild
-#pragma omp for schedule(static) reduction(| : moved)
-      for (int i = 0; i < n; ++i) {
-        v_[i] += (hdt * inv_mass_[i]) * f_[i];
-        w_[i] += (hdt * inv_inertia_[i]) * tq_[i];
-        x_[i] += dt * v_[i];
-        rotate(q_[i], w_[i], dt);
-        if ((x_[i] - xref_[i]).squaredNorm() > lim) moved |= 1;
-      }
-      if (moved) {
+      const long stepno = step0 + s + 1;
+      const double t = static_cast<double>(stepno) * dt;
+      if (any_moved()) {
 #pragma omp single
         build_neighbours();
       }
-      const double t = static_cast<double>(step_ + 1) * dt;
-      forces(t, true);
+      const bool sample = diag_interval_ > 0 && stepno % diag_interval_ == 0;
+      const bool last = s + 1 == nsteps;
+      forces(stepno, t, true, !sample && !last);
+      const bool bad = first_bad() < n;
+      if (sample && !bad) {
 #pragma omp single
-      {
-        t_ = t;
-        ++step_;
-        moved = 0;
-        finish();
-        if (bad < n) {
-          stop = true;
-        } else if (diag_interval_ > 0 && step_ % diag_interval_ == 0) {
+        {
+          t_ = t;
+          step_ = stepno;
           sample_diagnostics();
         }
       }
-      if (stop) break;
+      if (bad || last) {
+#pragma omp single nowait
+        done = s + 1;
+        break;
+      }
+      if (sample) {
+#pragma omp for schedule(static)
+        for (int i = 0; i < n; ++i) drift(i);
+      }
     }
+  }
+  step_ = step0 + done;
+  t_ = static_cast<double>(step_) * dt;
+  // contacts that ended, in a fixed order (step, then pair or wall); the largest friction ratio
+  std::size_t total = 0;
+  for (std::size_t k = 0; k < nt; ++k) total += tend_[k].size();
+  if (total > 0) {
+    std::vector<EndRec> all;
+    all.reserve(total);
+    for (std::size_t k = 0; k < nt; ++k) {
+      all.insert(all.end(), std::make_move_iterator(tend_[k].begin()),
+                 std::make_move_iterator(tend_[k].end()));
+      tend_[k].clear();
+    }
+    std::sort(all.begin(), all.end(), [](const EndRec& a, const EndRec& b) {
+      return a.step != b.step ? a.step < b.step : a.key < b.key;
+    });
+    for (auto& e : all) log_.push_back(std::move(e.r));
+  }
+  int bad = n;
+  for (std::size_t k = 0; k < nt; ++k) {
+    max_ratio_ = std::max(max_ratio_, tratio_[k]);
+    bad = std::min(bad, tbad_[k]);
   }
   if (bad < n) {
     std::ostringstream os;
@@ -808,7 +854,7 @@ void System::sample_diagnostics() {
 }
 
 void System::save(std::ostream& os) const {
-  os.write("MAICDEM2", 8);
+  os.write("MAICDEM3", 8);
   const std::int64_t n = size(), ns = ns_;
   write_pod(os, n);
   write_pod(os, ns);
@@ -828,10 +874,12 @@ void System::save(std::ostream& os) const {
   write_vec(os, pi_);
   write_vec(os, pj_);
   write_vec(os, ph_);
+  write_vec(os, pl_);
   write_vec(os, own_begin_);
   write_vec(os, second_begin_);
   write_vec(os, second_);
   write_vec(os, wall_);
+  write_vec(os, wl_);
   write_pod(os, builds_);
   write_pod(os, max_ratio_);
   write_pod(os, static_cast<std::uint64_t>(log_.size()));
@@ -860,10 +908,16 @@ void System::save(std::ostream& os) const {
 void System::load(std::istream& is) {
   char magic[8];
   is.read(magic, 8);
-  // version 1 stored the pairs as one array of {i, j, history}
-  const bool v1 = is && std::memcmp(magic, "MAICDEM1", 8) == 0;
-  if (!is || (!v1 && std::memcmp(magic, "MAICDEM2", 8) != 0))
-    throw std::runtime_error("dem: not a DEM checkpoint");
+  // versions 1 and 2 kept the log accumulators inside the history; 1 also stored the pairs as
+  // one array of {i, j, history}
+  int version = 0;
+  if (is)
+    for (int v = 1; v <= 3; ++v) {
+      char tag[9] = "MAICDEM0";
+      tag[7] = static_cast<char>('0' + v);
+      if (std::memcmp(magic, tag, 8) == 0) version = v;
+    }
+  if (version == 0) throw std::runtime_error("dem: not a DEM checkpoint");
   std::int64_t n = 0, ns = 0;
   read_pod(is, n);
   read_pod(is, ns);
@@ -882,44 +936,70 @@ void System::load(std::istream& is) {
   read_vec(is, xref_);
   read_vec(is, q_);
   read_vec(is, sp_);
-  if (v1) {
-    struct PairV1 {
-      int i, j;
-      ContactHistory h;
-    };
-    std::vector<PairV1> old;
-    read_vec(is, old);
-    pi_.resize(old.size());
-    pj_.resize(old.size());
-    ph_.resize(old.size());
-    for (std::size_t k = 0; k < old.size(); ++k) {
-      pi_[k] = old[k].i;
-      pj_[k] = old[k].j;
-      ph_[k] = old[k].h;
-    }
-  } else {
+  if (version == 3) {
     read_vec(is, pi_);
     read_vec(is, pj_);
     read_vec(is, ph_);
+    read_vec(is, pl_);
+    read_vec(is, own_begin_);
+    read_vec(is, second_begin_);
+    read_vec(is, second_);
+    read_vec(is, wall_);
+    read_vec(is, wl_);
+  } else {
+    struct HistoryV1 {
+      ContactHistory h;
+      double t_start, vn_impact, max_fn, max_overlap, max_ft, vn_last;
+    };
+    struct PairV1 {
+      int i, j;
+      HistoryV1 h;
+    };
+    auto split = [](const HistoryV1& o, ContactHistory& h, ContactLog& l) {
+      h = o.h;
+      l = ContactLog{o.t_start, o.vn_impact, o.max_fn, o.max_overlap, o.max_ft};
+    };
+    std::vector<HistoryV1> old;
+    if (version == 1) {
+      std::vector<PairV1> pairs;
+      read_vec(is, pairs);
+      pi_.resize(pairs.size());
+      pj_.resize(pairs.size());
+      old.resize(pairs.size());
+      for (std::size_t k = 0; k < pairs.size(); ++k) {
+        pi_[k] = pairs[k].i;
+        pj_[k] = pairs[k].j;
+        old[k] = pairs[k].h;
+      }
+    } else {
+      read_vec(is, pi_);
+      read_vec(is, pj_);
+      read_vec(is, old);
+    }
+    ph_.resize(old.size());
+    pl_.resize(old.size());
+    for (std::size_t k = 0; k < old.size(); ++k) split(old[k], ph_[k], pl_[k]);
+    read_vec(is, own_begin_);
+    read_vec(is, second_begin_);
+    read_vec(is, second_);
+    read_vec(is, old);
+    wall_.resize(old.size());
+    wl_.resize(old.size());
+    for (std::size_t k = 0; k < old.size(); ++k) split(old[k], wall_[k], wl_[k]);
   }
-  read_vec(is, own_begin_);
-  read_vec(is, second_begin_);
-  read_vec(is, second_);
-  read_vec(is, wall_);
   read_pod(is, builds_);
   read_pod(is, max_ratio_);
   if (static_cast<std::int64_t>(x_.size()) != n)
     throw std::runtime_error("dem: corrupt checkpoint");
-  if (wall_.size() != 6 * x_.size() || pj_.size() != pi_.size() || ph_.size() != pi_.size())
+  if (wall_.size() != 6 * x_.size() || wl_.size() != wall_.size() || pj_.size() != pi_.size() ||
+      ph_.size() != pi_.size() || pl_.size() != pi_.size())
     throw std::runtime_error("dem: corrupt checkpoint");
   for (int i = 0; i < static_cast<int>(n); ++i)
     if (sp_[i] < 0 || sp_[i] >= ns_) throw std::runtime_error("dem: corrupt checkpoint");
   derive_per_particle();
-  pon_.resize(ph_.size());
-  for (std::size_t k = 0; k < ph_.size(); ++k)
-    pon_[k] = static_cast<std::uint8_t>(ph_[k].active != 0);
   pf_.resize(pi_.size());
   pt_.resize(pi_.size());
+  pfl_.assign(pi_.size(), 0);
   std::uint64_t nl = 0;
   read_pod(is, nl);
   log_.resize(nl);

@@ -117,7 +117,8 @@ class System {
   std::string pair_type(int si, int sj) const;
 
  private:
-  struct EndRec {  // a contact that ended this step, sorted by key = i (n + 6) + j|n+wall
+  struct EndRec {  // a contact that ended, sorted by step, then key = i (n + 6) + (j | n + wall)
+    long step;
     std::uint64_t key;
     CollisionRecord r;
   };
@@ -126,14 +127,15 @@ class System {
                     const Eigen::Vector3d& mb);
   void check_time_step() const;
   void derive_per_particle();  // masses, radii, magnet index, activity masks from the state
+  void derive_particle(std::size_t i);
   void build_neighbours();
   void advance(long nsteps);  // nsteps velocity-Verlet steps in one OpenMP region
   // pair forces into pf_/pt_ (orphaned worksharing: called inside advance's region)
-  void pair_forces(double t, std::vector<EndRec>& ended, double& ratio);
+  void pair_forces(long stepno, double t, std::vector<EndRec>& ended, double& ratio);
   void magnet_forces(double t);  // dipole–dipole (serial, fixed order) and the field at t
   void sample_diagnostics();
   int coeff_index(int si, int sj) const { return si * (ns_ + 1) + (sj < 0 ? ns_ : sj); }
-  void finish_record(CollisionRecord& r, int si, int sj, const ContactHistory& h, double vn_end,
+  void finish_record(CollisionRecord& r, int si, int sj, const ContactLog& lg, double vn_end,
                      const PairCoeffs& c, double t) const;
 
   Params p_;
@@ -158,14 +160,17 @@ class System {
   NeighbourSearch search_;
   std::vector<std::int32_t> pi_, pj_;
   std::vector<ContactHistory> ph_;  // contact history per pair (checkpointed)
-  std::vector<std::uint8_t> pon_;   // ph_[k].active, kept apart so that far pairs stay cheap
+  std::vector<ContactLog> pl_;      // collision-log accumulators per pair (checkpointed)
   std::vector<int> own_begin_;      // pairs with first index i: [own_begin_[i], own_begin_[i+1])
   std::vector<int> second_begin_, second_;  // CSR: pairs where i is second
   std::vector<Eigen::Vector3d> pf_, pt_;    // per-pair force on i, n x F_t
+  std::vector<std::uint8_t> pfl_;           // 1: pf_, pt_ hold this step's force (0: none)
   std::vector<ContactHistory> wall_;        // 6 per particle
+  std::vector<ContactLog> wl_;              // 6 per particle
   std::vector<std::uint8_t> wmask_;         // bit w: wall_[6 i + w].active
   std::vector<std::int32_t> npi_, npj_;     // rebuild scratch
   std::vector<ContactHistory> nph_;
+  std::vector<ContactLog> npl_;
   std::vector<int> fill_;
   long builds_ = 0;
   double max_ratio_ = 0.0;
@@ -177,6 +182,7 @@ class System {
   std::vector<std::vector<EndRec>> tend_;  // per thread
   std::vector<double> tratio_;             // per thread
   std::vector<int> tbad_;                  // per thread: first non-finite particle (n: none)
+  std::vector<int> tmoved_;                // per thread: a particle moved > skin/2
 
   std::vector<CollisionRecord> log_;
   int diag_interval_ = 0, diag_cells_ = 5;

@@ -51,7 +51,7 @@ target_compile_definitions(maic_core PRIVATE
   MAIC_GIT_COMMIT="${MAIC_GIT_COMMIT}")
 
 # The maic command. Tests use maic_cli_lib to call the commands in-process.
-add_library(maic_cli_lib STATIC cli/commands.cpp cli/report_command.cpp)
+add_library(maic_cli_lib STATIC cli/commands.cpp cli/report_command.cpp cli/show_command.cpp)
 # `maic report` finds its program in the source tree when run from this build tree, else at
 # <bindir>/../share/maic/report, found at run time from the binary's own location.
 cmake_path(RELATIVE_PATH MAIC_INSTALL_REPORT_DIR BASE_DIRECTORY ${CMAKE_INSTALL_BINDIR}
@@ -61,7 +61,7 @@ target_compile_definitions(maic_cli_lib PRIVATE
   MAIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   MAIC_INSTALL_REPORT_SUBDIR="${MAIC_INSTALL_REPORT_SUBDIR}")
 target_include_directories(maic_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(maic_cli_lib PUBLIC maic_core PRIVATE CLI11::CLI11 fmt::fmt)
+target_link_libraries(maic_cli_lib PUBLIC maic_core PRIVATE CLI11::CLI11 fmt::fmt HDF5::HDF5)
 add_executable(maic cli/main.cpp)
 target_link_libraries(maic PRIVATE maic_cli_lib)
 set_target_properties(maic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}

@@ -16,6 +16,7 @@
 #include "maic/version.hpp"
 #include "registry.hpp"
 #include "report_command.hpp"
+#include "show_command.hpp"
 #include "resolve.hpp"
 #include "workflow.hpp"
 
@@ -188,6 +189,13 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
   show_cmd->add_option("name", show, "Component name, e.g. io.read_csv")->required();
   add_plugin_path(show_cmd);
 
+  ShowOptions show_opts;
+  auto* show_sub = app.add_subcommand(
+      "show", "Print the outputs in DIR/results.h5: every port, a node's, or one NODE.PORT");
+  show_sub->add_option("dir", show_opts.dir, "Output directory of `maic run`")->required();
+  show_sub->add_option("what", show_opts.what, "NODE or NODE.PORT (default: list every port)");
+  show_sub->add_option("-n,--rows", show_opts.rows, "Table rows to print (default 20)");
+
   ReportOptions report_opts;
   auto* report = app.add_subcommand(
       "report", "Plot DIR/results.h5 into PNGs and an HTML page (default DIR/report/index.html)");
@@ -208,6 +216,7 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
   try {
     if (plugins->parsed()) return cmd_plugins(common, show);
     if (report->parsed()) return cmd_report(report_opts, cancel);
+    if (show_sub->parsed()) return cmd_show(show_opts);
 
     std::unique_ptr<Registry> registry;
     Plan plan;

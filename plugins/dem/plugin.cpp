@@ -15,6 +15,7 @@
 #include "engine/system.hpp"
 #include "maic/plugin.hpp"
 #include "maic/schemas/collisions.hpp"
+#include "maic/schemas/granular_state.hpp"
 #include "plugin/parse.hpp"
 #include "plugin/tables.hpp"
 
@@ -96,6 +97,11 @@ void run_device(RunContext& ctx) {
     const long r = ((step - n_settle) % interval + interval) % interval;
     return step + interval - r;
   };
+  // The granular state is averaged over the diagnostic samples of the statistics window.
+  const double window = ctx.real("stats_window") > 0 ? ctx.real("stats_window") : duration;
+  const double stats_from = std::max(t_on, static_cast<double>(total) * e.dt - window);
+  dem::GranularStateAverage granular(sys->params(),
+                                     static_cast<int>(ctx.integer("granular_cells")));
   take_snapshots(0);
   const long chunk = std::max(1L, total / 100);
   for (long step = 0; step < total;) {
@@ -108,13 +114,14 @@ void run_device(RunContext& ctx) {
       samples.push_back(dem::DiagnosticSample{static_cast<double>(step - n_settle) * e.dt,
                                               sys->number_density(ncells), sys->mean_speed(),
                                               sys->mean_omega()});
+    if ((step - n_settle) % interval == 0 && sys->time() >= stats_from - 0.5 * e.dt)
+      granular.sample(*sys);
     take_snapshots(step);
     ctx.progress(static_cast<double>(step) / total,
                  "t = " + fmt(sys->time() - t_on) + " s after switch-on, " +
                      std::to_string(sys->collisions().size()) + " collisions");
   }
   // Collisions starting in the last stats_window of the duration (never during the settling).
-  const double window = ctx.real("stats_window") > 0 ? ctx.real("stats_window") : duration;
   const Window w{t_on, std::max(t_on, sys->time() - window), sys->time() + e.dt};
   const auto& species = sys->params().species;
   Table density = number_density_table(species, samples, ncells);
@@ -124,12 +131,14 @@ void run_device(RunContext& ctx) {
                                 ctx.real("speed_max"), ctx.real("spin_max"));
   Table col = collisions_table(*sys, w, ctx.params());
   Table counts_t = collision_counts_table(*sys, w);
-  for (Table* t : {&col, &counts_t, &density, &speeds, &dist}) stamp(*t, *sys, t_on);
+  Table gran = granular_state_table(species, granular, w);
+  for (Table* t : {&col, &counts_t, &density, &speeds, &dist, &gran}) stamp(*t, *sys, t_on);
   ctx.set_output("collisions", std::move(col));
   ctx.set_output("collision_counts", std::move(counts_t));
   ctx.set_output("number_density", std::move(density));
   ctx.set_output("mean_speeds", std::move(speeds));
   ctx.set_output("speed_distributions", std::move(dist));
+  ctx.set_output("granular_state", std::move(gran));
 }
 
 Component device() {
@@ -148,6 +157,9 @@ Component device() {
       Port::table("collision_counts", counts_schema(), "Collisions per pair in the window"),
       Port::table("number_density", density_schema(), "Fraction of each species per cell"),
       Port::table("mean_speeds", speeds_schema(), "Mean translational and rotational speeds"),
+      Port::table("granular_state", schemas::granular_state(),
+                  "Per species and slab over the statistics window: number density, solid "
+                  "fraction, granular temperature"),
       Port::table("speed_distributions", distributions_schema(),
                   "Histograms of |v| and |omega| per species at speed_times"),
   };

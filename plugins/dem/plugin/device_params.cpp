@@ -238,6 +238,11 @@ std::vector<ParamSpec> device_param_specs() {
       Param::integer("density_cells", "Horizontal cells of the number density")
           .range(1, 1000)
           .def(5),
+      Param::integer("granular_cells",
+                     "Horizontal slabs of the granular_state table (density, solid fraction, "
+                     "granular temperature over the statistics window)")
+          .range(1, 10000)
+          .def(20),
       Param::real("sample_every", dim::time, "Diagnostics interval (0: duration / 10)")
           .non_negative()
           .def(0.0),

@@ -72,6 +72,12 @@ Table collisions_table(const dem::System& sys, const Window& w, const Params& p)
   // host_radius for impact.guest_host: the radius of a species named "host", if any
   for (const auto& s : e.species)
     if (s.name == "host") t.meta["host_radius"] = fmt(s.radius);
+  // For the consumers of the table (coating.*): the window's length and the species counts.
+  t.meta["window_duration"] = fmt(w.t1 - w.t0) + " s";
+  std::vector<long> count(e.species.size(), 0);
+  for (int i = 0; i < sys.size(); ++i) ++count[static_cast<std::size_t>(sys.species_of(i))];
+  for (std::size_t k = 0; k < e.species.size(); ++k)
+    t.meta["count_" + e.species[k].name] = std::to_string(count[k]);
   return t;
 }
 
@@ -173,6 +179,32 @@ Table speed_distributions_table(const std::vector<dem::Species>& species,
       .add("rotational_count", "1", std::move(wn));
   d.meta["bins"] = std::to_string(bins) + " equal bins from 0 per species and time";
   return d;
+}
+
+Table granular_state_table(const std::vector<dem::Species>& species,
+                           const dem::GranularStateAverage& avg, const Window& w) {
+  std::vector<std::string> name;
+  std::vector<double> zl, zh, vol, n, phi, T;
+  for (const auto& r : avg.rows()) {
+    name.push_back(species[static_cast<std::size_t>(r.species)].name);
+    zl.push_back(r.z_low);
+    zh.push_back(r.z_high);
+    vol.push_back(r.volume);
+    n.push_back(r.number_density);
+    phi.push_back(r.solid_fraction);
+    T.push_back(r.granular_temperature);
+  }
+  Table t;
+  t.add("species", std::move(name))
+      .add("z_low", "m", std::move(zl))
+      .add("z_high", "m", std::move(zh))
+      .add("volume", "m^3", std::move(vol))
+      .add("number_density", "m^-3", std::move(n))
+      .add("solid_fraction", "1", std::move(phi))
+      .add("granular_temperature", "m^2/s^2", std::move(T));
+  t.meta["window"] = window_text(w);
+  t.meta["samples"] = std::to_string(avg.samples());
+  return t;
 }
 
 Schema counts_schema() {

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/granular_state.hpp"
 #include "engine/system.hpp"
 #include "maic/params.hpp"
 #include "maic/table.hpp"
@@ -42,6 +43,10 @@ Table speed_distributions_table(const std::vector<dem::Species>& species,
                                 const std::vector<SpeedSnapshot>& snaps, int bins, double v_top,
                                 double w_top);
 
+// granular_state: the shared schema (maic/schemas/granular_state.hpp), one row per species and
+// slab, averaged over the diagnostic samples of the statistics window.
+Table granular_state_table(const std::vector<dem::Species>& species,
+                           const dem::GranularStateAverage& avg, const Window& w);
 Schema counts_schema();
 Schema density_schema();
 Schema speeds_schema();

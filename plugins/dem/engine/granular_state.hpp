@@ -1,0 +1,41 @@
+// The granular state of the bed in horizontal slabs, averaged over samples of a System: number
+// density, solid fraction and granular temperature per species. Kinetic-theory estimates of the
+// collision rate (coating.kinetic_time) read it. SI throughout.
+#pragma once
+
+#include <vector>
+
+#include "engine/system.hpp"
+
+namespace maic::dem {
+
+class GranularStateAverage {
+ public:
+  // `cells` equal slabs along z spanning the box.
+  GranularStateAverage(const Params& p, int cells);
+
+  // Adds the current state: per species and slab, the particle count and the sum of
+  // |v - u|^2 with u the mean velocity of that species in that slab at this sample.
+  void sample(const System& sys);
+
+  struct Row {
+    int species, cell;
+    double z_low, z_high, volume;  // m, m, m^3
+    double number_density;         // mean particles per volume [1/m^3]
+    double solid_fraction;         // number_density * (4/3) pi r^3 of the species
+    // <|v - u|^2> / 3 over the particles and samples [m^2/s^2]: the granular temperature per
+    // unit mass (one velocity component's variance about the local mean flow). 0 for an
+    // empty slab.
+    double granular_temperature;
+  };
+  std::vector<Row> rows() const;
+  int samples() const { return samples_; }
+
+ private:
+  std::vector<double> radius_;
+  double z0_, dz_, area_;
+  int cells_, samples_ = 0;
+  std::vector<double> count_, fluct_;  // [species * cells + cell]
+};
+
+}  // namespace maic::dem

@@ -1,0 +1,92 @@
+// workflows/maic_pmma_alumina.yaml, the README's main job, at a tiny size (fewer particles, a
+// shorter run, a looser MD bracket): it runs, gives finite outputs in a physically sensible
+// order, and a second run with the same seed gives identical results.h5 datasets.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "hdf5_store.hpp"
+#include "plugin_test_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using maic::Scalar;
+using maic::Table;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// Replaces the one occurrence of `from` (the test fails if it is not exactly one).
+void replace_once(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos) << "workflow no longer contains: " << from;
+  ASSERT_EQ(text.find(from, at + 1), std::string::npos) << "more than one: " << from;
+  text.replace(at, from.size(), to);
+}
+
+std::string tiny_workflow() {
+  std::string w = read_text(fs::path(MAIC_SOURCE_DIR) / "workflows/maic_pmma_alumina.yaml");
+  replace_once(w, "count: 16,", "count: 6,");
+  replace_once(w, "count: 400,", "count: 150,");
+  replace_once(w, "duration: 50 ms", "duration: 10 ms");
+  replace_once(w, "stats_window: 50 ms", "stats_window: 10 ms");
+  replace_once(w, "molecules: 55, seeds: 1, tolerance: 0.2",
+               "molecules: 19, seeds: 1, tolerance: 0.3");
+  return w;
+}
+
+const Table& table(const maic::h5::DatumMap& node, const std::string& port) {
+  return std::get<Table>(node.at(port));
+}
+
+TEST(EndToEnd, PmmaAluminaTinyRunsAndRepeats) {
+  maic_test::TempDir dir("maic_e2e");
+  dir.write("e2e.yaml", tiny_workflow());
+  const auto first = maic_test::run_maic("run e2e.yaml -o out1 -q", dir.path());
+  ASSERT_EQ(first.status, 0) << first.output;
+  const fs::path results = dir.path() / "out1/results.h5";
+
+  const auto area = maic::h5::read_node(results, "coating_time");
+  const double t_default = std::get<Scalar>(area.at("coating_time")).value;
+  const Table& terms = table(area, "terms");
+  EXPECT_TRUE(std::isfinite(t_default) && t_default > 0) << t_default;
+  // Counting both host surfaces halves the thesis's count; 99 % coverage under random overlap
+  // takes longer than the area-equivalent time.
+  EXPECT_NEAR(terms.f64("coating_time")[0], 2 * terms.f64("coating_time")[1], 1e-9 * t_default);
+  EXPECT_GT(terms.f64("time_to_99")[1], terms.f64("coating_time")[1]);
+
+  const auto quality = maic::h5::read_node(results, "quality");
+  const Table& q = table(quality, "quality");
+  ASSERT_GE(q.rows(), 3u);
+  for (std::size_t i = 0; i < q.rows(); ++i) {
+    EXPECT_GE(q.f64("Q")[i], 0);
+    EXPECT_LE(q.f64("Q")[i], 1);
+    EXPECT_LE(q.f64("Q_hex")[i], q.f64("Q")[i]);
+    EXPECT_GE(q.f64("Q_rnd")[i], q.f64("Q")[i]);
+    if (i > 0) {
+      EXPECT_GE(q.f64("Q")[i], q.f64("Q")[i - 1]);
+    }
+    EXPECT_GT(q.f64("gamma_t")[i], 0);
+  }
+  const auto kinetic = maic::h5::read_node(results, "kinetic");
+  const double t_kin = std::get<Scalar>(kinetic.at("coating_time")).value;
+  EXPECT_TRUE(std::isfinite(t_kin) && t_kin > 0) << t_kin;
+
+  // The same seed again, without the cache: identical datasets.
+  const auto second = maic_test::run_maic("run e2e.yaml -o out2 -q --no-cache", dir.path());
+  ASSERT_EQ(second.status, 0) << second.output;
+  for (const char* node :
+       {"sticking", "device", "adhesion", "coating_time", "quality", "quality_rogers", "kinetic"})
+    EXPECT_EQ(maic::h5::read_node(results, node),
+              maic::h5::read_node(dir.path() / "out2/results.h5", node))
+        << node;
+}
+
+}  // namespace

@@ -459,12 +459,13 @@ void run_critical(RunContext& ctx) {
   t.meta["valid.offset.max"] = num(s.offset_fraction);
   ctx.set_output("critical_velocity", std::move(t));
   ctx.set_output("runs", runs_table(r));
+  ctx.set_output("seeds", md_plugin::seeds_table(r));
 }
 
 Component critical() {
   Component c;
   c.name = "md.critical_velocity";
-  c.version = "1";
+  c.version = "2";  // 2: seeds output, contact-time-aware run length
   c.doc =
       "Critical sticking velocity of two LJ nanoparticles: bisection on the impact speed per "
       "equilibration seed, mean and spread over the seeds";
@@ -490,7 +491,8 @@ Component critical() {
       Param::integer("max_runs", "Most collision runs per seed").range(2, 1000).def(30));
   c.outputs = {Port::table("critical_velocity", schemas::critical_velocity(),
                            "One row: the shared schema plus v_spread, runs; meta valid.*"),
-               Port::any_table("runs", "Every run: seed_index, velocity, outcome")};
+               Port::any_table("runs", "Every run: seed_index, velocity, outcome"),
+               Port::any_table("seeds", "Per seed: its bracket and v_crit (the spread)")};
   c.validate = validate_critical;
   c.run = run_critical;
   return c;

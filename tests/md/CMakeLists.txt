@@ -1,3 +1,14 @@
 # The md engine alone (no framework), and its components through maic::invoke and the
 # maic command. See cmake/MaicPluginTests.cmake.
 maic_plugin_test_suites(md)
+
+# Long validation runs (label `long`, excluded by scripts/test.sh; `ctest -L long`): the v_crit
+# map and Table 2.3 at the thesis's sizes, with the checks of bench/md/md_tables.py. Outputs in
+# the build tree; results are quoted in docs/reproduction.md.
+foreach(run vcrit_map table_2_3_full)
+  add_test(NAME md_long_${run}
+           COMMAND ${PROJECT_SOURCE_DIR}/bench/md/md_long_runs.sh $<TARGET_FILE:maic> ${run}
+                   ${CMAKE_CURRENT_BINARY_DIR}/long_${run})
+  set_tests_properties(md_long_${run} PROPERTIES LABELS long TIMEOUT 43200
+                       ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+endforeach()

@@ -217,4 +217,31 @@ Table runs_table(const md::CriticalVelocityResult& r) {
   return tab;
 }
 
+Table seeds_table(const md::CriticalVelocityResult& r) {
+  std::vector<std::int64_t> seed, bracketed, runs, no_contact;
+  std::vector<double> vc, vs, vn;
+  for (const auto& e : r.per_seed) {
+    seed.push_back(static_cast<std::int64_t>(e.seed));
+    bracketed.push_back(e.bracketed ? 1 : 0);
+    vc.push_back(e.v_crit_si);
+    vs.push_back(e.v_stick_si);
+    vn.push_back(e.v_nonstick_si);
+    runs.push_back(static_cast<std::int64_t>(e.runs.size()));
+    no_contact.push_back(e.no_contact ? 1 : 0);
+  }
+  Table tab;
+  tab.add("seed", "1", seed)
+      .add("bracketed", "1", bracketed)
+      .add("v_crit", "m/s", vc)
+      .add("v_stick", "m/s", vs)
+      .add("v_nonstick", "m/s", vn)
+      .add("runs", "1", runs)
+      .add("no_contact", "1", no_contact);
+  tab.meta["columns"] =
+      "seed: equilibration seed of particle 1 (particle 2: seed + 0x9E3779B97F4A7C15); v_crit: "
+      "midpoint of the seed's final bracket [v_stick, v_nonstick] (0 if not bracketed); "
+      "no_contact: 1 if a run never touched and cut the search short";
+  return tab;
+}
+
 }  // namespace maic::md_plugin

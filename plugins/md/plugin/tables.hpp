@@ -29,6 +29,8 @@ Table adhesion_table(const md::CollisionResult& r, long window_steps, const md::
 Table critical_velocity_table(const md::CriticalVelocityResult& r,
                               const md::CriticalVelocitySpec& s, double offset, double angle);
 Table runs_table(const md::CriticalVelocityResult& r);
+// One row per seed: seed, bracketed, v_crit, v_stick, v_nonstick, runs, no_contact.
+Table seeds_table(const md::CriticalVelocityResult& r);
 
 // The outcome criterion in words (engine/collision.hpp), recorded in the tables' meta.
 std::string outcome_criterion();

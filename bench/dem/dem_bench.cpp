@@ -2,13 +2,15 @@
 // (id type diameter density x y z [+ Velocities]), runs Hertz–Mindlin with the anchors' settings
 // (E = 5e6 Pa, nu = 0.3, e = 0.8 with the LIGGGHTS damping form, mu = 0.5, gravity 9.81 -z,
 // 6 walls, skin 1e-4 m, dt 1e-6 s), settles for NSETTLE steps, checkpoints, then times NTIME
-// steps for each thread count from the same checkpoint.
-//   maic_bench_dem DATA NSETTLE NTIME THREADS...
+// steps for each thread count from the same checkpoint. --write FILE writes the settled state
+// (positions, velocities, angular velocities; the same data-file format, full precision) so that
+// LIGGGHTS can start from the same bed (compare_liggghts.sh).
+//   maic_bench_dem DATA NSETTLE NTIME [--write FILE] THREADS...
 // Output, one line per thread count:
 //   threads=T particles=N steps=S seconds=X us_per_particle_step=Y contacts_per_particle=C
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <iostream>
 #include <map>
@@ -40,7 +42,13 @@ int main(int argc, char** argv) {
   }
   const long nsettle = std::stol(argv[2]), ntime = std::stol(argv[3]);
   std::vector<int> threads;
-  for (int k = 4; k < argc; ++k) threads.push_back(std::stoi(argv[k]));
+  std::string write_to;
+  for (int k = 4; k < argc; ++k) {
+    if (std::string(argv[k]) == "--write" && k + 1 < argc)
+      write_to = argv[++k];
+    else
+      threads.push_back(std::stoi(argv[k]));
+  }
 
   Params p;
   p.model = NormalModel::HertzMindlin;
@@ -106,9 +114,11 @@ int main(int argc, char** argv) {
       id_index[id] = init.size();
       init.push_back(pi);
     } else if (sec == kVel) {
-      double vx, vy, vz;
+      double vx, vy, vz, wx = 0, wy = 0, wz = 0;
       if (!(ls >> id >> vx >> vy >> vz)) continue;
+      ls >> wx >> wy >> wz;
       init.at(id_index.at(id)).v = Eigen::Vector3d(vx, vy, vz);
+      init.at(id_index.at(id)).omega = Eigen::Vector3d(wx, wy, wz);
     }
   }
   p.threads = 1;  // settle on one thread (fastest on a loaded 2-core machine)
@@ -120,7 +130,9 @@ int main(int argc, char** argv) {
     sys.run(nsettle);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf(
-        "settle: particles=%d steps=%ld seconds=%.3f mean_z=%.5f ke=%.4e\n", sys.size(), nsettle, s,
+        "settle: particles=%d steps=%ld seconds=%.3f contacts_per_particle=%.3f mean_z=%.5f "
+        "ke=%.4e\n",
+        sys.size(), nsettle, s, 2.0 * static_cast<double>(sys.contact_pairs().size()) / sys.size(),
         [&] {
           double z = 0;
           for (int i = 0; i < sys.size(); ++i) z += sys.position(i).z();
@@ -128,6 +140,35 @@ int main(int argc, char** argv) {
         }(),
         sys.kinetic_energy());
     sys.save(ckpt);
+    if (!write_to.empty()) {
+      std::FILE* f = std::fopen(write_to.c_str(), "w");
+      if (!f) {
+        std::cerr << "cannot write " << write_to << "\n";
+        return 2;
+      }
+      std::fprintf(f,
+                   "settled by maic_bench_dem: %ld steps from %s\n\n%d atoms\n%zu atom types\n\n",
+                   nsettle, argv[1], sys.size(), p.species.size());
+      std::fprintf(
+          f, "%.17g %.17g xlo xhi\n%.17g %.17g ylo yhi\n%.17g %.17g zlo zhi\n\nAtoms # sphere\n\n",
+          p.box_lo.x(), p.box_hi.x(), p.box_lo.y(), p.box_hi.y(), p.box_lo.z(), p.box_hi.z());
+      std::map<int, int> species_type;
+      for (const auto& [type, s] : type_species) species_type[s] = type;
+      for (int i = 0; i < sys.size(); ++i) {
+        const Species& s = p.species[sys.species_of(i)];
+        const auto& x = sys.position(i);
+        std::fprintf(f, "%d %d %.17g %.17g %.17g %.17g %.17g\n", i + 1,
+                     species_type[sys.species_of(i)], 2.0 * s.radius, s.density, x.x(), x.y(),
+                     x.z());
+      }
+      std::fprintf(f, "\nVelocities\n\n");
+      for (int i = 0; i < sys.size(); ++i) {
+        const auto &v = sys.velocity(i), &w = sys.omega(i);
+        std::fprintf(f, "%d %.17g %.17g %.17g %.17g %.17g %.17g\n", i + 1, v.x(), v.y(), v.z(),
+                     w.x(), w.y(), w.z());
+      }
+      std::fclose(f);
+    }
   }
   const std::string blob = ckpt.str();
   for (int th : threads) {

@@ -41,6 +41,15 @@ HertzRun integrate_hertz(double c) {
   throw std::runtime_error("dem: Hertz restitution integration did not terminate");
 }
 
+// x^gamma for x in [0, 1]: the thesis's gamma = 1/3 by cbrt (the exact cube root, and cheaper
+// than pow), the ends without a call
+double power(double x, double gamma) {
+  if (x == 1.0 || gamma == 0.0) return 1.0;
+  if (x == 0.0) return 0.0;
+  if (gamma == 1.0 / 3.0) return std::cbrt(x);
+  return std::pow(x, gamma);
+}
+
 }  // namespace
 
 double hertz_restitution_from_c(double c, double* duration) {
@@ -165,10 +174,10 @@ Eigen::Vector3d walton_tangential(ContactHistory& h, const Eigen::Vector3d& n,
   double kt = 0.0;  // eq 6
   if (h.dir > 0) {
     const double den = limit - h.tstar;
-    if (den > 0.0) kt = k0 * std::pow(std::clamp(1.0 - (tcur - h.tstar) / den, 0.0, 1.0), gamma);
+    if (den > 0.0) kt = k0 * power(std::clamp(1.0 - (tcur - h.tstar) / den, 0.0, 1.0), gamma);
   } else {
     const double den = limit + h.tstar;
-    if (den > 0.0) kt = k0 * std::pow(std::clamp(1.0 - (h.tstar - tcur) / den, 0.0, 1.0), gamma);
+    if (den > 0.0) kt = k0 * power(std::clamp(1.0 - (h.tstar - tcur) / den, 0.0, 1.0), gamma);
   }
   double tpar = tcur + kt * dpar;  // eq 12
   if (dpar < 0.0 && tpar < 0.0) {  // eq 13: reversal
@@ -219,10 +228,10 @@ ContactResult contact_force(const Params& p, const PairCoeffs& c, ContactHistory
     Eigen::Vector3d ft = st * s + gt * vt;
     const double lim = c.friction * std::max(r.fn, 0.0);
     double ftn = ft.norm();
-    if (ftn > lim) {
+    if (ftn > lim) {  // sliding: cap at mu F_N, and keep the spring consistent with the cap
       ft *= (ftn > 0.0 ? lim / ftn : 0.0);
       ftn = lim;
-      s = (ft - gt * vt) / st;
+      s = (ft - gt * vt) * (1.0 / st);
     }
     h.t = s;
     r.ft = ft;

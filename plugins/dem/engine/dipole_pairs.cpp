@@ -6,101 +6,131 @@ namespace maic::dem {
 
 namespace {
 
-// Cut = false (no cutoff, the default) leaves the inner loop branch-free, so that GCC vectorises
-// it (with -fno-math-errno for the square root; see plugins/dem/CMakeLists.txt).
+// The pairs (a, b) for b in (a, nm) into slots s0 + (b - a - 1). Cut = false (no cutoff, the
+// default) leaves the loop branch-free, so that GCC vectorises it (with -fno-math-errno for the
+// square root; see plugins/dem/CMakeLists.txt).
+struct Row {
+  const double *px, *py, *pz, *mx, *my, *mz;
+  double *gx, *gy, *gz, *ax, *ay, *az, *bx, *by, *bz;
+};
+
 template <bool Cut>
-void pairs(int nm, double rc2, const double* __restrict px, const double* __restrict py,
-           const double* __restrict pz, const double* __restrict mx, const double* __restrict my,
-           const double* __restrict mz, double* __restrict fx, double* __restrict fy,
-           double* __restrict fz, double* __restrict tx, double* __restrict ty,
-           double* __restrict tz) {
+void row_pairs(const Row& w, int a, int nm, double rc2) {
   constexpr double k = kMu0 / (4.0 * 3.14159265358979323846);
   (void)rc2;
-  for (int a = 0; a < nm; ++a) {
-    const double xa = px[a], ya = py[a], za = pz[a], ma = mx[a], mb = my[a], mc = mz[a];
-    double sfx = 0.0, sfy = 0.0, sfz = 0.0, stx = 0.0, sty = 0.0, stz = 0.0;
-#pragma omp simd reduction(+ : sfx, sfy, sfz, stx, sty, stz)
-    for (int b = a + 1; b < nm; ++b) {
-      // r = x_a - x_b; see dipole_pair for the formulas
-      const double rx = xa - px[b], ry = ya - py[b], rz = za - pz[b];
-      const double r2 = rx * rx + ry * ry + rz * rz;
-      const double ir2 = 1.0 / r2;
-      double c = k * ir2 * std::sqrt(ir2);
-      if constexpr (Cut) c = r2 < rc2 ? c : 0.0;        // a compare keeps GCC from vectorising
-      const double nx = mx[b], ny = my[b], nz = mz[b];  // m_b
-      const double da = ma * rx + mb * ry + mc * rz;    // m_a . r
-      const double db = nx * rx + ny * ry + nz * rz;    // m_b . r
-      const double mm = ma * nx + mb * ny + mc * nz;
-      const double cf = 3.0 * c * ir2, cr = mm - 5.0 * da * db * ir2;
-      const double gx = cf * (da * nx + db * ma + cr * rx);
-      const double gy = cf * (da * ny + db * mb + cr * ry);
-      const double gz = cf * (da * nz + db * mc + cr * rz);
-      // m_a x m_b, m_a x r, m_b x r
-      const double qx = mb * nz - mc * ny, qy = mc * nx - ma * nz, qz = ma * ny - mb * nx;
-      const double ax = mb * rz - mc * ry, ay = mc * rx - ma * rz, az = ma * ry - mb * rx;
-      const double bx = ny * rz - nz * ry, by = nz * rx - nx * rz, bz = nx * ry - ny * rx;
-      const double sa = 3.0 * db * ir2, sb = 3.0 * da * ir2;
-      sfx += gx;
-      sfy += gy;
-      sfz += gz;
-      stx += c * (sa * ax - qx);
-      sty += c * (sa * ay - qy);
-      stz += c * (sa * az - qz);
-      fx[b] -= gx;
-      fy[b] -= gy;
-      fz[b] -= gz;
-      tx[b] += c * (sb * bx + qx);
-      ty[b] += c * (sb * by + qy);
-      tz[b] += c * (sb * bz + qz);
-    }
-    fx[a] += sfx;
-    fy[a] += sfy;
-    fz[a] += sfz;
-    tx[a] += stx;
-    ty[a] += sty;
-    tz[a] += stz;
+  const double* __restrict px = w.px;
+  const double* __restrict py = w.py;
+  const double* __restrict pz = w.pz;
+  const double* __restrict mx = w.mx;
+  const double* __restrict my = w.my;
+  const double* __restrict mz = w.mz;
+  double* __restrict gx = w.gx;
+  double* __restrict gy = w.gy;
+  double* __restrict gz = w.gz;
+  double* __restrict tax = w.ax;
+  double* __restrict tay = w.ay;
+  double* __restrict taz = w.az;
+  double* __restrict tbx = w.bx;
+  double* __restrict tby = w.by;
+  double* __restrict tbz = w.bz;
+  const double xa = px[a], ya = py[a], za = pz[a], ma = mx[a], mb = my[a], mc = mz[a];
+  const int base = -(a + 1);  // slot of b is b + base (row pointers start at the row's slot 0)
+#pragma omp simd
+  for (int b = a + 1; b < nm; ++b) {
+    // r = x_a - x_b; the formulas of the header
+    const double rx = xa - px[b], ry = ya - py[b], rz = za - pz[b];
+    const double r2 = rx * rx + ry * ry + rz * rz;
+    const double ir2 = 1.0 / r2;
+    double c = k * ir2 * std::sqrt(ir2);
+    if constexpr (Cut) c = r2 < rc2 ? c : 0.0;        // a compare keeps GCC from vectorising
+    const double nx = mx[b], ny = my[b], nz = mz[b];  // m_b
+    const double da = ma * rx + mb * ry + mc * rz;    // m_a . r
+    const double db = nx * rx + ny * ry + nz * rz;    // m_b . r
+    const double mm = ma * nx + mb * ny + mc * nz;
+    const double cf = 3.0 * c * ir2, cr = mm - 5.0 * da * db * ir2;
+    // m_a x m_b, m_a x r, m_b x r
+    const double qx = mb * nz - mc * ny, qy = mc * nx - ma * nz, qz = ma * ny - mb * nx;
+    const double ux = mb * rz - mc * ry, uy = mc * rx - ma * rz, uz = ma * ry - mb * rx;
+    const double vx = ny * rz - nz * ry, vy = nz * rx - nx * rz, vz = nx * ry - ny * rx;
+    const double sa = 3.0 * db * ir2, sb = 3.0 * da * ir2;
+    const int s = b + base;
+    gx[s] = cf * (da * nx + db * ma + cr * rx);
+    gy[s] = cf * (da * ny + db * mb + cr * ry);
+    gz[s] = cf * (da * nz + db * mc + cr * rz);
+    tax[s] = c * (sa * ux - qx);
+    tay[s] = c * (sa * uy - qy);
+    taz[s] = c * (sa * uz - qz);
+    tbx[s] = c * (sb * vx + qx);
+    tby[s] = c * (sb * vy + qy);
+    tbz[s] = c * (sb * vz + qz);
   }
 }
 
 }  // namespace
 
+void DipolePairs::resize(int nm, double cutoff) {
+  nm_ = nm;
+  cut_ = !std::isinf(cutoff);
+  rc2_ = cutoff * cutoff;
+  for (auto* v : {&px_, &py_, &pz_, &mx_, &my_, &mz_}) v->resize(static_cast<std::size_t>(nm));
+  const std::size_t np = offset(nm);
+  for (auto* v : {&gx_, &gy_, &gz_, &ax_, &ay_, &az_, &bx_, &by_, &bz_}) v->resize(np);
+}
+
+void DipolePairs::set(int a, const Eigen::Vector3d& x, const Eigen::Vector3d& m) {
+  px_[a] = x.x();
+  py_[a] = x.y();
+  pz_[a] = x.z();
+  mx_[a] = m.x();
+  my_[a] = m.y();
+  mz_[a] = m.z();
+}
+
+void DipolePairs::row(int a) {
+  const std::size_t s0 = offset(a);
+  const Row w{px_.data(),      py_.data(),      pz_.data(),      mx_.data(),      my_.data(),
+              mz_.data(),      gx_.data() + s0, gy_.data() + s0, gz_.data() + s0, ax_.data() + s0,
+              ay_.data() + s0, az_.data() + s0, bx_.data() + s0, by_.data() + s0, bz_.data() + s0};
+  if (cut_)
+    row_pairs<true>(w, a, nm_, rc2_);
+  else
+    row_pairs<false>(w, a, nm_, rc2_);
+}
+
+void DipolePairs::sum(int a, Eigen::Vector3d& f, Eigen::Vector3d& t) const {
+  double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
+  for (int b = 0; b < a; ++b) {  // pairs (b, a): a is the second member
+    const std::size_t s = offset(b) + static_cast<std::size_t>(a - b - 1);
+    fx -= gx_[s];
+    fy -= gy_[s];
+    fz -= gz_[s];
+    tx += bx_[s];
+    ty += by_[s];
+    tz += bz_[s];
+  }
+  const std::size_t s0 = offset(a);
+  for (std::size_t s = s0; s < s0 + static_cast<std::size_t>(nm_ - a - 1); ++s) {
+    fx += gx_[s];
+    fy += gy_[s];
+    fz += gz_[s];
+    tx += ax_[s];
+    ty += ay_[s];
+    tz += az_[s];
+  }
+  f = Eigen::Vector3d(fx, fy, fz);
+  t = Eigen::Vector3d(tx, ty, tz);
+}
+
 void DipolePairs::compute(const std::vector<Eigen::Vector3d>& x,
                           const std::vector<Eigen::Vector3d>& m, double cutoff,
                           std::vector<Eigen::Vector3d>& f, std::vector<Eigen::Vector3d>& t) {
   const int nm = static_cast<int>(x.size());
-  for (auto* v : {&px_, &py_, &pz_, &mx_, &my_, &mz_}) v->resize(static_cast<std::size_t>(nm));
-  for (auto* v : {&fx_, &fy_, &fz_, &tx_, &ty_, &tz_}) v->assign(static_cast<std::size_t>(nm), 0.0);
-  for (int a = 0; a < nm; ++a) {
-    px_[a] = x[a].x();
-    py_[a] = x[a].y();
-    pz_[a] = x[a].z();
-    mx_[a] = m[a].x();
-    my_[a] = m[a].y();
-    mz_[a] = m[a].z();
-  }
-  const double rc2 = cutoff * cutoff;
-  double* __restrict fx = fx_.data();
-  double* __restrict fy = fy_.data();
-  double* __restrict fz = fz_.data();
-  double* __restrict tx = tx_.data();
-  double* __restrict ty = ty_.data();
-  double* __restrict tz = tz_.data();
-  const double* __restrict px = px_.data();
-  const double* __restrict py = py_.data();
-  const double* __restrict pz = pz_.data();
-  const double* __restrict mx = mx_.data();
-  const double* __restrict my = my_.data();
-  const double* __restrict mz = mz_.data();
-  if (std::isinf(cutoff))
-    pairs<false>(nm, rc2, px, py, pz, mx, my, mz, fx, fy, fz, tx, ty, tz);
-  else
-    pairs<true>(nm, rc2, px, py, pz, mx, my, mz, fx, fy, fz, tx, ty, tz);
+  resize(nm, cutoff);
+  for (int a = 0; a < nm; ++a) set(a, x[a], m[a]);
+  for (int a = 0; a < nm; ++a) row(a);
   f.resize(static_cast<std::size_t>(nm));
   t.resize(static_cast<std::size_t>(nm));
-  for (int a = 0; a < nm; ++a) {
-    f[a] = Eigen::Vector3d(fx[a], fy[a], fz[a]);
-    t[a] = Eigen::Vector3d(tx[a], ty[a], tz[a]);
-  }
+  for (int a = 0; a < nm; ++a) sum(a, f[a], t[a]);
 }
 
 }  // namespace maic::dem

@@ -392,20 +392,25 @@ ContactResult touch(const Params& p, const PairCoeffs& c, ContactHistory& h, Con
 }
 
 // q <- exp(dt w / 2) q for a constant space-frame w over the step. sin and cos of the half
-// angle h = |w| dt / 2 by their Taylor series in h^2 below h = 0.05 (the first omitted terms are
-// < 3e-20 relative, below double rounding), which covers every step of a DEM run (h ~ 1e-4)
-// without a square root or libm call; libm above. The product is renormalised by one Newton step
-// for 1/|q| (|q|^2 - 1 is ~1e-16, so one step is exact to rounding).
-void rotate(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
+// angle h = |w| dt / 2 by their Taylor series in h^2 (no square root or libm call): to h^4
+// below h = 1e-3 and to h^8 below h = 0.05, where the first omitted terms are < 3e-20
+// relative, below double rounding; libm above. Every step of a DEM run is in the first range
+// (h ~ 1e-4). The product is renormalised by one Newton step for 1/|q| (|q|^2 - 1 is ~1e-16,
+// so one step is exact to rounding).
+inline void rotate(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
   const double wn2 = w.squaredNorm();
   if (!(wn2 > 0.0)) return;
   const double h2 = 0.25 * dt * dt * wn2;
   double s_over_w, c;  // sin(h) / |w|, cos(h)
-  if (h2 < 0.0025) {
-    // Horner forms of sin(h)/h and cos(h) to h^8 (constants: 1/3!, 1/5!, ... as products, since
-    // the compiler may not turn a division by 6.0 into a multiplication)
-    constexpr double s3 = -1.0 / 6.0, s5 = 1.0 / 120.0, s7 = -1.0 / 5040.0, s9 = 1.0 / 362880.0;
-    constexpr double c2 = -0.5, c4 = 1.0 / 24.0, c6 = -1.0 / 720.0, c8 = 1.0 / 40320.0;
+  // Horner forms of sin(h)/h and cos(h) (the constants 1/3!, 1/5!, ... as products: the
+  // compiler may not turn a division by 6.0 into a multiplication)
+  constexpr double s3 = -1.0 / 6.0, s5 = 1.0 / 120.0, s7 = -1.0 / 5040.0, s9 = 1.0 / 362880.0;
+  constexpr double c2 = -0.5, c4 = 1.0 / 24.0, c6 = -1.0 / 720.0, c8 = 1.0 / 40320.0;
+  const bool small = h2 < 0.0025;
+  if (h2 < 1e-6) {
+    s_over_w = 0.5 * dt * (1.0 + h2 * (s3 + h2 * s5));
+    c = 1.0 + h2 * (c2 + h2 * c4);
+  } else if (small) {
     s_over_w = 0.5 * dt * (1.0 + h2 * (s3 + h2 * (s5 + h2 * (s7 + h2 * s9))));
     c = 1.0 + h2 * (c2 + h2 * (c4 + h2 * (c6 + h2 * c8)));
   } else {
@@ -415,7 +420,7 @@ void rotate(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
   }
   const Eigen::Vector3d ax = w * s_over_w;
   q = Eigen::Quaterniond(c, ax.x(), ax.y(), ax.z()) * q;
-  if (h2 < 0.0025)
+  if (small)
     q.coeffs() *= 0.5 * (3.0 - q.coeffs().squaredNorm());
   else
     q.normalize();
@@ -435,27 +440,6 @@ int thread_num() {
 }
 
 }  // namespace
-
-void System::magnet_forces(double t) {
-  const std::size_t nm = magnets_.size();
-  mx_.resize(nm);
-  mm_.resize(nm);
-  for (std::size_t k = 0; k < nm; ++k) {
-    mx_[k] = x_[magnets_[k]];
-    mm_[k] = q_[magnets_[k]] * mb_[magnets_[k]];
-  }
-  if (p_.dipole_dipole) {
-    dipoles_.compute(mx_, mm_, p_.dipole_cutoff, mf_, mt_);
-  } else {
-    mf_.assign(nm, Eigen::Vector3d::Zero());
-    mt_.assign(nm, Eigen::Vector3d::Zero());
-  }
-  if (field_.active())
-    for (std::size_t k = 0; k < nm; ++k) {
-      mt_[k] += mm_[k].cross(field_.B(mx_[k], t));                       // thesis eq 4.16 / 4.20
-      if (!field_.uniform()) mf_[k] += field_.force(mm_[k], mx_[k], t);  // thesis eq 4.19
-    }
-}
 
 void System::pair_forces(long stepno, double t, std::vector<EndRec>& ended, double& ratio) {
   const int np = static_cast<int>(pi_.size());
@@ -480,7 +464,7 @@ void System::pair_forces(long stepno, double t, std::vector<EndRec>& ended, doub
     }
     Eigen::Vector3d fo = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
     const double r = std::sqrt(r2);
-    const Eigen::Vector3d nrm = d / r;
+    const Eigen::Vector3d nrm = d * (1.0 / r);
     const double alpha = rs - r;
     const PairCoeffs& c = pair_coeffs(sp_[i], sp_[j]);
     if (alpha > 0.0) {
@@ -529,7 +513,14 @@ void System::advance(long nsteps) {
   tbad_.assign(nt, n);
   tmoved_.assign(nt, 0);
   const bool init = !forces_valid_;
-  const bool has_magnets = !magnets_.empty();
+  const int nmag = static_cast<int>(magnets_.size());
+  const bool dd = p_.dipole_dipole && nmag > 1;
+  if (dd) {  // positions and space-frame moments; the drift keeps them current
+    if (dipoles_.size() != nmag) dipoles_.resize(nmag, p_.dipole_cutoff);
+    for (int k = 0; k < nmag; ++k)
+      dipoles_.set(k, x_[magnets_[k]], q_[magnets_[k]] * mb_[magnets_[k]]);
+  }
+  const bool field_on = field_.active(), field_uniform = field_.uniform();
   const long step0 = step_;
   long done = 0;  // steps completed (written by one thread at the end)
 
@@ -550,6 +541,7 @@ void System::advance(long nsteps) {
       x_[i] += dt * v_[i];
       rotate(q_[i], w_[i], dt);
       if ((x_[i] - xref_[i]).squaredNorm() > lim) tmoved_[tid] = 1;
+      if (dd && mag_index_[i] >= 0) dipoles_.set(mag_index_[i], x_[i], q_[i] * mb_[i]);
     };
     auto any_moved = [&]() {
       int m = 0;
@@ -560,14 +552,18 @@ void System::advance(long nsteps) {
     // Forces at step stepno (time t) from the pair list; kick: finish the step (second half kick,
     // finiteness check); fuse: then start the next step (first half kick, drift).
     auto forces = [&](long stepno, double t, bool kick, bool fuse) {
-      if (has_magnets) {
-#pragma omp single nowait
-        magnet_forces(t);
+      if (dd) {  // the dipole pairs, row by row (rows shorten with a: dynamic)
+#pragma omp for schedule(dynamic, 2) nowait
+        for (int a = 0; a < nmag; ++a) dipoles_.row(a);
       }
+      // a uniform field: once per step and thread
+      const Eigen::Vector3d Bu = field_on && field_uniform ? field_.B(Eigen::Vector3d::Zero(), t)
+                                                           : Eigen::Vector3d::Zero();
       pair_forces(stepno, t, ended, ratio);
 #pragma omp barrier
       tmoved_[tid] = 0;  // every thread read the flags before the barrier above
-#pragma omp for schedule(static)
+      // dynamic: the magnets (the first particles, as a rule) cost more than the rest
+#pragma omp for schedule(dynamic, 64)
       for (int i = 0; i < n; ++i) {
         Eigen::Vector3d F = Eigen::Vector3d::Zero(), Tt = Eigen::Vector3d::Zero();
         for (int k = own_begin_[i]; k < own_begin_[i + 1]; ++k)
@@ -635,8 +631,17 @@ void System::advance(long nsteps) {
         F += mass_[i] * g;
         const int mi = mag_index_[i];
         if (mi >= 0) {
-          F += mf_[mi];
-          T += mt_[mi];
+          if (dd) {
+            Eigen::Vector3d fd, td;
+            dipoles_.sum(mi, fd, td);
+            F += fd;
+            T += td;
+          }
+          if (field_on) {
+            const Eigen::Vector3d m = q_[i] * mb_[i];
+            T += m.cross(field_uniform ? Bu : field_.B(xi, t));  // thesis eq 4.16 / 4.20
+            if (!field_uniform) F += field_.force(m, xi, t);     // thesis eq 4.19
+          }
         }
         f_[i] = F;
         tq_[i] = T;

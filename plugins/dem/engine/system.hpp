@@ -19,8 +19,8 @@
 // Threads (OpenMP): run(n) is one parallel region for all n steps. Pair forces are computed per
 // pair (each pair owns its history and output slot), then each particle sums its pairs in a fixed
 // order (own pairs by index, then pairs where it is second). Magnet–magnet forces: all pairs
-// among the magnets, each pair once, in a fixed order by one thread while the others start on the
-// contacts (dipole_pairs.hpp; O(M^2), intended for M up to a few hundred). The result is BITWISE
+// among the magnets, each pair once into its own slot, summed per magnet in a fixed order
+// (dipole_pairs.hpp; O(M^2), intended for M up to a few hundred). The result is BITWISE
 // identical for any thread count, and for any skin.
 #pragma once
 
@@ -132,7 +132,6 @@ class System {
   void advance(long nsteps);  // nsteps velocity-Verlet steps in one OpenMP region
   // pair forces into pf_/pt_ (orphaned worksharing: called inside advance's region)
   void pair_forces(long stepno, double t, std::vector<EndRec>& ended, double& ratio);
-  void magnet_forces(double t);  // dipole–dipole (serial, fixed order) and the field at t
   void sample_diagnostics();
   int coeff_index(int si, int sj) const { return si * (ns_ + 1) + (sj < 0 ? ns_ : sj); }
   void finish_record(CollisionRecord& r, int si, int sj, const ContactLog& lg, double vn_end,
@@ -175,9 +174,7 @@ class System {
   long builds_ = 0;
   double max_ratio_ = 0.0;
 
-  // magnets: space-frame moments, positions, dipole forces and torques, field at this step
-  std::vector<Eigen::Vector3d> mx_, mm_, mf_, mt_;
-  DipolePairs dipoles_;
+  DipolePairs dipoles_;  // magnet–magnet pairs
 
   std::vector<std::vector<EndRec>> tend_;  // per thread
   std::vector<double> tratio_;             // per thread

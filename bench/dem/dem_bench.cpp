@@ -5,7 +5,9 @@
 // steps for each thread count from the same checkpoint. --write FILE writes the settled state
 // (positions, velocities, angular velocities; the same data-file format, full precision) so that
 // LIGGGHTS can start from the same bed (compare_liggghts.sh).
-//   maic_bench_dem DATA NSETTLE NTIME [--write FILE] THREADS...
+// Orientations are integrated for the magnets only (Params::rotate_all = false), since LIGGGHTS'
+// nve/sphere does not track them either; --rotate-all integrates every sphere's.
+//   maic_bench_dem DATA NSETTLE NTIME [--write FILE] [--rotate-all] THREADS...
 // Output, one line per thread count:
 //   threads=T particles=N steps=S seconds=X us_per_particle_step=Y contacts_per_particle=C
 #include <chrono>
@@ -43,9 +45,12 @@ int main(int argc, char** argv) {
   const long nsettle = std::stol(argv[2]), ntime = std::stol(argv[3]);
   std::vector<int> threads;
   std::string write_to;
+  bool rotate_all = false;
   for (int k = 4; k < argc; ++k) {
     if (std::string(argv[k]) == "--write" && k + 1 < argc)
       write_to = argv[++k];
+    else if (std::string(argv[k]) == "--rotate-all")
+      rotate_all = true;
     else
       threads.push_back(std::stoi(argv[k]));
   }
@@ -56,6 +61,7 @@ int main(int argc, char** argv) {
   p.dt = 1e-6;
   p.skin = 1e-4;
   p.collision_log = false;
+  p.rotate_all = rotate_all;
   p.dt_safety = 20.0;
   p.v_ref = 0.5;  // impact speeds in the settling / dense cases stay below ~0.5 m/s
   Material mat;   // defaults: E 5e6, nu 0.3, e 0.8, mu 0.5

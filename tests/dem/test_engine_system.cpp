@@ -121,16 +121,18 @@ TEST(DemSystem, SameSeedIsBitwiseIdentical) {
 }
 
 TEST(DemSystem, OneAndTwoThreadsBitwiseIdentical) {
-  // pair forces are per pair, particle sums in a fixed order: identical bits for any count
+  // every particle sums its pair forces in the order of a serial pass over the pairs, whatever
+  // the thread count (pairs across thread ranges are evaluated apart): identical bits for 1, 2
+  // and 3 threads
   for (NormalModel m : {NormalModel::WaltonBraun, NormalModel::HertzMindlin}) {
-    System a(mixture(m, 1)), b(mixture(m, 2));
-    a.insert_random({10, 600}, 9);
-    b.insert_random({10, 600}, 9);
-    kick(a);
-    kick(b);
-    a.run(1500);
-    b.run(1500);
+    System a(mixture(m, 1)), b(mixture(m, 2)), c(mixture(m, 3));
+    for (System* s : {&a, &b, &c}) {
+      s->insert_random({10, 600}, 9);
+      kick(*s);
+      s->run(1500);
+    }
     EXPECT_TRUE(same_state(a, b));
+    EXPECT_TRUE(same_state(a, c));
     EXPECT_GT(a.collisions().size(), 0u);
   }
 }

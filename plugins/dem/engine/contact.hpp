@@ -18,6 +18,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
 
 #include "engine/params.hpp"
 
@@ -82,10 +84,11 @@ Eigen::Vector3d walton_tangential(ContactHistory& h, const Eigen::Vector3d& n,
                                   const Eigen::Vector3d& ds, double fn, double k0, double mu,
                                   double gamma);
 
-// Full contact: normal + tangential, for the selected model. dt [s].
-ContactResult contact_force(const Params& p, const PairCoeffs& c, ContactHistory& h,
-                            const Eigen::Vector3d& n, double alpha, const Eigen::Vector3d& vc,
-                            double dt);
+// Full contact: normal + tangential, for the selected model. dt [s]. Inline (defined below): it
+// runs once per contact per step.
+inline ContactResult contact_force(const Params& p, const PairCoeffs& c, ContactHistory& h,
+                                   const Eigen::Vector3d& n, double alpha,
+                                   const Eigen::Vector3d& vc, double dt);
 
 // Elastic energy stored in the normal spring [J] (WB: recoverable part; Hertz: 8/15 E* sqrt(R*)
 // alpha^{5/2}).
@@ -99,5 +102,54 @@ double hertz_restitution_from_c(double c, double* duration = nullptr);
 double hertz_c_exact(double e);
 // LIGGGHTS closed form expressed as the same c: c = sqrt(5) |ln e| / sqrt(ln^2 e + pi^2).
 double hertz_c_liggghts(double e);
+
+inline ContactResult contact_force(const Params& p, const PairCoeffs& c, ContactHistory& h,
+                                   const Eigen::Vector3d& n, double alpha,
+                                   const Eigen::Vector3d& vc, double dt) {
+  ContactResult r;
+  const double vn = vc.dot(n);
+  const Eigen::Vector3d vt = vc - vn * n;
+  if (p.model == NormalModel::WaltonBraun) {
+    r.fn = walton_braun_normal(h, alpha, c.k1, c.k2);
+    r.ft = walton_tangential(h, n, vt * dt, r.fn, c.k0, c.friction, p.walton_gamma);
+    r.ftn = r.ft.norm();
+  } else {
+    // Hertz normal with damping (Hertz 1882; Tsuji et al. 1992; LIGGGHTS 'hertz'):
+    //   S_n = 2 E* sqrt(R* alpha), k_n = 4/3 E* sqrt(R* alpha) [N/m],
+    //   F_n = k_n alpha - gamma_n vn, gamma_n = 2 sqrt(5/6) beta sqrt(S_n m*) [N s/m]
+    // Mindlin tangential (Mindlin 1949, no-slip stiffness): S_t = 8 G* sqrt(R* alpha) [N/m],
+    //   shear history s += vt dt (rotated into the tangent plane, magnitude kept),
+    //   F_t = S_t s + gamma_t vt, gamma_t = 2 sqrt(5/6) beta sqrt(S_t m*), |F_t| <= mu F_n.
+    const double sq = std::sqrt(c.r_eff * alpha);
+    const double st = 8.0 * c.g_eff * sq;
+    const double kn = 4.0 / 3.0 * c.e_eff * sq;
+    // gamma_n = 2 sqrt(5/6) beta sqrt(S_n m*) = gn_c (R* alpha)^(1/4), gamma_t likewise
+    const double q4 = std::sqrt(sq);
+    const double gn = c.gn_c * q4;
+    const double gt = c.gt_c * q4;
+    r.fn = kn * alpha - gn * vn;
+    // rotate the shear history into the current tangent plane, keeping its magnitude
+    Eigen::Vector3d s = h.t;
+    const double s2 = s.squaredNorm();
+    s -= n * n.dot(s);
+    const double sp2 = s.squaredNorm();
+    if (sp2 > 0.0) s *= std::sqrt(s2 / sp2);
+    s += vt * dt;
+    Eigen::Vector3d ft = st * s + gt * vt;
+    const double lim = c.friction * std::max(r.fn, 0.0);
+    double ftn = ft.norm();
+    if (ftn > lim) {  // sliding: cap at mu F_N, and keep the spring consistent with the cap
+      ft *= (ftn > 0.0 ? lim / ftn : 0.0);
+      ftn = lim;
+      s = (ft - gt * vt) * (1.0 / st);
+    }
+    h.t = s;
+    r.ft = ft;
+    r.ftn = ftn;
+  }
+  h.fn_prev = std::max(r.fn, 0.0);
+  r.force_i = -r.fn * n + r.ft;
+  return r;
+}
 
 }  // namespace maic::dem

@@ -92,6 +92,11 @@ struct Params {
   double skin = 1e-4;       // neighbour-list skin [m]
   int threads = 0;          // OpenMP threads (0: runtime default)
   bool collision_log = true;
+  // Integrate the orientation of every sphere (true) or only of the magnets (false). A sphere's
+  // orientation does not enter its dynamics (isotropic inertia, no dipole); LIGGGHTS' and
+  // LAMMPS' nve/sphere do not track it. false saves ~10 % of a step of non-magnetic spheres and
+  // leaves their orientation() at its initial value.
+  bool rotate_all = true;
 };
 
 // Explicit placement of one particle.

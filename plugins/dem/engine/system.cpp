@@ -334,17 +334,10 @@ void System::build_neighbours() {
   pj_.swap(npj_);
   ph_.swap(nph_);
   pl_.swap(npl_);
-  // CSR of the pairs where a particle is the second member (pair-index order)
-  const int n = size();
-  second_begin_.assign(static_cast<std::size_t>(n) + 1, 0);
-  for (std::size_t k = 0; k < np; ++k) ++second_begin_[pj_[k] + 1];
-  for (int i = 0; i < n; ++i) second_begin_[i + 1] += second_begin_[i];
-  second_.resize(np);
-  fill_.assign(second_begin_.begin(), second_begin_.end() - 1);
-  for (std::size_t k = 0; k < np; ++k) second_[fill_[pj_[k]]++] = static_cast<int>(k);
   pf_.resize(np);
   pt_.resize(np);
   pfl_.assign(np, 0);
+  partition_threads_ = 0;  // thread ranges and cross pairs follow the list
   xref_ = x_;
   ++builds_;
 }
@@ -441,60 +434,126 @@ int thread_num() {
 
 }  // namespace
 
-void System::pair_forces(long stepno, double t, std::vector<EndRec>& ended, double& ratio) {
-  const int np = static_cast<int>(pi_.size());
-  const bool vdw = p_.hamaker > 0.0;
-  const double vdw_cut = p_.vdw_cutoff, zmin = p_.vdw_min_sep, A = p_.hamaker;
+// One neighbour pair: contact (history, collision record) and vdW. Returns false when the pair
+// exerts no force this step (fo, to untouched).
+inline bool System::pair_force(int k, long stepno, double t, std::vector<EndRec>& ended,
+                               double& ratio, Eigen::Vector3d& fo, Eigen::Vector3d& to) {
+  const int i = pi_[k], j = pj_[k];
+  const Eigen::Vector3d d = x_[j] - x_[i];
+  const double r2 = d.squaredNorm();
+  const double rs = rad_[i] + rad_[j];
+  const double rc = rs + range_extra_;
+  // ph_ is read for every pair, far ones too: a sequential stream that the hardware prefetches
+  // (a separate "active" byte array, reading only the histories in range, measured 1.6x slower
+  // on the dense 20,000-sphere case)
+  ContactHistory& h = ph_[k];
+  if (!(r2 < rc * rc) && !h.active) return false;
+  fo.setZero();
+  to.setZero();
+  const double r = std::sqrt(r2);
+  const Eigen::Vector3d nrm = d * (1.0 / r);
+  const double alpha = rs - r;
+  const PairCoeffs& c = pair_coeffs(sp_[i], sp_[j]);
   const bool logc = p_.collision_log;
-  const std::uint64_t stride = static_cast<std::uint64_t>(size()) + 6;
-#pragma omp for schedule(dynamic, 512) nowait
-  for (int k = 0; k < np; ++k) {
-    const int i = pi_[k], j = pj_[k];
-    const Eigen::Vector3d d = x_[j] - x_[i];
-    const double r2 = d.squaredNorm();
-    const double rs = rad_[i] + rad_[j];
-    const double rc = rs + range_extra_;
-    // ph_ is read for every pair, far ones too: a sequential stream that the hardware
-    // prefetches (a separate "active" byte array, reading only the histories in range, measured
-    // 1.6x slower on the dense 20,000-sphere case)
-    ContactHistory& h = ph_[k];
-    if (!(r2 < rc * rc) && !h.active) {
-      pfl_[k] = 0;
-      continue;
-    }
-    Eigen::Vector3d fo = Eigen::Vector3d::Zero(), to = Eigen::Vector3d::Zero();
-    const double r = std::sqrt(r2);
-    const Eigen::Vector3d nrm = d * (1.0 / r);
-    const double alpha = rs - r;
-    const PairCoeffs& c = pair_coeffs(sp_[i], sp_[j]);
-    if (alpha > 0.0) {
+  if (alpha > 0.0) {
+    const Eigen::Vector3d vc =
+        (v_[j] - rad_[j] * w_[j].cross(nrm)) - (v_[i] + rad_[i] * w_[i].cross(nrm));
+    const ContactResult res = touch(p_, c, h, logc ? &pl_[k] : nullptr, nrm, alpha, vc, t, ratio);
+    fo = res.force_i;
+    to = nrm.cross(res.ft);
+  } else if (h.active) {
+    if (logc) {
       const Eigen::Vector3d vc =
           (v_[j] - rad_[j] * w_[j].cross(nrm)) - (v_[i] + rad_[i] * w_[i].cross(nrm));
-      const ContactResult res = touch(p_, c, h, logc ? &pl_[k] : nullptr, nrm, alpha, vc, t, ratio);
-      fo = res.force_i;
-      to = nrm.cross(res.ft);
-    } else if (h.active) {
-      if (logc) {
-        const Eigen::Vector3d vc =
-            (v_[j] - rad_[j] * w_[j].cross(nrm)) - (v_[i] + rad_[i] * w_[i].cross(nrm));
-        EndRec e{
-            stepno, static_cast<std::uint64_t>(i) * stride + static_cast<std::uint64_t>(j), {}};
-        e.r.i = i;
-        e.r.j = j;
-        finish_record(e.r, sp_[i], sp_[j], pl_[k], vc.dot(nrm), c, t);
-        ended.push_back(std::move(e));
-      }
-      h = ContactHistory{};
+      const std::uint64_t stride = static_cast<std::uint64_t>(size()) + 6;
+      EndRec e{stepno, static_cast<std::uint64_t>(i) * stride + static_cast<std::uint64_t>(j), {}};
+      e.r.i = i;
+      e.r.j = j;
+      finish_record(e.r, sp_[i], sp_[j], pl_[k], vc.dot(nrm), c, t);
+      ended.push_back(std::move(e));
     }
-    if (vdw && -alpha < vdw_cut) {
-      // thesis eq 4.3 (Hamaker 1937): F = A R1 R2 / (6 z^2 (R1 + R2)), attractive [N]
-      const double z = std::max(-alpha, zmin);
-      fo += A * c.r_eff / (6.0 * z * z) * nrm;
-    }
-    pf_[k] = fo;
-    pt_[k] = to;
-    pfl_[k] = 1;
+    h = ContactHistory{};
   }
+  if (p_.hamaker > 0.0 && -alpha < p_.vdw_cutoff) {
+    // thesis eq 4.3 (Hamaker 1937): F = A R1 R2 / (6 z^2 (R1 + R2)), attractive [N]
+    const double z = std::max(-alpha, p_.vdw_min_sep);
+    fo += p_.hamaker * c.r_eff / (6.0 * z * z) * nrm;
+  }
+  return true;
+}
+
+// Pair forces summed per particle into sF_, sT_ in ONE order for any thread count: the order of
+// a serial loop over the pairs (k ascending) that adds each pair's force to i and subtracts it
+// from j as it goes. Particle j therefore receives its pairs (a, j), a < j, by a, then its own
+// pairs (j, b) by b. Thread t owns the particles [rb_[t], rb_[t+1]) and their pairs, and adds
+// directly when both members are its own; a pair whose j belongs to a later thread ("cross") is
+// evaluated first into pf_, pt_ (phase 1), and after a barrier (phase 2) every thread starts its
+// particles' sums with their cross terms (all from smaller k, so first in the serial order too),
+// then walks its pairs in order. One thread: no cross pairs, the serial loop itself.
+void System::pair_forces(long stepno, double t, std::vector<EndRec>& ended, double& ratio,
+                         std::size_t tid) {
+  for (const int k : xk_[tid]) pfl_[k] = pair_force(k, stepno, t, ended, ratio, pf_[k], pt_[k]);
+#pragma omp barrier
+  const int i0 = rb_[tid], i1 = rb_[tid + 1];
+  for (int j = i0; j < i1; ++j) {
+    Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
+    for (int x = xin_begin_[j]; x < xin_begin_[j + 1]; ++x) {
+      const int k = xin_[x];
+      if (pfl_[k]) {
+        F -= pf_[k];
+        T += pt_[k];
+      }
+    }
+    sF_[j] = F;
+    sT_[j] = T;
+  }
+  Eigen::Vector3d fo, to;
+  for (int k = own_begin_[i0]; k < own_begin_[i1]; ++k) {
+    const int i = pi_[k], j = pj_[k];
+    if (j >= i1) {  // cross: evaluated in phase 1
+      if (pfl_[k]) {
+        sF_[i] += pf_[k];
+        sT_[i] += pt_[k];
+      }
+      continue;
+    }
+    if (pair_force(k, stepno, t, ended, ratio, fo, to)) {
+      sF_[i] += fo;
+      sT_[i] += to;
+      sF_[j] -= fo;
+      sT_[j] += to;
+    }
+  }
+}
+
+// Thread ranges with about equal pair counts, and the cross pairs (see pair_forces).
+void System::partition_pairs(int nth) {
+  const int n = size();
+  const auto nt = static_cast<std::size_t>(nth);
+  rb_.assign(nt + 1, n);
+  rb_[0] = 0;
+  const double np = static_cast<double>(own_begin_[n]) + n;  // pairs + particles
+  for (int t = 1, i = 0; t < nth; ++t) {
+    const double goal = np * t / nth;
+    while (i < n && static_cast<double>(own_begin_[i]) + i < goal) ++i;
+    rb_[t] = i;
+  }
+  if (xk_.size() < nt) xk_.resize(nt);
+  xin_begin_.assign(static_cast<std::size_t>(n) + 1, 0);
+  for (std::size_t t = 0; t < nt; ++t) {
+    xk_[t].clear();
+    for (int k = own_begin_[rb_[t]]; k < own_begin_[rb_[t + 1]]; ++k)
+      if (pj_[k] >= rb_[t + 1]) {
+        xk_[t].push_back(k);
+        ++xin_begin_[pj_[k] + 1];
+      }
+  }
+  for (int i = 0; i < n; ++i) xin_begin_[i + 1] += xin_begin_[i];
+  xin_.resize(static_cast<std::size_t>(xin_begin_[n]));
+  fill_.assign(xin_begin_.begin(), xin_begin_.end() - 1);
+  for (std::size_t t = 0; t < nt; ++t)  // k ascending overall: each j's list is in k order
+    for (const int k : xk_[t]) xin_[fill_[pj_[k]]++] = k;
+  partition_threads_ = nth;
 }
 
 void System::advance(long nsteps) {
@@ -521,6 +580,10 @@ void System::advance(long nsteps) {
       dipoles_.set(k, x_[magnets_[k]], q_[magnets_[k]] * mb_[magnets_[k]]);
   }
   const bool field_on = field_.active(), field_uniform = field_.uniform();
+  const bool rot_all = p_.rotate_all;
+  sF_.resize(static_cast<std::size_t>(n));
+  sT_.resize(static_cast<std::size_t>(n));
+  if (!init && partition_threads_ != nth) partition_pairs(nth);
   const long step0 = step_;
   long done = 0;  // steps completed (written by one thread at the end)
 
@@ -539,7 +602,7 @@ void System::advance(long nsteps) {
       v_[i] += (hdt * inv_mass_[i]) * f_[i];
       w_[i] += (hdt * inv_inertia_[i]) * tq_[i];
       x_[i] += dt * v_[i];
-      rotate(q_[i], w_[i], dt);
+      if (rot_all || mag_index_[i] >= 0) rotate(q_[i], w_[i], dt);
       if ((x_[i] - xref_[i]).squaredNorm() > lim) tmoved_[tid] = 1;
       if (dd && mag_index_[i] >= 0) dipoles_.set(mag_index_[i], x_[i], q_[i] * mb_[i]);
     };
@@ -559,25 +622,14 @@ void System::advance(long nsteps) {
       // a uniform field: once per step and thread
       const Eigen::Vector3d Bu = field_on && field_uniform ? field_.B(Eigen::Vector3d::Zero(), t)
                                                            : Eigen::Vector3d::Zero();
-      pair_forces(stepno, t, ended, ratio);
+      pair_forces(stepno, t, ended, ratio, tid);
 #pragma omp barrier
       tmoved_[tid] = 0;  // every thread read the flags before the barrier above
       // dynamic: the magnets (the first particles, as a rule) cost more than the rest
 #pragma omp for schedule(dynamic, 64)
       for (int i = 0; i < n; ++i) {
-        Eigen::Vector3d F = Eigen::Vector3d::Zero(), Tt = Eigen::Vector3d::Zero();
-        for (int k = own_begin_[i]; k < own_begin_[i + 1]; ++k)
-          if (pfl_[k]) {
-            F += pf_[k];
-            Tt += pt_[k];
-          }
-        for (int s = second_begin_[i]; s < second_begin_[i + 1]; ++s) {
-          const int k = second_[s];
-          if (pfl_[k]) {
-            F -= pf_[k];
-            Tt += pt_[k];
-          }
-        }
+        Eigen::Vector3d F = sF_[i];
+        const Eigen::Vector3d Tt = sT_[i];
         const double R = rad_[i];
         Eigen::Vector3d T = R * Tt;  // tau = R n x F_t (both members, see contact.hpp)
         const Eigen::Vector3d& xi = x_[i];
@@ -667,6 +719,7 @@ void System::advance(long nsteps) {
         bool far = xref_.size() != x_.size();
         for (int i = 0; i < n && !far; ++i) far = (x_[i] - xref_[i]).squaredNorm() > lim;
         if (far) build_neighbours();
+        if (partition_threads_ != nth) partition_pairs(nth);
         forces_valid_ = true;
       }
       forces(step0, t_, false, false);
@@ -678,7 +731,10 @@ void System::advance(long nsteps) {
       const double t = static_cast<double>(stepno) * dt;
       if (any_moved()) {
 #pragma omp single
-        build_neighbours();
+        {
+          build_neighbours();
+          partition_pairs(nth);
+        }
       }
       const bool sample = diag_interval_ > 0 && stepno % diag_interval_ == 0;
       const bool last = s + 1 == nsteps;
@@ -881,8 +937,9 @@ void System::save(std::ostream& os) const {
   write_vec(os, ph_);
   write_vec(os, pl_);
   write_vec(os, own_begin_);
-  write_vec(os, second_begin_);
-  write_vec(os, second_);
+  const std::vector<int> unused;  // format slots of an earlier pair layout
+  write_vec(os, unused);
+  write_vec(os, unused);
   write_vec(os, wall_);
   write_vec(os, wl_);
   write_pod(os, builds_);
@@ -947,8 +1004,9 @@ void System::load(std::istream& is) {
     read_vec(is, ph_);
     read_vec(is, pl_);
     read_vec(is, own_begin_);
-    read_vec(is, second_begin_);
-    read_vec(is, second_);
+    std::vector<int> unused;
+    read_vec(is, unused);
+    read_vec(is, unused);
     read_vec(is, wall_);
     read_vec(is, wl_);
   } else {
@@ -985,8 +1043,9 @@ void System::load(std::istream& is) {
     pl_.resize(old.size());
     for (std::size_t k = 0; k < old.size(); ++k) split(old[k], ph_[k], pl_[k]);
     read_vec(is, own_begin_);
-    read_vec(is, second_begin_);
-    read_vec(is, second_);
+    std::vector<int> unused;
+    read_vec(is, unused);
+    read_vec(is, unused);
     read_vec(is, old);
     wall_.resize(old.size());
     wl_.resize(old.size());
@@ -1005,6 +1064,7 @@ void System::load(std::istream& is) {
   pf_.resize(pi_.size());
   pt_.resize(pi_.size());
   pfl_.assign(pi_.size(), 0);
+  partition_threads_ = 0;
   std::uint64_t nl = 0;
   read_pod(is, nl);
   log_.resize(nl);

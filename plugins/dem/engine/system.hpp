@@ -131,7 +131,12 @@ class System {
   void build_neighbours();
   void advance(long nsteps);  // nsteps velocity-Verlet steps in one OpenMP region
   // pair forces into pf_/pt_ (orphaned worksharing: called inside advance's region)
-  void pair_forces(long stepno, double t, std::vector<EndRec>& ended, double& ratio);
+  bool pair_force(int k, long stepno, double t, std::vector<EndRec>& ended, double& ratio,
+                  Eigen::Vector3d& fo, Eigen::Vector3d& to);
+  // pair forces summed into sF_, sT_ (orphaned: called by every thread of advance's region)
+  void pair_forces(long stepno, double t, std::vector<EndRec>& ended, double& ratio,
+                   std::size_t tid);
+  void partition_pairs(int nth);
   void sample_diagnostics();
   int coeff_index(int si, int sj) const { return si * (ns_ + 1) + (sj < 0 ? ns_ : sj); }
   void finish_record(CollisionRecord& r, int si, int sj, const ContactLog& lg, double vn_end,
@@ -161,13 +166,18 @@ class System {
   std::vector<ContactHistory> ph_;  // contact history per pair (checkpointed)
   std::vector<ContactLog> pl_;      // collision-log accumulators per pair (checkpointed)
   std::vector<int> own_begin_;      // pairs with first index i: [own_begin_[i], own_begin_[i+1])
-  std::vector<int> second_begin_, second_;  // CSR: pairs where i is second
-  std::vector<Eigen::Vector3d> pf_, pt_;    // per-pair force on i, n x F_t
-  std::vector<std::uint8_t> pfl_;           // 1: pf_, pt_ hold this step's force (0: none)
-  std::vector<ContactHistory> wall_;        // 6 per particle
-  std::vector<ContactLog> wl_;              // 6 per particle
-  std::vector<std::uint8_t> wmask_;         // bit w: wall_[6 i + w].active
-  std::vector<std::int32_t> npi_, npj_;     // rebuild scratch
+  // per-thread pair ranges (pair_forces): particles [rb_[t], rb_[t+1]), the cross pairs of each
+  // thread (xk_), and per particle the cross pairs where it is second (CSR xin_begin_, xin_)
+  std::vector<int> rb_, xin_begin_, xin_;
+  std::vector<std::vector<int>> xk_;
+  int partition_threads_ = 0;             // thread count the partition was made for (0: stale)
+  std::vector<Eigen::Vector3d> pf_, pt_;  // cross pairs: force on i, n x F_t
+  std::vector<std::uint8_t> pfl_;         // cross pairs: 1 if pf_, pt_ hold this step's force
+  std::vector<Eigen::Vector3d> sF_, sT_;  // per particle: pair force, sum of n x F_t
+  std::vector<ContactHistory> wall_;      // 6 per particle
+  std::vector<ContactLog> wl_;            // 6 per particle
+  std::vector<std::uint8_t> wmask_;       // bit w: wall_[6 i + w].active
+  std::vector<std::int32_t> npi_, npj_;   // rebuild scratch
   std::vector<ContactHistory> nph_;
   std::vector<ContactLog> npl_;
   std::vector<int> fill_;

@@ -9,9 +9,11 @@
 #   dense_50000:   50 x 50 x 20 lattice of 200 um spheres (the 50,000-sphere box), N50K steps.
 # Same material (E 5e6 Pa, nu 0.3, e 0.8, mu 0.5), walls, gravity, skin 1e-4 m, dt 1e-6 s.
 # Ours at 1 and 2 OpenMP threads (OMP_WAIT_POLICY as in the environment), LIGGGHTS at 1 and 2 MPI
-# ranks. Each timing is the median of REPS runs; us per particle-step, wall clock of the timed
-# loop (LIGGGHTS: its "Loop time"). The load average is printed with the table.
+# ranks. Each timing is the median of REPS runs, the two codes alternating within a repetition;
+# us per particle-step, wall clock of the timed loop (LIGGGHTS: its "Loop time"). The load
+# average is printed with the table and after each repetition.
 #   BUILD=build-dir SETTLE=1000000 NTIME=20000 NDENSE=2000 N50K=500 REPS=3 compare_liggghts.sh
+# SETTLED=file reuses a settled bed (data.small_settled of an earlier run) instead of settling.
 set -euo pipefail
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 ANCH=${ANCHORS:-/work/shared/anchors}
@@ -35,42 +37,45 @@ cmake --build "$BUILD" --target maic_bench_dem >/dev/null
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
-echo "settling the 1050 bed for $SETTLE steps (load $(load))" >&2
-"$BIN" data.dem_small "$SETTLE" 0 --write data.small_settled | tee settle.log >&2
+if [ -n "${SETTLED:-}" ]; then  # a bed settled by an earlier run (its data.small_settled)
+  cp "$SETTLED" data.small_settled
+  echo "settle: from $SETTLED" >settle.log
+else
+  echo "settling the 1050 bed for $SETTLE steps (load $(load))" >&2
+  "$BIN" data.dem_small "$SETTLE" 0 --write data.small_settled | tee settle.log >&2
+fi
 
-declare -A US
-ours() {  # case data ntime
-  local all1="" all2=""
-  for _ in $(seq "$REPS"); do
-    "$BIN" "$2" 0 "$3" 1 2 | tee -a "ours_$1.log" >&2
-    all1+=" $(grep '^threads=1 ' "ours_$1.log" | tail -1 | sed 's/.* us_per_particle_step=\([^ ]*\).*/\1/')"
-    all2+=" $(grep '^threads=2 ' "ours_$1.log" | tail -1 | sed 's/.* us_per_particle_step=\([^ ]*\).*/\1/')"
+declare -A ALL
+ours() {  # case data ntime: one run at 1 and 2 threads
+  "$BIN" "$2" 0 "$3" 1 2 | tee -a "ours_$1.log" >&2
+  for t in 1 2; do
+    ALL[ours_$1_$t]+=" $(grep "^threads=$t " "ours_$1.log" | tail -1 | sed 's/.* us_per_particle_step=\([^ ]*\).*/\1/')"
   done
-  US[ours_$1_1]=$(echo "$all1" | median)
-  US[ours_$1_2]=$(echo "$all2" | median)
 }
-lig() {  # case data ntime nparticles
+lig() {  # case data ntime nparticles rep: one run at 1 and 2 ranks
   for np in 1 2; do
     if [ "$np" = 1 ]; then run=(liggghts); else run=(mpirun --allow-run-as-root --oversubscribe -np 2 liggghts); fi
-    local all=""
-    for r in $(seq "$REPS"); do
-      "${run[@]}" -in in.bench -log "lig_$1_${np}_$r.log" -var DATA "$2" -var NSTEPS "$3" \
-        >/dev/null 2>&1 || { echo "liggghts failed ($1, $np)"; tail "lig_$1_${np}_$r.log"; exit 1; }
-      loop=$(grep "^Loop time of" "lig_$1_${np}_$r.log" | tail -1 | awk '{print $4}')
-      echo "liggghts $1 ranks=$np loop=$loop s" >&2
-      all+=" $(python3 -c "print(f'{$loop/($3*$4)*1e6:.4f}')")"
-    done
-    US[lig_$1_$np]=$(echo "$all" | median)
+    "${run[@]}" -in in.bench -log "lig_$1_${np}_$5.log" -var DATA "$2" -var NSTEPS "$3" \
+      >/dev/null 2>&1 || { echo "liggghts failed ($1, $np)"; tail "lig_$1_${np}_$5.log"; exit 1; }
+    loop=$(grep "^Loop time of" "lig_$1_${np}_$5.log" | tail -1 | awk '{print $4}')
+    echo "liggghts $1 ranks=$np loop=$loop s" >&2
+    ALL[lig_$1_$np]+=" $(python3 -c "print(f'{$loop/($3*$4)*1e6:.4f}')")"
   done
 }
+# the two codes alternate within each repetition, so that a change of load hits both
 l0=$(load)
-ours small data.small_settled "$NTIME"
-lig small data.small_settled "$NTIME" 1050
-ours dense data.dem_dense "$NDENSE"
-lig dense data.dem_dense "$NDENSE" 20000
-ours d50k data.dem_50k "$N50K"
-lig d50k data.dem_50k "$N50K" 50000
+for r in $(seq "$REPS"); do
+  ours small data.small_settled "$NTIME"
+  lig small data.small_settled "$NTIME" 1050 "$r"
+  ours dense data.dem_dense "$NDENSE"
+  lig dense data.dem_dense "$NDENSE" 20000 "$r"
+  ours d50k data.dem_50k "$N50K"
+  lig d50k data.dem_50k "$N50K" 50000 "$r"
+  echo "repetition $r done (load $(load))" >&2
+done
 l1=$(load)
+declare -A US
+for k in "${!ALL[@]}"; do US[$k]=$(echo "${ALL[$k]}" | median); done
 
 echo
 grep -h '^settle' settle.log

@@ -598,13 +598,18 @@ void System::advance(long nsteps) {
     double& ratio = tratio_[tid];
 
     // first half kick and drift of one particle; flags a rebuild
+    // (locals, each array read and written once)
     auto drift = [&](int i) {
-      v_[i] += (hdt * inv_mass_[i]) * f_[i];
-      w_[i] += (hdt * inv_inertia_[i]) * tq_[i];
-      x_[i] += dt * v_[i];
-      if (rot_all || mag_index_[i] >= 0) rotate(q_[i], w_[i], dt);
-      if ((x_[i] - xref_[i]).squaredNorm() > lim) tmoved_[tid] = 1;
-      if (dd && mag_index_[i] >= 0) dipoles_.set(mag_index_[i], x_[i], q_[i] * mb_[i]);
+      const Eigen::Vector3d v = v_[i] + (hdt * inv_mass_[i]) * f_[i];
+      const Eigen::Vector3d w = w_[i] + (hdt * inv_inertia_[i]) * tq_[i];
+      const Eigen::Vector3d x = x_[i] + dt * v;
+      v_[i] = v;
+      w_[i] = w;
+      x_[i] = x;
+      const int mi = mag_index_[i];
+      if (rot_all || mi >= 0) rotate(q_[i], w, dt);
+      if ((x - xref_[i]).squaredNorm() > lim) tmoved_[tid] = 1;
+      if (dd && mi >= 0) dipoles_.set(mi, x, q_[i] * mb_[i]);
     };
     auto any_moved = [&]() {
       int m = 0;

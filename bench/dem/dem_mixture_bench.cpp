@@ -140,6 +140,7 @@ int main(int argc, char** argv) {
       const long n = std::min(nwin, ntotal - done);
       const std::string l0 = loadavg();
       const std::size_t c0 = sys.collisions().size();
+      const long b0 = sys.neighbour_builds();
       const double cp0 = cpu_seconds();
       const auto t0 = std::chrono::steady_clock::now();
       sys.run(n);
@@ -150,9 +151,10 @@ int main(int argc, char** argv) {
       done += n;
       std::printf(
           "threads=%d t=%.3f..%.3f s us_per_step=%.2f cpu_us_per_step=%.2f pairs=%zu "
-          "contacts=%zu collisions=%zu load=%s\n",
+          "contacts=%zu collisions=%zu builds=%ld load=%s\n",
           th, sys.time() - n * dt, sys.time(), 1e6 * w / n, 1e6 * c / n, sys.neighbour_pairs(),
-          sys.contact_pairs().size(), sys.collisions().size() - c0, l0.c_str());
+          sys.contact_pairs().size(), sys.collisions().size() - c0, sys.neighbour_builds() - b0,
+          l0.c_str());
       std::fflush(stdout);
     }
     std::printf(

@@ -532,10 +532,16 @@ void System::partition_pairs(int nth) {
   const auto nt = static_cast<std::size_t>(nth);
   rb_.assign(nt + 1, n);
   rb_[0] = 0;
-  const double np = static_cast<double>(own_begin_[n]) + n;  // pairs + particles
+  // cost ~ pairs + particles, a magnet ~ a quarter of the magnets more (its dipole sum)
+  const double mag = 2.0 + 0.25 * static_cast<double>(magnets_.size());
+  std::vector<double>& cost = cost_;
+  cost.assign(static_cast<std::size_t>(n) + 1, 0.0);
+  for (int i = 0; i < n; ++i)
+    cost[i + 1] =
+        cost[i] + 1.0 + (own_begin_[i + 1] - own_begin_[i]) + (mag_index_[i] >= 0 ? mag : 0.0);
   for (int t = 1, i = 0; t < nth; ++t) {
-    const double goal = np * t / nth;
-    while (i < n && static_cast<double>(own_begin_[i]) + i < goal) ++i;
+    const double goal = cost[n] * t / nth;
+    while (i < n && cost[i] < goal) ++i;
     rb_[t] = i;
   }
   if (xk_.size() < nt) xk_.resize(nt);
@@ -628,11 +634,12 @@ void System::advance(long nsteps) {
       const Eigen::Vector3d Bu = field_on && field_uniform ? field_.B(Eigen::Vector3d::Zero(), t)
                                                            : Eigen::Vector3d::Zero();
       pair_forces(stepno, t, ended, ratio, tid);
-#pragma omp barrier
-      tmoved_[tid] = 0;  // every thread read the flags before the barrier above
-      // dynamic: the magnets (the first particles, as a rule) cost more than the rest
-#pragma omp for schedule(dynamic, 64)
-      for (int i = 0; i < n; ++i) {
+      // No barrier: the thread goes on with its own particles, whose pair sums are complete
+      // (their cross terms were added after the barrier in pair_forces, and no other thread adds
+      // to them), and whose drift no other thread reads any more (pairs across ranges were
+      // evaluated before that barrier).
+      tmoved_[tid] = 0;  // every thread read the flags before the barrier in pair_forces
+      for (int i = rb_[tid]; i < rb_[tid + 1]; ++i) {
         Eigen::Vector3d F = sF_[i];
         const Eigen::Vector3d Tt = sT_[i];
         const double R = rad_[i];
@@ -711,6 +718,7 @@ void System::advance(long nsteps) {
         }
         if (fuse) drift(i);
       }
+#pragma omp barrier
     };
     auto first_bad = [&]() {
       int b = n;

@@ -25,6 +25,11 @@ nodes:
     plugin: dem.device
     params:
       box: {x: 1.25 cm, y: 1.25 cm, z: 3 cm}
+      species:
+        - {name: magnet, count: 16, radius: 1.18 mm, density: 4.7 g/cm^3, dipole_moment: 0.26 emu,
+           restitution: 0.8, friction: 0.5, stiffness: 1000 N/m}
+        - {name: host, count: 400, radius: 100 um, density: 1.19 g/cm^3,
+           restitution: 0.8, friction: 0.5, stiffness: 100 N/m}
       contact_model: walton_braun
       wall_stiffness: 100 N/m
       field_mode: solenoid
@@ -35,23 +40,14 @@ nodes:
       time_step: 0.5 us     # host-host t_c = 15.7 us: t_c/31 (as workflows/dem_mixture.yaml)
       stats_window: 50 ms
     # Coil current (B = mu0 N I0: 8.8, 17.6, 35.2 mT at 5600 turns/m), frequency, and the
-    # species list with 8, 16 or 32 magnets (the swept column holds the list's text).
+    # number of magnets (`counts` overrides the species list's count).
     sweep:
       current: [2.5 A, 5 A, 10 A]
       frequency: [30 Hz, 60 Hz, 120 Hz]
-      species:
-        - - {name: magnet, count: 8, radius: 1.18 mm, density: 4.7 g/cm^3,
-             dipole_moment: 0.26 emu, restitution: 0.8, friction: 0.5, stiffness: 1000 N/m}
-          - {name: host, count: 400, radius: 100 um, density: 1.19 g/cm^3,
-             restitution: 0.8, friction: 0.5, stiffness: 100 N/m}
-        - - {name: magnet, count: 16, radius: 1.18 mm, density: 4.7 g/cm^3,
-             dipole_moment: 0.26 emu, restitution: 0.8, friction: 0.5, stiffness: 1000 N/m}
-          - {name: host, count: 400, radius: 100 um, density: 1.19 g/cm^3,
-             restitution: 0.8, friction: 0.5, stiffness: 100 N/m}
-        - - {name: magnet, count: 32, radius: 1.18 mm, density: 4.7 g/cm^3,
-             dipole_moment: 0.26 emu, restitution: 0.8, friction: 0.5, stiffness: 1000 N/m}
-          - {name: host, count: 400, radius: 100 um, density: 1.19 g/cm^3,
-             restitution: 0.8, friction: 0.5, stiffness: 100 N/m}
+      counts:
+        - {magnet: 8}
+        - {magnet: 16}
+        - {magnet: 32}
 
   # A 100 nm-radius alumina guest on each host-host collision of the device.
   adhesion:

@@ -262,3 +262,20 @@ TEST(DemDevicePlugin, OverlappingOrOutsidePlacedParticlesAreInputErrors) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(DemDevicePlugin, CountsOverrideTheSpeciesList) {
+  Value::Map p = small_box();
+  dem_test::param(p, "counts") = Value(Value::Map{{"host", Value(7)}});
+  dem_test::param(p, "duration") = Value("0.1 ms");
+  auto out = maic::invoke(device(), p);
+  EXPECT_EQ(std::get<Table>(out.at("collisions")).meta.at("count_host"), "7");
+  // An unknown species name, or a count that is not a whole number >= 0, is an input error.
+  dem_test::param(p, "counts") = Value(Value::Map{{"magnet", Value(7)}});
+  EXPECT_THROW(maic::invoke(device(), p), maic::InputError);
+  dem_test::param(p, "counts") = Value(Value::Map{{"host", Value(-2)}});
+  EXPECT_THROW(maic::invoke(device(), p), maic::InputError);
+}
+
+}  // namespace

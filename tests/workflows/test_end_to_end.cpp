@@ -90,3 +90,20 @@ TEST(EndToEnd, PmmaAluminaTinyRunsAndRepeats) {
 }
 
 }  // namespace
+
+namespace {
+
+// Every workflow shipped in workflows/ passes `maic validate` (units, ranges, wiring, foreach).
+TEST(Workflows, EveryShippedWorkflowValidates) {
+  int n = 0;
+  for (const auto& f : fs::directory_iterator(fs::path(MAIC_SOURCE_DIR) / "workflows")) {
+    if (f.path().extension() != ".yaml") continue;
+    const auto r =
+        maic_test::run_maic("validate '" + f.path().string() + "'", f.path().parent_path());
+    EXPECT_EQ(r.status, 0) << f.path() << "\n" << r.output;
+    ++n;
+  }
+  EXPECT_GE(n, 10);
+}
+
+}  // namespace

@@ -104,7 +104,8 @@ std::vector<double> parse_speed_times(const Params& p) {
 }
 
 void validate_device(const Params& p) {
-  const auto species = parse_species(p.value("species"), is_walton_braun(p));
+  auto species = parse_species(p.value("species"), is_walton_braun(p));
+  apply_counts(species, p.value("counts"));
   parse_particles(p.value("particles"), species, device_box(p));
   parse_speed_times(p);
   if (p.given("stats_window") && p.real("stats_window") > p.real("duration"))
@@ -123,7 +124,8 @@ void validate_device(const Params& p) {
 dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts,
                           std::vector<dem::ParticleInit>& placed) {
   dem::Params e;
-  const auto species = parse_species(p.value("species"), is_walton_braun(p));
+  auto species = parse_species(p.value("species"), is_walton_braun(p));
+  apply_counts(species, p.value("counts"));
   for (const auto& s : species) {
     e.species.push_back(s.species);
     counts.push_back(static_cast<int>(std::lround(s.count * volume_ratio(p))));
@@ -155,6 +157,10 @@ std::vector<ParamSpec> device_param_specs() {
                   "restitution? (0.8), friction? (0.5), stiffness (Walton-Braun K1, N/m; required "
                   "for walton_braun), dipole_moment? (A m^2 or emu; 0)}. Pair names are "
                   "'<a>-<b>' in list order, walls 'wall'"),
+      Param::tree("counts",
+                  "Counts that override the species list's, {name: count}, e.g. {magnet: 20}: "
+                  "a sweep of one species' count without repeating the list")
+          .def(Value(Value::Map{})),
       Param::real("box_scale", dim::none,
                   "Scale-up of the box (thesis sec. 4.3.3): its lengths times box_scale (x, y "
                   "and z, or x and y only, see scale_mode), the species counts times the volume "

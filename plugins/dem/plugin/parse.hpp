@@ -30,6 +30,10 @@ struct SpeciesSpec {
 // The `species` list (species.cpp). Walton-Braun needs each species' stiffness.
 std::vector<SpeciesSpec> parse_species(const Value& tree, bool walton_braun);
 
+// The `counts` mapping {species name: count} (species.cpp): overrides the counts of the species
+// list, so that a sweep can vary one count without repeating the list.
+void apply_counts(std::vector<SpeciesSpec>& species, const Value& counts);
+
 // The `particles` list (particles.cpp): explicit placement, inside the box, no overlaps.
 std::vector<dem::ParticleInit> parse_particles(const Value& tree,
                                                const std::vector<SpeciesSpec>& species,

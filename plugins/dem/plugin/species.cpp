@@ -112,4 +112,28 @@ std::vector<SpeciesSpec> parse_species(const Value& tree, bool walton_braun) {
   return out;
 }
 
+void apply_counts(std::vector<SpeciesSpec>& species, const Value& counts) {
+  if (counts.is_null() || (counts.is_map() && counts.as_map().empty())) return;
+  if (!counts.is_map())
+    throw InputError(
+        counts.where(),
+        "counts: expected a mapping {species: count}, e.g. {magnet: 20}, got " + counts.brief());
+  for (const auto& [name, v] : counts.as_map()) {
+    SpeciesSpec* target = nullptr;
+    std::string names;
+    for (auto& s : species) {
+      if (s.species.name == name) target = &s;
+      names += (names.empty() ? "" : ", ") + s.species.name;
+    }
+    if (!target)
+      throw InputError(v.key_where(), "counts: no species '" + name +
+                                          "' in the species list (it has: " + names + ")");
+    if (!v.is_number() || v.as_real() != std::floor(v.as_real()) || v.as_real() < 0 ||
+        v.as_real() > 1e7)
+      throw InputError(v.where(), "counts." + name + ": " + v.brief() +
+                                      " is outside the allowed range: a whole number in [0, 1e7]");
+    target->count = static_cast<int>(v.as_real());
+  }
+}
+
 }  // namespace maic::dem_plugin

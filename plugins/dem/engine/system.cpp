@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <istream>
@@ -424,6 +426,10 @@ double nonfinite(const Eigen::Vector3d& a) {
   return 0.0 * a.x() + 0.0 * a.y() + 0.0 * a.z();
 }
 
+double now_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
 int thread_num() {
 #ifdef _OPENMP
   return omp_get_thread_num();
@@ -494,6 +500,7 @@ void System::pair_forces(long stepno, double t, std::vector<EndRec>& ended, doub
                          std::size_t tid) {
   for (const int k : xk_[tid]) pfl_[k] = pair_force(k, stepno, t, ended, ratio, pf_[k], pt_[k]);
 #pragma omp barrier
+  tbusy_[tid].start = now_seconds();
   const int i0 = rb_[tid], i1 = rb_[tid + 1];
   for (int j = i0; j < i1; ++j) {
     Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
@@ -532,18 +539,48 @@ void System::partition_pairs(int nth) {
   const auto nt = static_cast<std::size_t>(nth);
   rb_.assign(nt + 1, n);
   rb_[0] = 0;
-  // cost ~ pairs + particles, a magnet ~ a quarter of the magnets more (its dipole sum)
-  const double mag = 2.0 + 0.25 * static_cast<double>(magnets_.size());
+  // estimated cost of a particle's step [~ns on the benchmark machine]: integration and the wall
+  // test 10, a wall contact 30, a far neighbour pair 4, a pair in contact 40, a magnet 1.5 per
+  // magnet (its dipole sum) + 20; the contact states are those of the last step
+  const double mag = 20.0 + 1.5 * static_cast<double>(magnets_.size());
   std::vector<double>& cost = cost_;
   cost.assign(static_cast<std::size_t>(n) + 1, 0.0);
-  for (int i = 0; i < n; ++i)
-    cost[i + 1] =
-        cost[i] + 1.0 + (own_begin_[i + 1] - own_begin_[i]) + (mag_index_[i] >= 0 ? mag : 0.0);
+  for (int i = 0; i < n; ++i) {
+    double c = 10.0 + 30.0 * std::popcount(static_cast<unsigned>(wmask_[i]));
+    for (int k = own_begin_[i]; k < own_begin_[i + 1]; ++k) c += ph_[k].active ? 40.0 : 4.0;
+    if (mag_index_[i] >= 0) c += mag;
+    cost[i + 1] = cost[i] + c;
+  }
+  // Correct the estimate by the time each thread spent on its range since the last partition
+  // (pair sums and particle loop; the waits excluded). The partition only decides who computes
+  // what, never the order of any sum, so timing-based balancing keeps the results identical.
+  if (old_rb_.size() == nt + 1 && old_rb_[nt] == n && nth > 1) {
+    std::vector<double> f(nt, 1.0);
+    double tb = 0.0, tc = 0.0;
+    for (std::size_t t = 0; t < nt; ++t) {
+      tb += tbusy_[t].busy;
+      tc += cost[old_rb_[t + 1]] - cost[old_rb_[t]];
+    }
+    if (tb > 0.0 && tc > 0.0)
+      for (std::size_t t = 0; t < nt; ++t) {
+        const double ct = cost[old_rb_[t + 1]] - cost[old_rb_[t]];
+        if (ct > 0.0 && tbusy_[t].busy > 0.0)
+          f[t] = std::clamp((tbusy_[t].busy / tb) / (ct / tc), 0.25, 4.0);
+      }
+    std::vector<double> c(cost);
+    for (std::size_t t = 0; t < nt; ++t)
+      for (int i = old_rb_[t]; i < old_rb_[t + 1]; ++i)
+        c[i + 1] = c[i] + f[t] * (cost[i + 1] - cost[i]);
+    cost.swap(c);
+  }
   for (int t = 1, i = 0; t < nth; ++t) {
     const double goal = cost[n] * t / nth;
     while (i < n && cost[i] < goal) ++i;
     rb_[t] = i;
   }
+  old_rb_ = rb_;
+  if (tbusy_.size() < nt) tbusy_.resize(nt);
+  for (auto& b : tbusy_) b.busy = 0.0;
   if (xk_.size() < nt) xk_.resize(nt);
   xin_begin_.assign(static_cast<std::size_t>(n) + 1, 0);
   for (std::size_t t = 0; t < nt; ++t) {
@@ -718,6 +755,7 @@ void System::advance(long nsteps) {
         }
         if (fuse) drift(i);
       }
+      tbusy_[tid].busy += now_seconds() - tbusy_[tid].start;
 #pragma omp barrier
     };
     auto first_bad = [&]() {

@@ -170,8 +170,13 @@ class System {
   // thread (xk_), and per particle the cross pairs where it is second (CSR xin_begin_, xin_)
   std::vector<int> rb_, xin_begin_, xin_;
   std::vector<std::vector<int>> xk_;
-  int partition_threads_ = 0;             // thread count the partition was made for (0: stale)
-  std::vector<double> cost_;              // partition scratch
+  int partition_threads_ = 0;        // thread count the partition was made for (0: stale)
+  std::vector<double> cost_;         // partition scratch
+  std::vector<int> old_rb_;          // the previous partition
+  struct alignas(64) Busy {          // per thread (one cache line each)
+    double start = 0.0, busy = 0.0;  // [s]
+  };
+  std::vector<Busy> tbusy_;
   std::vector<Eigen::Vector3d> pf_, pt_;  // cross pairs: force on i, n x F_t
   std::vector<std::uint8_t> pfl_;         // cross pairs: 1 if pf_, pt_ hold this step's force
   std::vector<Eigen::Vector3d> sF_, sT_;  // per particle: pair force, sum of n x F_t

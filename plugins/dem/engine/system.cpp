@@ -336,9 +336,6 @@ void System::build_neighbours() {
   pj_.swap(npj_);
   ph_.swap(nph_);
   pl_.swap(npl_);
-  pf_.resize(np);
-  pt_.resize(np);
-  pfl_.assign(np, 0);
   partition_threads_ = 0;  // thread ranges and cross pairs follow the list
   xref_ = x_;
   ++builds_;
@@ -493,34 +490,36 @@ inline bool System::pair_force(int k, long stepno, double t, std::vector<EndRec>
 // from j as it goes. Particle j therefore receives its pairs (a, j), a < j, by a, then its own
 // pairs (j, b) by b. Thread t owns the particles [rb_[t], rb_[t+1]) and their pairs, and adds
 // directly when both members are its own; a pair whose j belongs to a later thread ("cross") is
-// evaluated first into pf_, pt_ (phase 1), and after a barrier (phase 2) every thread starts its
+// evaluated first into slots (phase 1), and after a barrier (phase 2) every thread starts its
 // particles' sums with their cross terms (all from smaller k, so first in the serial order too),
 // then walks its pairs in order. One thread: no cross pairs, the serial loop itself.
 void System::pair_forces(long stepno, double t, std::vector<EndRec>& ended, double& ratio,
                          std::size_t tid) {
-  for (const int k : xk_[tid]) pfl_[k] = pair_force(k, stepno, t, ended, ratio, pf_[k], pt_[k]);
+  // cross pairs into slots ordered by (j, k): the receiving thread reads them in sequence
+  for (const CrossPair& c : xk_[tid])
+    xon_[c.slot] = pair_force(c.k, stepno, t, ended, ratio, xf_[c.slot], xt_[c.slot]);
 #pragma omp barrier
   tbusy_[tid].start = now_seconds();
   const int i0 = rb_[tid], i1 = rb_[tid + 1];
   for (int j = i0; j < i1; ++j) {
     Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
-    for (int x = xin_begin_[j]; x < xin_begin_[j + 1]; ++x) {
-      const int k = xin_[x];
-      if (pfl_[k]) {
-        F -= pf_[k];
-        T += pt_[k];
+    for (int x = xin_begin_[j]; x < xin_begin_[j + 1]; ++x)
+      if (xon_[x]) {
+        F -= xf_[x];
+        T += xt_[x];
       }
-    }
     sF_[j] = F;
     sT_[j] = T;
   }
   Eigen::Vector3d fo, to;
+  const CrossPair* cross = xk_[tid].data();  // this thread's cross pairs, k ascending
   for (int k = own_begin_[i0]; k < own_begin_[i1]; ++k) {
     const int i = pi_[k], j = pj_[k];
-    if (j >= i1) {  // cross: evaluated in phase 1
-      if (pfl_[k]) {
-        sF_[i] += pf_[k];
-        sT_[i] += pt_[k];
+    if (j >= i1) {  // cross: evaluated before the barrier
+      const int x = (cross++)->slot;
+      if (xon_[x]) {
+        sF_[i] += xf_[x];
+        sT_[i] += xt_[x];
       }
       continue;
     }
@@ -539,15 +538,16 @@ void System::partition_pairs(int nth) {
   const auto nt = static_cast<std::size_t>(nth);
   rb_.assign(nt + 1, n);
   rb_[0] = 0;
-  // estimated cost of a particle's step [~ns on the benchmark machine]: integration and the wall
-  // test 10, a wall contact 30, a far neighbour pair 4, a pair in contact 40, a magnet 1.5 per
-  // magnet (its dipole sum) + 20; the contact states are those of the last step
+  // estimated cost of a particle's step [~ns on the benchmark machine, fitted to the settled
+  // 1050 bed and the dense 20,000 lattice]: integration and the wall test 10, a contact (wall or
+  // pair) 60, a far neighbour pair 4, a magnet 1.5 per magnet (its dipole sum) + 20; the contact
+  // states are those of the last step
   const double mag = 20.0 + 1.5 * static_cast<double>(magnets_.size());
   std::vector<double>& cost = cost_;
   cost.assign(static_cast<std::size_t>(n) + 1, 0.0);
   for (int i = 0; i < n; ++i) {
-    double c = 10.0 + 30.0 * std::popcount(static_cast<unsigned>(wmask_[i]));
-    for (int k = own_begin_[i]; k < own_begin_[i + 1]; ++k) c += ph_[k].active ? 40.0 : 4.0;
+    double c = 10.0 + 60.0 * std::popcount(static_cast<unsigned>(wmask_[i]));
+    for (int k = own_begin_[i]; k < own_begin_[i + 1]; ++k) c += ph_[k].active ? 60.0 : 4.0;
     if (mag_index_[i] >= 0) c += mag;
     cost[i + 1] = cost[i] + c;
   }
@@ -565,7 +565,8 @@ void System::partition_pairs(int nth) {
       for (std::size_t t = 0; t < nt; ++t) {
         const double ct = cost[old_rb_[t + 1]] - cost[old_rb_[t]];
         if (ct > 0.0 && tbusy_[t].busy > 0.0)
-          f[t] = std::clamp((tbusy_[t].busy / tb) / (ct / tc), 0.25, 4.0);
+          // damped (square root): one interval's timing may include a preemption
+          f[t] = std::clamp(std::sqrt((tbusy_[t].busy / tb) / (ct / tc)), 0.5, 2.0);
       }
     std::vector<double> c(cost);
     for (std::size_t t = 0; t < nt; ++t)
@@ -587,15 +588,18 @@ void System::partition_pairs(int nth) {
     xk_[t].clear();
     for (int k = own_begin_[rb_[t]]; k < own_begin_[rb_[t + 1]]; ++k)
       if (pj_[k] >= rb_[t + 1]) {
-        xk_[t].push_back(k);
+        xk_[t].push_back(CrossPair{k, 0});
         ++xin_begin_[pj_[k] + 1];
       }
   }
   for (int i = 0; i < n; ++i) xin_begin_[i + 1] += xin_begin_[i];
-  xin_.resize(static_cast<std::size_t>(xin_begin_[n]));
+  const auto nx = static_cast<std::size_t>(xin_begin_[n]);
+  xf_.resize(nx);
+  xt_.resize(nx);
+  xon_.assign(nx, 0);
   fill_.assign(xin_begin_.begin(), xin_begin_.end() - 1);
-  for (std::size_t t = 0; t < nt; ++t)  // k ascending overall: each j's list is in k order
-    for (const int k : xk_[t]) xin_[fill_[pj_[k]]++] = k;
+  for (std::size_t t = 0; t < nt; ++t)  // k ascending overall: each j's slots are in k order
+    for (CrossPair& c : xk_[t]) c.slot = fill_[pj_[c.k]]++;
   partition_threads_ = nth;
 }
 
@@ -1112,9 +1116,6 @@ void System::load(std::istream& is) {
   for (int i = 0; i < static_cast<int>(n); ++i)
     if (sp_[i] < 0 || sp_[i] >= ns_) throw std::runtime_error("dem: corrupt checkpoint");
   derive_per_particle();
-  pf_.resize(pi_.size());
-  pt_.resize(pi_.size());
-  pfl_.assign(pi_.size(), 0);
   partition_threads_ = 0;
   std::uint64_t nl = 0;
   read_pod(is, nl);

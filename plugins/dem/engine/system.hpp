@@ -130,7 +130,7 @@ class System {
   void derive_particle(std::size_t i);
   void build_neighbours();
   void advance(long nsteps);  // nsteps velocity-Verlet steps in one OpenMP region
-  // pair forces into pf_/pt_ (orphaned worksharing: called inside advance's region)
+  // one pair's force (false: none this step)
   bool pair_force(int k, long stepno, double t, std::vector<EndRec>& ended, double& ratio,
                   Eigen::Vector3d& fo, Eigen::Vector3d& to);
   // pair forces summed into sF_, sT_ (orphaned: called by every thread of advance's region)
@@ -166,10 +166,16 @@ class System {
   std::vector<ContactHistory> ph_;  // contact history per pair (checkpointed)
   std::vector<ContactLog> pl_;      // collision-log accumulators per pair (checkpointed)
   std::vector<int> own_begin_;      // pairs with first index i: [own_begin_[i], own_begin_[i+1])
-  // per-thread pair ranges (pair_forces): particles [rb_[t], rb_[t+1]), the cross pairs of each
-  // thread (xk_), and per particle the cross pairs where it is second (CSR xin_begin_, xin_)
-  std::vector<int> rb_, xin_begin_, xin_;
-  std::vector<std::vector<int>> xk_;
+  // per-thread pair ranges (pair_forces): particles [rb_[t], rb_[t+1]); the cross pairs of each
+  // thread (xk_: pair k, its slot), the slots of each particle's cross pairs (CSR xin_begin_,
+  // ordered by pair), and the slots: force on i, n x F_t, 1 if the pair acts this step
+  struct CrossPair {
+    int k, slot;
+  };
+  std::vector<int> rb_, xin_begin_;
+  std::vector<std::vector<CrossPair>> xk_;
+  std::vector<Eigen::Vector3d> xf_, xt_;
+  std::vector<std::uint8_t> xon_;
   int partition_threads_ = 0;        // thread count the partition was made for (0: stale)
   std::vector<double> cost_;         // partition scratch
   std::vector<int> old_rb_;          // the previous partition
@@ -177,8 +183,6 @@ class System {
     double start = 0.0, busy = 0.0;  // [s]
   };
   std::vector<Busy> tbusy_;
-  std::vector<Eigen::Vector3d> pf_, pt_;  // cross pairs: force on i, n x F_t
-  std::vector<std::uint8_t> pfl_;         // cross pairs: 1 if pf_, pt_ hold this step's force
   std::vector<Eigen::Vector3d> sF_, sT_;  // per particle: pair force, sum of n x F_t
   std::vector<ContactHistory> wall_;      // 6 per particle
   std::vector<ContactLog> wl_;            // 6 per particle

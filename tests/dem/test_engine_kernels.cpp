@@ -203,3 +203,44 @@ TEST(DemKernels, SkinDoesNotChangeTheTrajectory) {
     EXPECT_EQ(a.omega(i), b.omega(i)) << i;
   }
 }
+
+TEST(DemKernels, RunInsideAParallelRegionUsesTheTeamItGets) {
+  // Inside another parallel region OpenMP gives the engine's region one thread (nesting off):
+  // the engine must notice and still compute every particle, with the same bits as 1 thread.
+  auto make = [](int threads) {
+    Species mg, h;
+    mg.name = "magnet";
+    mg.radius = 1.18e-3;
+    mg.density = 4700;
+    mg.dipole = 2.6e-4;
+    mg.material.kn = 200.0;
+    h.name = "host";
+    h.radius = 2e-4;
+    h.density = 1190;
+    h.material.kn = 50.0;
+    Params p;
+    p.species = {mg, h};
+    p.wall.kn = 200.0;
+    p.box_hi = Vector3d(0.01, 0.01, 0.015);
+    p.dt = 2e-6;
+    p.threads = threads;
+    System s(p);
+    s.insert_random({10, 400}, 3);
+    for (int i = 0; i < s.size(); ++i)
+      s.set_velocity(i, 0.5 * Vector3d(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i)));
+    return s;
+  };
+  System a = make(1), b = make(2);
+  a.run(800);
+#pragma omp parallel num_threads(2)
+  {
+#pragma omp single
+    b.run(800);
+  }
+  ASSERT_GT(a.collisions().size(), 10u);
+  EXPECT_EQ(a.collisions().size(), b.collisions().size());
+  for (int i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.position(i), b.position(i)) << i;
+    EXPECT_EQ(a.velocity(i), b.velocity(i)) << i;
+  }
+}

@@ -1,6 +1,7 @@
 #include "engine/system.hpp"
 
 #include "engine/dipole_pairs.hpp"
+#include "engine/spin_barrier.hpp"
 
 #include <algorithm>
 #include <array>
@@ -435,6 +436,14 @@ int thread_num() {
 #endif
 }
 
+int team_size() {
+#ifdef _OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
+
 }  // namespace
 
 // One neighbour pair: contact (history, collision record) and vdW. Returns false when the pair
@@ -498,7 +507,7 @@ void System::pair_forces(long stepno, double t, std::vector<EndRec>& ended, doub
   // cross pairs into slots ordered by (j, k): the receiving thread reads them in sequence
   for (const CrossPair& c : xk_[tid])
     xon_[c.slot] = pair_force(c.k, stepno, t, ended, ratio, xf_[c.slot], xt_[c.slot]);
-#pragma omp barrier
+  bar_.wait();
   tbusy_[tid].start = now_seconds();
   const int i0 = rb_[tid], i1 = rb_[tid + 1];
   for (int j = i0; j < i1; ++j) {
@@ -630,7 +639,6 @@ void System::advance(long nsteps) {
   const bool rot_all = p_.rotate_all;
   sF_.resize(static_cast<std::size_t>(n));
   sT_.resize(static_cast<std::size_t>(n));
-  if (!init && partition_threads_ != nth) partition_pairs(nth);
   const long step0 = step_;
   long done = 0;  // steps completed (written by one thread at the end)
 
@@ -638,8 +646,15 @@ void System::advance(long nsteps) {
   // which finishes step s with the second half kick and starts step s+1 with the first half
   // kick and the drift). Flags (rebuild, non-finite) are per thread, written before a barrier and
   // read by every thread after it; ended contacts are kept per thread and merged once at the end.
+  int team = nth;  // the team OpenMP gives (fewer threads when nested, or limited)
 #pragma omp parallel num_threads(nth)
   {
+#pragma omp single
+    {
+      team = team_size();
+      bar_.reset(team);
+      if (!init && partition_threads_ != team) partition_pairs(team);
+    }
     const auto tid = static_cast<std::size_t>(thread_num());
     std::vector<EndRec>& ended = tend_[tid];
     double& ratio = tratio_[tid];
@@ -760,7 +775,7 @@ void System::advance(long nsteps) {
         if (fuse) drift(i);
       }
       tbusy_[tid].busy += now_seconds() - tbusy_[tid].start;
-#pragma omp barrier
+      bar_.wait();
     };
     auto first_bad = [&]() {
       int b = n;
@@ -774,7 +789,7 @@ void System::advance(long nsteps) {
         bool far = xref_.size() != x_.size();
         for (int i = 0; i < n && !far; ++i) far = (x_[i] - xref_[i]).squaredNorm() > lim;
         if (far) build_neighbours();
-        if (partition_threads_ != nth) partition_pairs(nth);
+        if (partition_threads_ != team) partition_pairs(team);
         forces_valid_ = true;
       }
       forces(step0, t_, false, false);
@@ -788,7 +803,7 @@ void System::advance(long nsteps) {
 #pragma omp single
         {
           build_neighbours();
-          partition_pairs(nth);
+          partition_pairs(team);
         }
       }
       const bool sample = diag_interval_ > 0 && stepno % diag_interval_ == 0;

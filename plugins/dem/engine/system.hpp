@@ -38,6 +38,7 @@
 #include "engine/magnetics.hpp"
 #include "engine/neighbour_search.hpp"
 #include "engine/params.hpp"
+#include "engine/spin_barrier.hpp"
 
 namespace maic::dem {
 
@@ -195,6 +196,7 @@ class System {
   double max_ratio_ = 0.0;
 
   DipolePairs dipoles_;  // magnet–magnet pairs
+  SpinBarrier bar_;      // the per-step barriers of advance (spin_barrier.hpp)
 
   std::vector<std::vector<EndRec>> tend_;  // per thread
   std::vector<double> tratio_;             // per thread

@@ -4,6 +4,9 @@
 // (contacts, dipoles, fields, integration, diagnostics) is in engine/.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -164,6 +167,13 @@ Component device() {
                   "Histograms of |v| and |omega| per species at speed_times"),
   };
   c.validate = validate_device;
+  // the particles_file's contents join the cache key: editing the file reruns the node
+  c.cache_extra = [](const Params& p, const std::filesystem::path&) -> std::string {
+    const std::string file = particles_file_path(p);
+    if (file.empty()) return {};
+    std::ifstream in(file, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), {}};
+  };
   c.run = run_device;
   return c;
 }

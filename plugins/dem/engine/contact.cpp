@@ -76,18 +76,25 @@ double hertz_c_liggghts(double e) {
 }
 
 PairCoeffs make_pair_coeffs(const Params& p, const Material& a, const Material& b, double m_eff,
-                            double r_eff) {
+                            double r_eff, const PairOverride* over) {
   PairCoeffs c;
   c.m_eff = m_eff;
   c.r_eff = r_eff;
   c.restitution = 0.5 * (a.restitution + b.restitution);
   c.friction = 0.5 * (a.friction + b.friction);
+  if (over && !std::isnan(over->restitution)) c.restitution = over->restitution;
+  if (over && !std::isnan(over->friction)) c.friction = over->friction;
+  if (!(c.friction >= 0.0)) throw std::invalid_argument("dem: friction must be >= 0");
   if (!(c.restitution > 0.0 && c.restitution <= 1.0))
     throw std::invalid_argument("dem: restitution must be in (0, 1]");
   if (p.model == NormalModel::WaltonBraun) {
     if (!(a.kn > 0.0 && b.kn > 0.0))
       throw std::invalid_argument("dem: Walton–Braun needs Material::kn > 0 (loading stiffness)");
     c.k1 = 2.0 * a.kn * b.kn / (a.kn + b.kn);
+    if (over && !std::isnan(over->kn)) {
+      if (!(over->kn > 0.0)) throw std::invalid_argument("dem: pair stiffness must be > 0");
+      c.k1 = over->kn;
+    }
     c.k2 = c.k1 / (c.restitution * c.restitution);  // e = sqrt(K1/K2) (eq 4.5, ERRATA M24)
     c.k0 = p.kt_ratio * c.k1;
     // t_c = pi sqrt(m*/K1): loading half-period of the linear spring [s]

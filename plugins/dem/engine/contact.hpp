@@ -39,8 +39,9 @@ struct PairCoeffs {
   double collision_time = 0.0;  // t_c used by the time-step check [s]
 };
 
+// `over` (may be null) replaces the mixed e, mu or K1 by the values it sets.
 PairCoeffs make_pair_coeffs(const Params& p, const Material& a, const Material& b, double m_eff,
-                            double r_eff);
+                            double r_eff, const PairOverride* over = nullptr);
 
 // Per-contact mechanical memory (trivially copyable: checkpointed as raw bytes). 56 bytes: the
 // force loop streams one per neighbour pair, so the collision-log accumulators live apart

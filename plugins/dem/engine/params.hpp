@@ -64,9 +64,19 @@ struct FieldParams {
   double t_on = 0.0;
 };
 
+// Contact values of one species pair that replace the mixing rules of contact.hpp (the thesis
+// gives one spring set per contact class, magnet-host, host-host, ...). NaN: mixed as usual.
+struct PairOverride {
+  int a = 0, b = 0;  // species indices; b = -1: the walls
+  double restitution = std::numeric_limits<double>::quiet_NaN();  // e [-]
+  double friction = std::numeric_limits<double>::quiet_NaN();     // mu [-]
+  double kn = std::numeric_limits<double>::quiet_NaN();           // Walton–Braun K1 [N/m]
+};
+
 struct Params {
   std::vector<Species> species;
-  Material wall;  // material of the six box walls
+  std::vector<PairOverride> pair_overrides;  // at most one per pair
+  Material wall;                             // material of the six box walls
   Eigen::Vector3d box_lo{0.0, 0.0, 0.0};
   Eigen::Vector3d box_hi{0.025, 0.025, 0.06};  // thesis 2.5 x 2.5 x 6 cm
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};    // [m/s^2]

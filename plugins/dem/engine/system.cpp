@@ -102,19 +102,32 @@ System::System(Params p)
   for (const auto& s : p_.species)
     if (!(s.radius > 0.0 && s.density > 0.0))
       throw std::invalid_argument("dem: species '" + s.name + "' needs radius, density > 0");
+  // the override of pair (a, b), b >= a or b = -1
+  std::vector<const PairOverride*> over(static_cast<std::size_t>(ns_ * (ns_ + 1)), nullptr);
+  for (const PairOverride& o : p_.pair_overrides) {
+    int a = o.a, b = o.b;
+    if (b >= 0 && b < a) std::swap(a, b);
+    if (a < 0 || a >= ns_ || b < -1 || b >= ns_)
+      throw std::invalid_argument("dem: pair override names a species index out of range");
+    auto& slot = over[static_cast<std::size_t>(coeff_index(a, b))];
+    if (slot) throw std::invalid_argument("dem: two overrides of the pair " + pair_type(a, b));
+    slot = &o;
+  }
   coeffs_.resize(static_cast<std::size_t>(ns_ * (ns_ + 1)));
   for (int a = 0; a < ns_; ++a) {
     const Species& sa = p_.species[a];
     const double ma = sphere_mass(sa);
     for (int b = -1; b < ns_; ++b) {
+      const PairOverride* o =
+          over[static_cast<std::size_t>(b >= 0 && b < a ? coeff_index(b, a) : coeff_index(a, b))];
       if (b < 0) {
-        coeffs_[coeff_index(a, b)] = make_pair_coeffs(p_, sa.material, p_.wall, ma, sa.radius);
+        coeffs_[coeff_index(a, b)] = make_pair_coeffs(p_, sa.material, p_.wall, ma, sa.radius, o);
       } else {
         const Species& sb = p_.species[b];
         const double mb = sphere_mass(sb);
         coeffs_[coeff_index(a, b)] =
             make_pair_coeffs(p_, sa.material, sb.material, ma * mb / (ma + mb),
-                             sa.radius * sb.radius / (sa.radius + sb.radius));
+                             sa.radius * sb.radius / (sa.radius + sb.radius), o);
       }
     }
   }

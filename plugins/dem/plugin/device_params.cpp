@@ -106,7 +106,8 @@ std::vector<double> parse_speed_times(const Params& p) {
 void validate_device(const Params& p) {
   auto species = parse_species(p.value("species"), is_walton_braun(p));
   apply_counts(species, p.value("counts"));
-  parse_particles(p.value("particles"), species, device_box(p));
+  parse_pairs(p.value("pairs"), species, is_walton_braun(p));
+  placed_particles(p, species, device_box(p));
   parse_speed_times(p);
   if (p.given("stats_window") && p.real("stats_window") > p.real("duration"))
     throw InputError(p.value("stats_window").where(),
@@ -132,7 +133,8 @@ dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts
   }
   e.box_lo = Eigen::Vector3d::Zero();
   e.box_hi = device_box(p);
-  placed = parse_particles(p.value("particles"), species, e.box_hi);
+  placed = placed_particles(p, species, e.box_hi);
+  e.pair_overrides = parse_pairs(p.value("pairs"), species, is_walton_braun(p));
   e.gravity = Eigen::Vector3d(0.0, 0.0, -p.real("gravity"));
   e.model = is_walton_braun(p) ? dem::NormalModel::WaltonBraun : dem::NormalModel::HertzMindlin;
   e.wall = wall_material(p);
@@ -176,6 +178,18 @@ std::vector<ParamSpec> device_param_specs() {
                   "inside the box, not overlapping; the species counts are inserted at random "
                   "around them")
           .def(Value(Value::List{})),
+      Param::string("particles_file",
+                    "CSV of explicitly placed particles, relative to the workflow file: a header "
+                    "row species,x,y,z[,vx,vy,vz][,wx,wy,wz][,dx,dy,dz], then a particle a row in "
+                    "SI (m, m/s, rad/s); added to the particles list. Empty: none")
+          .def(""),
+      Param::tree("pairs",
+                  "Contact values of particular pairs, replacing the mixing rules (e, mu: "
+                  "arithmetic means; K1: harmonic mean), e.g. {magnet-host: {restitution: 0.6, "
+                  "friction: 0.3, stiffness: 500 N/m}, host-wall: {restitution: 0.5}}; pair "
+                  "names '<a>-<b>' in either order, walls '<a>-wall'. stiffness: Walton-Braun "
+                  "only")
+          .def(Value(Value::Map{})),
       Param::choice("contact_model", {"walton_braun", "hertz_mindlin"},
                     "Normal contact: Walton-Braun latching springs (thesis) or Hertz-Mindlin")
           .def("walton_braun"),

@@ -34,10 +34,35 @@ std::vector<SpeciesSpec> parse_species(const Value& tree, bool walton_braun);
 // list, so that a sweep can vary one count without repeating the list.
 void apply_counts(std::vector<SpeciesSpec>& species, const Value& counts);
 
-// The `particles` list (particles.cpp): explicit placement, inside the box, no overlaps.
-std::vector<dem::ParticleInit> parse_particles(const Value& tree,
-                                               const std::vector<SpeciesSpec>& species,
-                                               const Eigen::Vector3d& box);
+// One explicitly placed particle and where it was given (for the placement errors).
+struct Placed {
+  dem::ParticleInit init;
+  Location at;        // the list item's or the CSV row's location
+  std::string label;  // "particles[3]", "particles_file row 4"
+};
+
+// The `particles` list (particles.cpp).
+std::vector<Placed> parse_particles(const Value& tree, const std::vector<SpeciesSpec>& species);
+
+// The `pairs` mapping (pairs.cpp): per-pair restitution, friction, Walton-Braun stiffness.
+std::vector<dem::PairOverride> parse_pairs(const Value& tree,
+                                           const std::vector<SpeciesSpec>& species,
+                                           bool walton_braun);
+
+// The `particles_file` CSV (particles_file.cpp): the same fields as the `particles` list, one
+// particle a row; `file` is resolved against the workflow's directory.
+std::vector<Placed> read_particles_csv(const std::string& file,
+                                       const std::vector<SpeciesSpec>& species);
+
+// The `particles_file` parameter resolved against the directory of the workflow that set it;
+// empty when not given.
+std::string particles_file_path(const Params& p);
+
+// Explicit placement of the `particles` list followed by the `particles_file` rows, checked
+// together: inside the box, no overlaps.
+std::vector<dem::ParticleInit> placed_particles(const Params& p,
+                                                const std::vector<SpeciesSpec>& species,
+                                                const Eigen::Vector3d& box);
 
 // The `box` mapping {x, y, z} [m].
 Eigen::Vector3d parse_box(const Value& tree);

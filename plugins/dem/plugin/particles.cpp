@@ -1,7 +1,8 @@
-// The `particles` list of dem.device: particles placed explicitly (validation cases, restarts
-// from other codes), each {species, position, velocity?, angular_velocity?, dipole_direction?}
-// with 3-vectors in SI or with units ([1 mm, 2 mm, 3 mm]). They must lie inside the box and not
-// overlap each other; the random insertion then places the species' counts clear of them.
+// Explicit placement in dem.device (validation cases, restarts from other codes): the
+// `particles` list, each {species, position, velocity?, angular_velocity?, dipole_direction?}
+// with 3-vectors in SI or with units ([1 mm, 2 mm, 3 mm]), and the rows of `particles_file`.
+// Together they must lie inside the box and not overlap; the random insertion then places the
+// species' counts clear of them.
 #include <cmath>
 #include <string>
 #include <vector>
@@ -34,17 +35,43 @@ Eigen::Vector3d vector3(const Value& item, const std::string& where, const char*
   return out;
 }
 
+void check_placement(const std::vector<Placed>& placed, const std::vector<SpeciesSpec>& species,
+                     const Eigen::Vector3d& box) {
+  for (std::size_t k = 0; k < placed.size(); ++k) {
+    const Placed& p = placed[k];
+    const double r = species[p.init.species].species.radius;
+    for (int d = 0; d < 3; ++d)
+      if (p.init.x[d] < r || p.init.x[d] > box[d] - r) {
+        std::string msg = p.label + ".position: the sphere (radius ";
+        msg += fmt(r);
+        msg += " m) is not inside the box [0, ";
+        msg += fmt(box[d]);
+        msg += "] m along ";
+        msg += "xyz"[d];
+        throw InputError(p.at, msg);
+      }
+    // O(n^2): explicit lists are validation cases and restarts of up to ~10^4 particles
+    for (std::size_t j = 0; j < k; ++j) {
+      const double gap =
+          (p.init.x - placed[j].init.x).norm() - r - species[placed[j].init.species].species.radius;
+      if (gap < 0.0) {
+        std::string msg = p.label + ".position: overlaps " + placed[j].label + " by ";
+        msg += fmt(-gap);
+        msg += " m";
+        throw InputError(p.at, msg);
+      }
+    }
+  }
+}
+
 }  // namespace
 
-std::vector<dem::ParticleInit> parse_particles(const Value& tree,
-                                               const std::vector<SpeciesSpec>& species,
-                                               const Eigen::Vector3d& box) {
-  std::vector<dem::ParticleInit> out;
+std::vector<Placed> parse_particles(const Value& tree, const std::vector<SpeciesSpec>& species) {
+  std::vector<Placed> out;
   if (tree.is_null()) return out;
   if (!tree.is_list())
     throw InputError(tree.where(),
                      "particles: expected a list of {species, position, ...}, got " + tree.brief());
-  std::vector<double> radius;
   const auto& list = tree.as_list();
   for (std::size_t k = 0; k < list.size(); ++k) {
     const Value& item = list[k];
@@ -74,31 +101,24 @@ std::vector<dem::ParticleInit> parse_particles(const Value& tree,
     if (species[p.species].species.dipole > 0.0 && p.dipole_dir.norm() == 0.0)
       throw InputError(item.at("dipole_direction").where(),
                        where + ".dipole_direction: the zero vector has no direction");
-    const double r = species[p.species].species.radius;
-    for (int d = 0; d < 3; ++d)
-      if (p.x[d] < r || p.x[d] > box[d] - r) {
-        std::string msg = where + ".position: the sphere (radius ";
-        msg += fmt(r);
-        msg += " m) is not inside the box [0, ";
-        msg += fmt(box[d]);
-        msg += "] m along ";
-        msg += "xyz"[d];
-        throw InputError(item.at("position").where(), msg);
-      }
-    for (std::size_t j = 0; j < out.size(); ++j) {
-      const double gap = (p.x - out[j].x).norm() - r - radius[j];
-      if (gap < 0.0) {
-        std::string msg = where + ".position: overlaps particles[";
-        msg += std::to_string(j);
-        msg += "] by ";
-        msg += fmt(-gap);
-        msg += " m";
-        throw InputError(item.at("position").where(), msg);
-      }
-    }
-    out.push_back(p);
-    radius.push_back(r);
+    out.push_back({p, item.at("position").where(), where});
   }
+  return out;
+}
+
+std::vector<dem::ParticleInit> placed_particles(const Params& p,
+                                                const std::vector<SpeciesSpec>& species,
+                                                const Eigen::Vector3d& box) {
+  std::vector<Placed> all = parse_particles(p.value("particles"), species);
+  const std::string file = particles_file_path(p);
+  if (!file.empty()) {
+    std::vector<Placed> rows = read_particles_csv(file, species);
+    all.insert(all.end(), rows.begin(), rows.end());
+  }
+  check_placement(all, species, box);
+  std::vector<dem::ParticleInit> out;
+  out.reserve(all.size());
+  for (const Placed& q : all) out.push_back(q.init);
   return out;
 }
 

@@ -69,6 +69,17 @@ Table collisions_table(const dem::System& sys, const Window& w, const Params& p)
     t.meta["stiffness_wall"] = fmt(e.wall.kn) + " N/m";
   else
     t.meta["youngs_modulus_wall"] = fmt(e.wall.youngs) + " Pa";
+  // The values each pair's contacts used (after the mixing rules and the `pairs` overrides).
+  const int ns = static_cast<int>(e.species.size());
+  for (int a = 0; a < ns; ++a)
+    for (int b = -1; b < ns; ++b) {
+      if (b >= 0 && b < a) continue;
+      const dem::PairCoeffs& c = sys.pair_coeffs(a, b);
+      std::string v = "restitution " + fmt(c.restitution) + ", friction " + fmt(c.friction);
+      v += wb ? ", K1 " + fmt(c.k1) + " N/m" : ", E* " + fmt(c.e_eff) + " Pa";
+      v += ", collision time " + fmt(c.collision_time) + " s";
+      t.meta["contact_" + sys.pair_type(a, b)] = v;
+    }
   // host_radius for impact.guest_host: the radius of a species named "host", if any
   for (const auto& s : e.species)
     if (s.name == "host") t.meta["host_radius"] = fmt(s.radius);

@@ -1,0 +1,98 @@
+// The `pairs` mapping of dem.device: contact values of one species pair, {"magnet-host":
+// {restitution, friction, stiffness}, "host-wall": {...}}, replacing the mixing rules of the
+// engine (engine/contact.hpp) for that pair. The thesis sets one spring per contact class
+// (sec. 4.2.1); measured restitutions are pair properties too (a PMMA sphere on a steel wall
+// rebounds differently from two PMMA spheres).
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "maic/errors.hpp"
+#include "plugin/parse.hpp"
+
+namespace maic::dem_plugin {
+
+namespace {
+
+// (a, b) for "a-b" with a, b species names or b = "wall" (-1); either order of two species.
+bool match_pair(const std::string& key, const std::vector<SpeciesSpec>& species, int& a, int& b) {
+  const int ns = static_cast<int>(species.size());
+  for (int i = 0; i < ns; ++i)
+    for (int j = -1; j < ns; ++j) {
+      const std::string& ni = species[i].species.name;
+      const std::string nj = j < 0 ? std::string("wall") : species[j].species.name;
+      if (key == ni + "-" + nj || (j >= 0 && key == nj + "-" + ni)) {
+        a = i;
+        b = j;
+        return true;
+      }
+    }
+  return false;
+}
+
+std::string pair_names(const std::vector<SpeciesSpec>& species) {
+  std::string out;
+  for (std::size_t i = 0; i < species.size(); ++i) {
+    for (std::size_t j = i; j < species.size(); ++j)
+      out += (out.empty() ? "" : ", ") + species[i].species.name + "-" + species[j].species.name;
+    out += ", " + species[i].species.name + "-wall";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<dem::PairOverride> parse_pairs(const Value& tree,
+                                           const std::vector<SpeciesSpec>& species,
+                                           bool walton_braun) {
+  std::vector<dem::PairOverride> out;
+  if (tree.is_null()) return out;
+  if (!tree.is_map())
+    throw InputError(tree.where(),
+                     "pairs: expected a mapping {\"<a>-<b>\": {restitution?, "
+                     "friction?, stiffness?}}, got " +
+                         tree.brief());
+  for (const auto& [key, item] : tree.as_map()) {
+    dem::PairOverride o;
+    if (!match_pair(key, species, o.a, o.b))
+      throw InputError(
+          item.key_where(),
+          "pairs: '" + key + "' is not a pair of the species list (" + pair_names(species) + ")");
+    for (const dem::PairOverride& prev : out)
+      if ((prev.a == o.a && prev.b == o.b) || (o.b >= 0 && prev.a == o.b && prev.b == o.a))
+        throw InputError(item.key_where(), "pairs: '" + key + "' is given twice (in either order)");
+    const std::string where = "pairs." + key;
+    if (!item.is_map())
+      throw InputError(item.where(), where +
+                                         ": expected a mapping {restitution?, friction?, "
+                                         "stiffness?}, got " +
+                                         item.brief());
+    for (const auto& [k, v] : item.as_map())
+      if (k != "restitution" && k != "friction" && k != "stiffness")
+        throw InputError(v.key_where(), where + ": unknown key '" + k +
+                                            "' (known: restitution, friction, "
+                                            "stiffness)");
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    o.restitution = si_field(item, where, "restitution", dim::none, false, nan);
+    if (!std::isnan(o.restitution))
+      check(o.restitution > 0.0 && o.restitution <= 1.0, item, where, "restitution", "(0, 1]",
+            o.restitution);
+    o.friction = si_field(item, where, "friction", dim::none, false, nan);
+    if (!std::isnan(o.friction))
+      check(o.friction >= 0.0 && std::isfinite(o.friction), item, where, "friction", "[0, inf)",
+            o.friction);
+    o.kn = si_field(item, where, "stiffness", dim::stiffness, false, nan);
+    if (!std::isnan(o.kn)) {
+      if (!walton_braun)
+        throw InputError(item.at("stiffness").where(),
+                         where +
+                             ".stiffness: the Walton-Braun K1; hertz_mindlin takes the "
+                             "species' youngs_modulus and poisson_ratio");
+      check(o.kn > 0.0 && std::isfinite(o.kn), item, where, "stiffness", "(0, inf) N/m", o.kn);
+    }
+    out.push_back(o);
+  }
+  return out;
+}
+
+}  // namespace maic::dem_plugin

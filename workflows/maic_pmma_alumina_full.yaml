@@ -10,8 +10,9 @@ doc: >
   turn them into a coating time and a coating quality Q(t).
   THE THESIS'S SCALE: 50 magnets and 1000 hosts in the 2.5 x 2.5 x 6 cm box, 0.2 s of settling
   and 1 s of field with the collision statistics over its last 0.1 s (sec. 4.4.1); MD particles
-  of 336 molecules (sec. 2.1) at three offsets with three equilibration seeds each. Tens of
-  minutes on 2 cores (docs/reproduction.md has the timings). The small default is
+  of 336 molecules (sec. 2.1) at three offsets with three equilibration seeds each. About 7
+  minutes on one core (docs/reproduction.md, "The thesis-scale run", has the timings and the
+  results against the thesis). The small default is
   workflows/maic_pmma_alumina.yaml.
   Run: maic run workflows/maic_pmma_alumina_full.yaml -o out
 seed: 1

@@ -16,8 +16,8 @@
 #include "maic/version.hpp"
 #include "registry.hpp"
 #include "report_command.hpp"
-#include "show_command.hpp"
 #include "resolve.hpp"
+#include "show_command.hpp"
 #include "workflow.hpp"
 
 namespace fs = std::filesystem;
@@ -68,7 +68,7 @@ bool load_plan(const std::string& file, const Common& common, std::unique_ptr<Re
 }
 
 std::string default_text(const ParamSpec& p) {
-  if (!p.default_value) return "(required)";
+  if (!p.default_value) return p.is_optional ? "(optional)" : "(required)";
   const Value& v = *p.default_value;
   if (v.is_string() && p.type != ParamType::Real) return v.as_string();
   if (p.type == ParamType::Real) {

@@ -97,7 +97,7 @@ Params resolve_params(const Component& c, const Value::Map& given, const Locatio
         out.set(spec.name, resolve_param(spec, it->second), true);
       } else if (spec.default_value) {
         out.set(spec.name, resolve_param(spec, *spec.default_value), false);
-      } else {
+      } else if (!spec.is_optional) {
         diag.error(node_where, fmt::format("missing required parameter '{}' ({}) for {}: {}",
                                            spec.name, spec_summary(spec), c.name, spec.doc));
       }

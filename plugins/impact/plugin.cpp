@@ -163,9 +163,9 @@ Component rogers_reed() {
                          .non_negative()
                          .def("1 mm/s"));
   c.params.push_back(Param::real("load", dim::force,
-                                 "External load P0 on the adhered guest; default (omitted): the "
-                                 "guest's weight m g (the 0 shown is a placeholder)")
-                         .def(0.0));
+                                 "External load P0 on the adhered guest; when omitted, the "
+                                 "guest's weight m g")
+                         .optional());
   c.params.push_back(Param::real("coverage", dim::none,
                                  "Host surface fraction for the impact-count estimate (thesis: "
                                  "40 %)")

@@ -92,6 +92,28 @@ TEST(ContactAreaTime, ZeroWindowIsAClearError) {
   EXPECT_TRUE(contains(e, "(0, inf) s")) << e;
 }
 
+// window and host_count have no default: a table from elsewhere (a CSV of another code's log)
+// without dem.device's meta must have them given, never a silent 1 s or 1000 hosts.
+TEST(ContactAreaTime, MissingMetaNeedsTheParameterNotADefault) {
+  Table c = collisions(10, 0.01);
+  c.meta.erase("window");
+  std::string e = error_of([&] {
+    maic::invoke(component("coating.contact_area_time"), {}, {{"collisions", c}});
+  });
+  EXPECT_TRUE(contains(e, "give the parameter window")) << e;
+  c.meta.erase("count_host");
+  e = error_of([&] {
+    maic::invoke(component("coating.contact_area_time"), {{"window", Value("0.1 s")}},
+                 {{"collisions", c}});
+  });
+  EXPECT_TRUE(contains(e, "give the parameter host_count")) << e;
+  auto out =
+      maic::invoke(component("coating.contact_area_time"),
+                   {{"window", Value("0.1 s")}, {"host_count", Value(500)}}, {{"collisions", c}});
+  const Table& terms = std::get<Table>(out.at("terms"));
+  EXPECT_NEAR(terms.f64("host_surface")[0], 500 * 4 * std::numbers::pi * 1e-8, 1e-12);
+}
+
 TEST(AlonsoQuality, ConstantTransferAtTheThesisRate) {
   // ERRATA I39: 19.36 collisions per host per second, P_t = 0.5, N = 2,839,733: Q = 1.2 % at
   // 30 min.
@@ -166,8 +188,9 @@ TEST(AlonsoQuality, BadInput) {
 
 TEST(KineticTime, ParametersGiveTheEnskogRate) {
   // 1000 hosts at solid fraction 0.1 and T = 1e-3 m^2/s^2: omega = 4 n d^2 g0 sqrt(pi T).
-  auto out = maic::invoke(component("coating.kinetic_time"),
-                          {{"solid_fraction", Value(0.1)}, {"granular_temperature", Value(1e-3)}});
+  auto out = maic::invoke(component("coating.kinetic_time"), {{"solid_fraction", Value(0.1)},
+                                                              {"granular_temperature", Value(1e-3)},
+                                                              {"host_count", Value(1000)}});
   const Table& t = std::get<Table>(out.at("terms"));
   const double d = 200e-6, n = 0.1 / (std::numbers::pi / 6 * d * d * d);
   const double g0 = (1 - 0.05) / std::pow(0.9, 3);
@@ -176,6 +199,13 @@ TEST(KineticTime, ParametersGiveTheEnskogRate) {
   EXPECT_NEAR(t.f64("host_host_rate")[0] / (1000 * omega / 2), 1.0, 1e-12);
   EXPECT_GT(std::get<Scalar>(out.at("coating_time")).value, 0);
   EXPECT_EQ(t.i64("dem_host_host")[0], -1);
+  // without the collisions table nothing gives the host count, and no default stands in
+  EXPECT_TRUE(maic_test::contains(maic_test::error_of([] {
+                                    maic::invoke(component("coating.kinetic_time"),
+                                                 {{"solid_fraction", Value(0.1)},
+                                                  {"granular_temperature", Value(1e-3)}});
+                                  }),
+                                  "or the parameter host_count given"));
 }
 
 TEST(KineticTime, GranularStateSlabsAndTheDemCheck) {

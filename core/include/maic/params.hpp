@@ -29,7 +29,10 @@ struct ParamSpec {
   std::string name;
   ParamType type = ParamType::Real;
   Dimension dimension{};               // for Real
-  std::optional<Value> default_value;  // absent: the parameter is required
+  std::optional<Value> default_value;  // absent: the parameter is required, unless optional
+  // No default and may be omitted: the component then finds it absent (Params::given false,
+  // Params::has false) and takes the value from elsewhere, typically an input's metadata.
+  bool is_optional = false;
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;
@@ -39,6 +42,10 @@ struct ParamSpec {
 
   ParamSpec& def(Value v) {
     default_value = std::move(v);
+    return *this;
+  }
+  ParamSpec& optional() {
+    is_optional = true;
     return *this;
   }
   ParamSpec& range(double lo, double hi) {  // closed: [lo, hi]
@@ -70,7 +77,7 @@ struct ParamSpec {
   ParamSpec& positive() { return above(0.0); }
   ParamSpec& non_negative() { return at_least(0.0); }
 
-  bool required() const { return !default_value.has_value(); }
+  bool required() const { return !default_value.has_value() && !is_optional; }
   bool has_range() const;
   // "(0, inf)", "[1, 10]": the allowed range in SI for messages and `maic plugins show`.
   std::string range_text() const;

@@ -55,14 +55,15 @@ std::vector<ParamSpec> collision_window_params() {
                   "Length of the collisions table's time window; when omitted, the table's meta "
                   "(window_duration, or dem.device's window interval)")
           .positive()
-          .def("1 s"),
+          .optional(),
       Param::integer("host_count",
                      "Hosts in the device; when omitted, the table's meta "
                      "count_<host_species>")
           .range(1, 1e12)
-          .def(1000),
+          .optional(),
       Param::real("host_radius", dim::length,
-                  "Host radius; when omitted, the table's meta host_radius")
+                  "Host radius; when omitted, the table's meta host_radius if it has one, else "
+                  "this default")
           .positive()
           .def("100 um"),
   };

@@ -5,8 +5,8 @@
 // DEM's own host-host count against the kinetic prediction.
 #include <cmath>
 #include <map>
-#include <optional>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "engine/contact_area.hpp"
@@ -79,6 +79,10 @@ void run(RunContext& ctx) {
   std::optional<CollisionWindow> w;
   if (have_collisions) w = read_collision_window(ctx, ctx.table("collisions"), true);
   const double R = w ? w->host_radius : p.real("host_radius");
+  if (!w && !p.given("host_count"))
+    throw Error(
+        "coating.kinetic_time needs the input 'collisions' wired (its meta gives the host "
+        "count), or the parameter host_count given");
   const std::size_t hosts = w ? w->hosts : static_cast<std::size_t>(p.integer("host_count"));
   const double D = 2 * R;
 
@@ -171,12 +175,12 @@ Component kinetic_time() {
                                  "Solid fraction of the bed, when granular_state is not wired")
                          .above(0)
                          .below(0.6)
-                         .def(0.1));
+                         .optional());
   c.params.push_back(Param::real("granular_temperature", dim::velocity * dim::velocity,
                                  "Granular temperature of the hosts [m^2/s^2], when "
                                  "granular_state is not wired")
                          .positive()
-                         .def(1e-3));
+                         .optional());
   c.inputs = {
       Port::table("collisions", schemas::collisions(),
                   "Collision log: the window, host count and radius, and the DEM's "

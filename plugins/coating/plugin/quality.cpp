@@ -2,8 +2,8 @@
 // rate (ERRATA I38) and P_t either a constant (the thesis) or from the finer scales: the
 // adhesion model's bonded collisions, of which those faster than the MD's critical sticking
 // velocity do not transfer (engine/transfer.hpp).
-#include <cmath>
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 

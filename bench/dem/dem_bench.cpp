@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "engine/system.hpp"
+#include "state_hash.hpp"
 
 using namespace maic::dem;
 
@@ -193,10 +194,11 @@ int main(int argc, char** argv) {
     std::printf(
         "threads=%d particles=%d steps=%ld seconds=%.4f us_per_particle_step=%.4f "
         "cpu_us_per_particle_step=%.4f contacts_per_particle=%.3f "
-        "neighbour_pairs_per_particle=%.3f builds=%ld\n",
+        "neighbour_pairs_per_particle=%.3f builds=%ld hash=%016llx\n",
         th, sys.size(), ntime, s, 1e6 * s / (static_cast<double>(ntime) * sys.size()),
         1e6 * cpu / (static_cast<double>(ntime) * sys.size()), cpp,
-        static_cast<double>(sys.neighbour_pairs()) / sys.size(), sys.neighbour_builds() - b0);
+        static_cast<double>(sys.neighbour_pairs()) / sys.size(), sys.neighbour_builds() - b0,
+        static_cast<unsigned long long>(state_hash(sys)));
   }
   return 0;
 }

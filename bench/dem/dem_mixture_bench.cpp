@@ -25,6 +25,7 @@
 
 #include "engine/insertion.hpp"
 #include "engine/system.hpp"
+#include "state_hash.hpp"
 
 using namespace maic::dem;
 
@@ -68,22 +69,6 @@ double cpu_seconds() {  // process CPU time, all threads: less sensitive to othe
   timespec ts{};
   clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-// FNV-1a over the positions, velocities and angular velocities: equal hashes = bitwise-equal states
-std::uint64_t state_hash(const System& s) {
-  std::uint64_t h = 1469598103934665603ull;
-  auto mix = [&](const Eigen::Vector3d& v) {
-    unsigned char b[sizeof(double) * 3];
-    std::memcpy(b, v.data(), sizeof b);
-    for (unsigned char c : b) h = (h ^ c) * 1099511628211ull;
-  };
-  for (int i = 0; i < s.size(); ++i) {
-    mix(s.position(i));
-    mix(s.velocity(i));
-    mix(s.omega(i));
-  }
-  return h;
 }
 
 std::string loadavg() {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <utility>
 #include <vector>
 
@@ -244,3 +245,33 @@ TEST(DemKernels, RunInsideAParallelRegionUsesTheTeamItGets) {
     EXPECT_EQ(a.velocity(i), b.velocity(i)) << i;
   }
 }
+
+namespace {
+
+// The contact laws skip a square root by comparing squares first (engine/contact.hpp): the
+// shortcut must decide exactly as sqrt(b) > a, including at the rounding boundary, where a^2
+// and b differ in the last bits (b = a^2 rounded, its neighbours, and b = fl(sqrt(b))^2).
+TEST(DemKernels, SquareRootShortcutDecidesExactlyAsTheRoot) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mant(0.5, 1.0);
+  std::uniform_int_distribution<int> expo(-80, 20);
+  long cases = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double a = std::ldexp(mant(rng), expo(rng));
+    const double a2 = a * a;
+    for (double b : {a2, std::nextafter(a2, 0.0), std::nextafter(a2, 1e300),
+                     std::nextafter(std::nextafter(a2, 0.0), 0.0), 4 * a2, 0.25 * a2}) {
+      ASSERT_EQ(sqrt_exceeds(b, a), std::sqrt(b) > a) << a << " " << b;
+      const double r = std::sqrt(b);
+      ASSERT_EQ(sqrt_exceeds(b, r), std::sqrt(b) > r);
+      ASSERT_EQ(sqrt_exceeds(b, std::nextafter(r, 0.0)), std::sqrt(b) > std::nextafter(r, 0.0));
+      ++cases;
+    }
+  }
+  EXPECT_EQ(cases, 1200000);
+  EXPECT_FALSE(sqrt_exceeds(0.0, 0.0));
+  EXPECT_TRUE(sqrt_exceeds(1e-300, 0.0));
+  EXPECT_FALSE(sqrt_exceeds(std::nan(""), 1.0));
+}
+
+}  // namespace

@@ -69,8 +69,23 @@ struct ContactResult {
   Eigen::Vector3d force_i = Eigen::Vector3d::Zero();  // total contact force on i [N]
   Eigen::Vector3d ft = Eigen::Vector3d::Zero();       // tangential part on i [N]
   double fn = 0.0;                                    // normal force (repulsive > 0) [N]
-  double ftn = 0.0;                                   // |ft| [N]
+  double ft2 = 0.0;   // |ft|^2 [N^2]: most consumers compare it, so the square root is theirs
+  double ftn = -1.0;  // |ft| [N] when the law computed it anyway (at the friction cap), else -1
+  double ft_norm() const { return ftn >= 0.0 ? ftn : std::sqrt(ft2); }
 };
+
+// sqrt(b) > a, exactly as that comparison, for a >= 0, taking the square root only when the
+// squares say it may hold (most contacts of a step are neither at their friction limit nor at
+// a new maximum of the force, and a square root is the slowest operation in a contact).
+inline bool sqrt_exceeds(double b, double a) {
+  // a^2 may round up by 2^-52 relative: the margin keeps every case sqrt(b) > a in the test
+  return b > a * a * (1.0 - 1e-15) && std::sqrt(b) > a;
+}
+
+// ft_norm() > a, without the square root when it cannot hold.
+inline bool ft_exceeds(const ContactResult& r, double a) {
+  return r.ftn >= 0.0 ? r.ftn > a : sqrt_exceeds(r.ft2, a);
+}
 
 // Walton–Braun normal force (thesis eq 4.5; Walton & Braun 1986) [N]:
 //   loading (alpha >= alpha_max): F = K1 alpha; unloading: F = max(0, K2 (alpha - alpha0)),
@@ -85,11 +100,12 @@ Eigen::Vector3d walton_tangential(ContactHistory& h, const Eigen::Vector3d& n,
                                   const Eigen::Vector3d& ds, double fn, double k0, double mu,
                                   double gamma);
 
-// Full contact: normal + tangential, for the selected model. dt [s]. Inline (defined below): it
-// runs once per contact per step.
-inline ContactResult contact_force(const Params& p, const PairCoeffs& c, ContactHistory& h,
-                                   const Eigen::Vector3d& n, double alpha,
-                                   const Eigen::Vector3d& vc, double dt);
+// Full contact: normal + tangential, for the selected model. dt [s]. Always inlined (defined
+// below): it runs once per contact per step, and as a call its result went through memory.
+[[gnu::always_inline]] inline ContactResult contact_force(const Params& p, const PairCoeffs& c,
+                                                          ContactHistory& h,
+                                                          const Eigen::Vector3d& n, double alpha,
+                                                          const Eigen::Vector3d& vc, double dt);
 
 // Elastic energy stored in the normal spring [J] (WB: recoverable part; Hertz: 8/15 E* sqrt(R*)
 // alpha^{5/2}).
@@ -104,16 +120,17 @@ double hertz_c_exact(double e);
 // LIGGGHTS closed form expressed as the same c: c = sqrt(5) |ln e| / sqrt(ln^2 e + pi^2).
 double hertz_c_liggghts(double e);
 
-inline ContactResult contact_force(const Params& p, const PairCoeffs& c, ContactHistory& h,
-                                   const Eigen::Vector3d& n, double alpha,
-                                   const Eigen::Vector3d& vc, double dt) {
+[[gnu::always_inline]] inline ContactResult contact_force(const Params& p, const PairCoeffs& c,
+                                                          ContactHistory& h,
+                                                          const Eigen::Vector3d& n, double alpha,
+                                                          const Eigen::Vector3d& vc, double dt) {
   ContactResult r;
   const double vn = vc.dot(n);
   const Eigen::Vector3d vt = vc - vn * n;
   if (p.model == NormalModel::WaltonBraun) {
     r.fn = walton_braun_normal(h, alpha, c.k1, c.k2);
     r.ft = walton_tangential(h, n, vt * dt, r.fn, c.k0, c.friction, p.walton_gamma);
-    r.ftn = r.ft.norm();
+    r.ft2 = r.ft.squaredNorm();
   } else {
     // Hertz normal with damping (Hertz 1882; Tsuji et al. 1992; LIGGGHTS 'hertz'):
     //   S_n = 2 E* sqrt(R* alpha), k_n = 4/3 E* sqrt(R* alpha) [N/m],
@@ -134,19 +151,22 @@ inline ContactResult contact_force(const Params& p, const PairCoeffs& c, Contact
     const double s2 = s.squaredNorm();
     s -= n * n.dot(s);
     const double sp2 = s.squaredNorm();
-    if (sp2 > 0.0) s *= std::sqrt(s2 / sp2);
+    // (a history already in the plane, as on a wall, keeps its magnitude without a root)
+    if (sp2 > 0.0 && sp2 != s2) s *= std::sqrt(s2 / sp2);
     s += vt * dt;
     Eigen::Vector3d ft = st * s + gt * vt;
     const double lim = c.friction * std::max(r.fn, 0.0);
-    double ftn = ft.norm();
-    if (ftn > lim) {  // sliding: cap at mu F_N, and keep the spring consistent with the cap
+    double ft2 = ft.squaredNorm();
+    if (sqrt_exceeds(ft2, lim)) {  // sliding: cap at mu F_N, keep the spring consistent with it
+      const double ftn = std::sqrt(ft2);
       ft *= (ftn > 0.0 ? lim / ftn : 0.0);
-      ftn = lim;
+      ft2 = lim * lim;
+      r.ftn = lim;
       s = (ft - gt * vt) * (1.0 / st);
     }
     h.t = s;
     r.ft = ft;
-    r.ftn = ftn;
+    r.ft2 = ft2;
   }
   h.fn_prev = std::max(r.fn, 0.0);
   r.force_i = -r.fn * n + r.ft;

@@ -135,11 +135,6 @@ System::System(Params p)
   check_time_step();
 }
 
-const PairCoeffs& System::pair_coeffs(int si, int sj) const {
-  if (sj >= 0 && sj < si) std::swap(si, sj);
-  return coeffs_[coeff_index(si, sj)];
-}
-
 std::string System::pair_type(int si, int sj) const {
   if (sj < 0) return p_.species[si].name + "-wall";
   if (sj < si) std::swap(si, sj);
@@ -373,9 +368,12 @@ namespace {
 
 // First touch starts the history (and opens the collision record: lg, when logging); every
 // contact step updates the record's maxima.
-ContactResult touch(const Params& p, const PairCoeffs& c, ContactHistory& h, ContactLog* lg,
-                    const Eigen::Vector3d& nrm, double alpha, const Eigen::Vector3d& vc, double t,
-                    double& ratio) {
+// (inlined: it runs for every contact of every step, and the call spilled the result to memory)
+[[gnu::always_inline]] inline ContactResult touch(const Params& p, const PairCoeffs& c,
+                                                  ContactHistory& h, ContactLog* lg,
+                                                  const Eigen::Vector3d& nrm, double alpha,
+                                                  const Eigen::Vector3d& vc, double t,
+                                                  double& ratio) {
   if (!h.active) {
     h = ContactHistory{};
     h.active = 1;
@@ -389,11 +387,11 @@ ContactResult touch(const Params& p, const PairCoeffs& c, ContactHistory& h, Con
   if (lg) {
     lg->max_fn = std::max(lg->max_fn, res.fn);
     lg->max_overlap = std::max(lg->max_overlap, alpha);
-    lg->max_ft = std::max(lg->max_ft, res.ftn);
+    if (ft_exceeds(res, lg->max_ft)) lg->max_ft = res.ft_norm();
   }
-  // largest |F_t| / (mu F_N) so far (the division only when it may grow)
+  // largest |F_t| / (mu F_N) so far (the root and the division only when it may grow)
   const double mufn = c.friction * res.fn;
-  if (mufn > 0.0 && res.ftn > ratio * mufn) ratio = std::max(ratio, res.ftn / mufn);
+  if (mufn > 0.0 && ft_exceeds(res, ratio * mufn)) ratio = std::max(ratio, res.ft_norm() / mufn);
   return res;
 }
 
@@ -432,9 +430,12 @@ inline void rotate(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
     q.normalize();
 }
 
-// 0 for finite components, NaN if any is NaN or infinite (0 * inf = NaN)
-double nonfinite(const Eigen::Vector3d& a) {
-  return 0.0 * a.x() + 0.0 * a.y() + 0.0 * a.z();
+// 0 when every component of a, b, c is finite, else NaN or inf: a non-finite component
+// survives the sums (inf + -inf is NaN) and 0 * (NaN or inf) is NaN. One sum of the three
+// vectors (vectorised) instead of nine products.
+double nonfinite(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+  const Eigen::Vector3d s = a + b + c;
+  return 0.0 * (s.x() + s.y() + s.z());
 }
 
 double now_seconds() {
@@ -782,7 +783,7 @@ void System::advance(long nsteps) {
           v_[i] += (hdt * inv_mass_[i]) * F;
           w_[i] += (hdt * inv_inertia_[i]) * T;
           // a non-finite force or torque makes v or w non-finite in the kick
-          const double z = nonfinite(x_[i]) + nonfinite(v_[i]) + nonfinite(w_[i]);
+          const double z = nonfinite(x_[i], v_[i], w_[i]);
           if (z != z) tbad_[tid] = std::min(tbad_[tid], i);
         }
         if (fuse) drift(i);

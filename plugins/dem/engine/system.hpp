@@ -114,7 +114,10 @@ class System {
   void save(std::ostream& os) const;
   void load(std::istream& is);
 
-  const PairCoeffs& pair_coeffs(int si, int sj) const;  // sj = -1: wall
+  const PairCoeffs& pair_coeffs(int si, int sj) const {  // sj = -1: wall
+    if (sj >= 0 && sj < si) std::swap(si, sj);
+    return coeffs_[static_cast<std::size_t>(coeff_index(si, sj))];
+  }
   std::string pair_type(int si, int sj) const;
 
  private:

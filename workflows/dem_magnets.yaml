@@ -137,7 +137,7 @@ nodes:
   scale:
     doc: >
       Figs 4.9-4.13, the box scaled x1.5, x2, x4 at constant magnets per volume (all lengths)
-      and at constant height; dipole forces cut at 1 cm (8.5 diameters: 0.3 % of the contact
+      and at constant height; dipole forces cut at 1 cm (8.5 diameters: 0.02 % of the contact
       force) so that 3200 magnets stay affordable
     plugin: dem.device
     params:
@@ -152,8 +152,10 @@ nodes:
       insert_height: 1 cm
       sample_every: 10 ms
       density_cells: 5
-      # 3200 magnets at x4: the dipole sum is over all pairs of magnets (10^7 a step), so the
-      # defaults are a smoke run; the thesis's figures need settle: 0.2 s, duration: 1.8 s
+      # 3200 magnets at x4: with the 1 cm cutoff the dipole pairs come from a cell list (8,700
+      # pairs a step instead of 5.1 M; 0.42 ms a step instead of 270 ms, bench/dem/
+      # dem_dipole_bench.cpp), so the thesis's settle: 0.2 s, duration: 1.8 s cost about a minute
+      # for the x4 box; the defaults here are a smoke run
       settle: 30 ms
       duration: 20 ms
       time_step: 15 us      # t_c / 27

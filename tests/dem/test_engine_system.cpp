@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
+#include <memory>
 #include <sstream>
 
 #include "engine/system.hpp"
@@ -259,4 +261,45 @@ TEST(DemSystem, DiagnosticsAndCollisionCounts) {
       EXPECT_GE(r.wall, 0);
     }
   }
+}
+
+// A finite dipole cutoff takes the magnet pairs from a list rebuilt with the neighbour list
+// (engine/dipole_pairs.hpp). The list must hold every pair that comes within the cutoff before
+// the next rebuild: runs with a small and a large skin (rebuilds at different steps), with 1 and
+// 2 threads, and from a checkpoint (a list built between two rebuilds) give the same bits; a
+// cutoff beyond the box diagonal gives the bits of the all-pairs loop, and a short one differs.
+TEST(DemSystem, DipoleCutoffListIsExactAcrossRebuilds) {
+  auto params = [](double cutoff, double skin, int threads) {
+    Params p = mixture(NormalModel::WaltonBraun, threads);
+    p.dipole_cutoff = cutoff;
+    p.skin = skin;
+    return p;
+  };
+  auto run = [](const Params& p, long steps) {
+    auto s = std::make_unique<System>(p);
+    s->insert_random({40, 100}, 3);
+    kick(*s);
+    s->run(steps);
+    return s;
+  };
+  const double rc = 4e-3;  // 1.7 magnet diameters: pairs enter and leave the cutoff
+  const auto a = run(params(rc, 1e-4, 1), 3000);
+  EXPECT_TRUE(same_state(*a, *run(params(rc, 4e-4, 1), 3000)));
+  EXPECT_TRUE(same_state(*a, *run(params(rc, 1e-4, 2), 3000)));
+  EXPECT_GT(a->neighbour_builds(), 3);
+  {
+    const Params p = params(rc, 1e-4, 1);
+    auto half = run(p, 1500);
+    std::stringstream ss;
+    half->save(ss);
+    System restarted(p);
+    restarted.load(ss);
+    restarted.run(1500);
+    EXPECT_TRUE(same_state(*a, restarted));
+  }
+  const double diag = 0.02;  // > the 1 x 1 x 1.5 cm box's diagonal
+  EXPECT_TRUE(same_state(*run(params(diag, 1e-4, 1), 3000),
+                         *run(params(std::numeric_limits<double>::infinity(), 1e-4, 1), 3000)));
+  EXPECT_FALSE(
+      same_state(*a, *run(params(std::numeric_limits<double>::infinity(), 1e-4, 1), 3000)));
 }

@@ -66,15 +66,77 @@ void row_pairs(const Row& w, int a, int nm, double rc2) {
   }
 }
 
+// The listed pairs (a, lb[s]) for s in [s0, s1): the terms of row_pairs<true>, gathered.
+void list_pairs(const Row& w, int a, const std::int32_t* lb, std::size_t s0, std::size_t s1,
+                double rc2) {
+  constexpr double k = kMu0 / (4.0 * 3.14159265358979323846);
+  const double xa = w.px[a], ya = w.py[a], za = w.pz[a];
+  const double ma = w.mx[a], mb = w.my[a], mc = w.mz[a];
+  for (std::size_t s = s0; s < s1; ++s) {
+    const int b = lb[s];
+    const double rx = xa - w.px[b], ry = ya - w.py[b], rz = za - w.pz[b];
+    const double r2 = rx * rx + ry * ry + rz * rz;
+    const double ir2 = 1.0 / r2;
+    double c = k * ir2 * std::sqrt(ir2);
+    c = r2 < rc2 ? c : 0.0;
+    const double nx = w.mx[b], ny = w.my[b], nz = w.mz[b];
+    const double da = ma * rx + mb * ry + mc * rz;
+    const double db = nx * rx + ny * ry + nz * rz;
+    const double mm = ma * nx + mb * ny + mc * nz;
+    const double cf = 3.0 * c * ir2, cr = mm - 5.0 * da * db * ir2;
+    const double qx = mb * nz - mc * ny, qy = mc * nx - ma * nz, qz = ma * ny - mb * nx;
+    const double ux = mb * rz - mc * ry, uy = mc * rx - ma * rz, uz = ma * ry - mb * rx;
+    const double vx = ny * rz - nz * ry, vy = nz * rx - nx * rz, vz = nx * ry - ny * rx;
+    const double sa = 3.0 * db * ir2, sb = 3.0 * da * ir2;
+    w.gx[s] = cf * (da * nx + db * ma + cr * rx);
+    w.gy[s] = cf * (da * ny + db * mb + cr * ry);
+    w.gz[s] = cf * (da * nz + db * mc + cr * rz);
+    w.ax[s] = c * (sa * ux - qx);
+    w.ay[s] = c * (sa * uy - qy);
+    w.az[s] = c * (sa * uz - qz);
+    w.bx[s] = c * (sb * vx + qx);
+    w.by[s] = c * (sb * vy + qy);
+    w.bz[s] = c * (sb * vz + qz);
+  }
+}
+
 }  // namespace
+
+void DipolePairs::resize_slots(std::size_t np) {
+  for (auto* v : {&gx_, &gy_, &gz_, &ax_, &ay_, &az_, &bx_, &by_, &bz_}) v->resize(np);
+}
 
 void DipolePairs::resize(int nm, double cutoff) {
   nm_ = nm;
   cut_ = !std::isinf(cutoff);
+  rc_ = cutoff;
   rc2_ = cutoff * cutoff;
+  listed_ = false;
   for (auto* v : {&px_, &py_, &pz_, &mx_, &my_, &mz_}) v->resize(static_cast<std::size_t>(nm));
-  const std::size_t np = offset(nm);
-  for (auto* v : {&gx_, &gy_, &gz_, &ax_, &ay_, &az_, &bx_, &by_, &bz_}) v->resize(np);
+  if (!cut_) resize_slots(offset(nm));
+}
+
+void DipolePairs::build_list(double extra) {
+  if (!cut_) return;
+  const auto n = static_cast<std::size_t>(nm_);
+  lx_.resize(n);
+  lr_.assign(n, 0.0);  // points: the pairs closer than rc + extra
+  for (std::size_t a = 0; a < n; ++a) lx_[a] = Eigen::Vector3d(px_[a], py_[a], pz_[a]);
+  search_.find(lx_, lr_, rc_ + extra, la_, lb_, lbegin_, 1);
+  // incoming slots per magnet, b ascending (the list is sorted by (a, b)): a counting sort
+  ibegin_.assign(n + 1, 0);
+  for (std::int32_t b : lb_) ++ibegin_[static_cast<std::size_t>(b) + 1];
+  for (std::size_t a = 0; a < n; ++a) ibegin_[a + 1] += ibegin_[a];
+  in_.resize(lb_.size());
+  fill_.assign(ibegin_.begin(), ibegin_.end() - 1);
+  for (std::size_t s = 0; s < lb_.size(); ++s)
+    in_[static_cast<std::size_t>(fill_[static_cast<std::size_t>(lb_[s])]++)] = s;
+  resize_slots(lb_.size());
+  listed_ = true;
+}
+
+std::size_t DipolePairs::pairs() const {
+  return cut_ ? lb_.size() : offset(nm_);
 }
 
 void DipolePairs::set(int a, const Eigen::Vector3d& x, const Eigen::Vector3d& m) {
@@ -87,6 +149,14 @@ void DipolePairs::set(int a, const Eigen::Vector3d& x, const Eigen::Vector3d& m)
 }
 
 void DipolePairs::row(int a) {
+  if (cut_) {
+    const Row w{px_.data(), py_.data(), pz_.data(), mx_.data(), my_.data(),
+                mz_.data(), gx_.data(), gy_.data(), gz_.data(), ax_.data(),
+                ay_.data(), az_.data(), bx_.data(), by_.data(), bz_.data()};
+    list_pairs(w, a, lb_.data(), static_cast<std::size_t>(lbegin_[a]),
+               static_cast<std::size_t>(lbegin_[a + 1]), rc2_);
+    return;
+  }
   const std::size_t s0 = offset(a);
   const Row w{px_.data(),      py_.data(),      pz_.data(),      mx_.data(),      my_.data(),
               mz_.data(),      gx_.data() + s0, gy_.data() + s0, gz_.data() + s0, ax_.data() + s0,
@@ -99,6 +169,29 @@ void DipolePairs::row(int a) {
 
 void DipolePairs::sum(int a, Eigen::Vector3d& f, Eigen::Vector3d& t) const {
   double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
+  if (cut_) {  // the all-pairs order below, without the pairs beyond the list
+    for (int k = ibegin_[a]; k < ibegin_[a + 1]; ++k) {
+      const std::size_t s = in_[static_cast<std::size_t>(k)];
+      fx -= gx_[s];
+      fy -= gy_[s];
+      fz -= gz_[s];
+      tx += bx_[s];
+      ty += by_[s];
+      tz += bz_[s];
+    }
+    for (auto s = static_cast<std::size_t>(lbegin_[a]);
+         s < static_cast<std::size_t>(lbegin_[a + 1]); ++s) {
+      fx += gx_[s];
+      fy += gy_[s];
+      fz += gz_[s];
+      tx += ax_[s];
+      ty += ay_[s];
+      tz += az_[s];
+    }
+    f = Eigen::Vector3d(fx, fy, fz);
+    t = Eigen::Vector3d(tx, ty, tz);
+    return;
+  }
   for (int b = 0; b < a; ++b) {  // pairs (b, a): a is the second member
     const std::size_t s = offset(b) + static_cast<std::size_t>(a - b - 1);
     fx -= gx_[s];
@@ -127,6 +220,7 @@ void DipolePairs::compute(const std::vector<Eigen::Vector3d>& x,
   const int nm = static_cast<int>(x.size());
   resize(nm, cutoff);
   for (int a = 0; a < nm; ++a) set(a, x[a], m[a]);
+  build_list(0.0);
   for (int a = 0; a < nm; ++a) row(a);
   f.resize(static_cast<std::size_t>(nm));
   t.resize(static_cast<std::size_t>(nm));

@@ -16,17 +16,20 @@
 // benchmark machine, vectorised), a fraction of the step. The pair terms go to per-pair slots and
 // each magnet adds its own in a fixed order, so the rows can be shared among threads and the result
 // does not depend on the thread count. Without a cutoff (the default: the dipole field is long-
-// ranged) all pairs are needed anyway. With a cutoff r_c a cell list would evaluate ~M^2 (4 pi
-// r_c^3 / 3) / V pairs instead of M^2 / 2; at the thesis box (37.5 cm^3) and r_c = 3 diameters (7.1
-// mm) that is ~12x fewer, but it only pays for its rebuilds once the all-pairs loop dominates the
-// step, i.e. beyond a few hundred magnets (~500: M^2/2 = 125,000 evaluations, ~0.7 ms a step). Not
-// implemented: the workflows have at most 200.
+// ranged) all pairs are needed: O(M^2), 72 bytes a pair (3,200 magnets: 370 MB, ~35 ms a step).
+// With a finite cutoff r_c the pairs come from a list of the magnets within r_c + skin
+// (build_list: a cell search, O(M)), rebuilt with the particles' neighbour list: ~M^2 (4 pi
+// r_c^3 / 3) / V pairs instead of M^2 / 2 (thesis box, r_c = 3 diameters: ~12x fewer). The terms
+// are those of the all-pairs loop, summed in the same order, so a cutoff run gives the same bits
+// either way (the pairs beyond r_c add exact zeros there). docs/performance.md gives the
+// measured costs.
 #pragma once
 
 #include <Eigen/Core>
 #include <vector>
 
 #include "engine/magnetics.hpp"
+#include "engine/neighbour_search.hpp"
 
 namespace maic::dem {
 
@@ -38,6 +41,13 @@ class DipolePairs {
  public:
   void resize(int nm, double cutoff);  // M magnets; centre distances >= cutoff are skipped
   int size() const { return nm_; }
+  // With a finite cutoff: the pair list of the magnets closer than cutoff + extra at the current
+  // positions. extra = the skin when built with the particles' neighbour list (every magnet then
+  // stays within skin/2 of where it was), twice the skin when built between two such builds.
+  // Rows need a list (needs_list()); without a cutoff it is a no-op.
+  void build_list(double extra);
+  bool needs_list() const { return cut_ && !listed_; }
+  std::size_t pairs() const;                                            // pair evaluations a step
   void set(int a, const Eigen::Vector3d& x, const Eigen::Vector3d& m);  // position, moment
   void row(int a);
   void sum(int a, Eigen::Vector3d& f, Eigen::Vector3d& t) const;  // overwrites f, t
@@ -51,9 +61,18 @@ class DipolePairs {
     const auto aa = static_cast<std::size_t>(a), n = static_cast<std::size_t>(nm_);
     return aa * n - aa * (aa + 1) / 2;
   }
+  void resize_slots(std::size_t np);
   int nm_ = 0;
-  double rc2_ = 0.0;
-  bool cut_ = false;
+  double rc_ = 0.0, rc2_ = 0.0;
+  bool cut_ = false, listed_ = false;
+  // the list (cutoff only): pairs (a, lb_[s]) for s in [lbegin_[a], lbegin_[a + 1]), b > a
+  // ascending; in_[k] for k in [ibegin_[a], ibegin_[a + 1]): the slots (b, a), b < a ascending
+  std::vector<std::int32_t> la_, lb_;
+  std::vector<int> lbegin_, ibegin_, fill_;
+  std::vector<std::size_t> in_;
+  NeighbourSearch search_;
+  std::vector<Eigen::Vector3d> lx_;
+  std::vector<double> lr_;
   std::vector<double> px_, py_, pz_, mx_, my_, mz_;
   // per pair (a, b): force on a, torque on a, torque on b
   std::vector<double> gx_, gy_, gz_, ax_, ay_, az_, bx_, by_, bz_;

@@ -326,6 +326,8 @@ void System::insert_random(const std::vector<int>& counts, std::uint64_t seed, d
 void System::build_neighbours() {
   const int nth = n_threads(p_, size());
   search_.find(x_, rad_, range_extra_ + p_.skin, npi_, npj_, own_begin_, nth);
+  // the magnets' dipole pairs within the cutoff (advance keeps their positions current)
+  if (dipoles_.size() == static_cast<int>(magnets_.size())) dipoles_.build_list(p_.skin);
   // carry the contact histories over: old and new lists are both sorted by (i, j)
   const std::size_t np = npi_.size(), no = pi_.size();
   nph_.assign(np, ContactHistory{});
@@ -648,6 +650,9 @@ void System::advance(long nsteps) {
     if (dipoles_.size() != nmag) dipoles_.resize(nmag, p_.dipole_cutoff);
     for (int k = 0; k < nmag; ++k)
       dipoles_.set(k, x_[magnets_[k]], q_[magnets_[k]] * mb_[magnets_[k]]);
+    // a list between two neighbour builds: each magnet is within skin/2 of its position at the
+    // last build and stays so until the next, so it moves by up to a skin from here
+    if (dipoles_.needs_list()) dipoles_.build_list(2.0 * p_.skin);
   }
   const bool field_on = field_.active(), field_uniform = field_.uniform();
   const bool rot_all = p_.rotate_all;

@@ -114,6 +114,8 @@ class System {
   void save(std::ostream& os) const;
   void load(std::istream& is);
 
+  // magnet-magnet pair evaluations a step (all pairs, or the cutoff list's length)
+  std::size_t dipole_pairs() const { return dipoles_.pairs(); }
   const PairCoeffs& pair_coeffs(int si, int sj) const {  // sj = -1: wall
     if (sj >= 0 && sj < si) std::swap(si, sj);
     return coeffs_[static_cast<std::size_t>(coeff_index(si, sj))];

@@ -13,8 +13,15 @@
 #include <utility>
 
 #include "maic/errors.hpp"
+#include "maic/hdf5_lock.hpp"
+
+std::mutex& maic::hdf5_mutex() {
+  static std::mutex m;
+  return m;
+}
 
 namespace maic::h5 {
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -69,14 +76,12 @@ using Attr = Handle<H5Aclose>;
 using Plist = Handle<H5Pclose>;
 using Object = Handle<H5Oclose>;
 
-std::mutex hdf5_mutex;
-
 // Serialises this module's use of HDF5 (a non-threadsafe build must not be entered twice, and
 // two threads writing the same file would share a temporary name) and silences HDF5's own
 // printing of error stacks: every failure becomes a maic::Error instead.
 class Session {
  public:
-  Session() : lock_(hdf5_mutex) {
+  Session() : lock_(maic::hdf5_mutex()) {
     H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   }

@@ -4,3 +4,7 @@ maic_physics_plugin(dem OPENMP ENGINE_LINK Eigen3::Eigen)
 if(TARGET maic_dem_engine)
   target_compile_options(maic_dem_engine PRIVATE -fno-math-errno)
 endif()
+# the trajectory writer (plugin/trajectory.cpp) uses HDF5 directly, under the core's HDF5 lock
+if(TARGET maic_plugin_dem)
+  target_link_libraries(maic_plugin_dem PRIVATE HDF5::HDF5)
+endif()

@@ -20,7 +20,9 @@
 #include "maic/schemas/collisions.hpp"
 #include "maic/schemas/granular_state.hpp"
 #include "plugin/parse.hpp"
+#include "plugin/run_state.hpp"
 #include "plugin/tables.hpp"
+#include "plugin/trajectory.hpp"
 
 namespace {
 
@@ -73,10 +75,13 @@ void run_device(RunContext& ctx) {
   } catch (const std::invalid_argument& err) {
     throw Error(std::string("time_step: ") + err.what());
   }
-  try {
-    dem::insert_random_below(*sys, placed, counts, ctx.seed(), ctx.real("insert_height"));
-  } catch (const std::runtime_error& err) {
-    throw Error(std::string("insertion (box, insert_height, species counts): ") + err.what());
+  const std::string& restart = ctx.string("restart_from");
+  if (restart.empty()) {
+    try {
+      dem::insert_random_below(*sys, placed, counts, ctx.seed(), ctx.real("insert_height"));
+    } catch (const std::runtime_error& err) {
+      throw Error(std::string("insertion (box, insert_height, species counts): ") + err.what());
+    }
   }
   const double duration = ctx.real("duration");
   const long total = n_settle + std::max(1L, std::lround(std::ceil(duration / e.dt - 1e-9)));
@@ -88,42 +93,88 @@ void run_device(RunContext& ctx) {
     snap_steps.push_back(std::clamp(n_settle + std::lround(t / e.dt), 0L, total));
 
   // The run stops at every diagnostic sample (every `interval` steps on either side of the
-  // switch-on), speed snapshot and progress report.
-  std::vector<dem::DiagnosticSample> samples;
-  std::vector<SpeedSnapshot> snaps;
-  std::size_t next_snap = 0;
+  // switch-on), speed snapshot, trajectory frame, checkpoint and progress report; the stops do
+  // not change the results (the engine's steps are the same however the run is cut).
+  RunState st;
   auto take_snapshots = [&](long step) {
-    for (; next_snap < snap_steps.size() && snap_steps[next_snap] == step; ++next_snap)
-      snaps.push_back(speed_snapshot(*sys, static_cast<double>(step - n_settle) * e.dt));
+    for (; st.next_snap < snap_steps.size() && snap_steps[st.next_snap] == step; ++st.next_snap)
+      st.snaps.push_back(speed_snapshot(*sys, static_cast<double>(step - n_settle) * e.dt));
   };
   auto next_sample = [&](long step) {  // the first step > step with (s - n_settle) % interval == 0
     const long r = ((step - n_settle) % interval + interval) % interval;
     return step + interval - r;
+  };
+  auto steps_of = [&](const char* name) {  // an interval parameter in steps (0: off)
+    const double v = ctx.real(name);
+    return v > 0 ? std::max(1L, std::lround(v / e.dt)) : 0L;
+  };
+  const long traj_every = steps_of("trajectory_every"), ckpt_every = steps_of("checkpoint_every");
+  auto next_multiple = [](long step, long every) {
+    return every > 0 ? (step / every + 1) * every : std::numeric_limits<long>::max();
   };
   // The granular state is averaged over the diagnostic samples of the statistics window.
   const double window = ctx.real("stats_window") > 0 ? ctx.real("stats_window") : duration;
   const double stats_from = std::max(t_on, static_cast<double>(total) * e.dt - window);
   dem::GranularStateAverage granular(sys->params(),
                                      static_cast<int>(ctx.integer("granular_cells")));
-  take_snapshots(0);
+  const std::filesystem::path base = ctx.output_dir() / ctx.instance_name();
+  const std::filesystem::path ckpt_file = base.string() + ".checkpoint";
+  const std::string key = checkpoint_key(ctx.params());
+  if (!restart.empty()) {
+    read_checkpoint(resolve_path(ctx.workflow_dir(), restart), key,
+                    ctx.params().value("restart_from").where(), st, granular, *sys);
+    ctx.warn("restarted from " + restart + " at t = " + fmt(sys->time() - t_on) +
+             " s after switch-on (step " + std::to_string(st.step) + " of " +
+             std::to_string(total) + ")");
+  }
+  std::unique_ptr<TrajectoryWriter> traj;
+  if (traj_every > 0) {
+    traj = std::make_unique<TrajectoryWriter>(base.string() + ".trajectory", *sys, t_on,
+                                              !restart.empty());
+    if (restart.empty()) {
+      traj->write(0, *sys);
+      st.frames.push_back(0);
+    }
+  }
+  if (restart.empty()) take_snapshots(0);
+  double ckpt_time = std::numeric_limits<double>::quiet_NaN();
   const long chunk = std::max(1L, total / 100);
-  for (long step = 0; step < total;) {
+  for (long& step = st.step; step < total;) {
     if (ctx.cancelled()) throw Cancelled();
-    long next = std::min({total, step + chunk, next_sample(step)});
-    if (next_snap < snap_steps.size()) next = std::min(next, snap_steps[next_snap]);
-    sys->run(next - step);
+    long next = std::min({total, step + chunk, next_sample(step), next_multiple(step, traj_every),
+                          next_multiple(step, ckpt_every)});
+    if (st.next_snap < snap_steps.size()) next = std::min(next, snap_steps[st.next_snap]);
+    try {
+      sys->run(next - step);
+    } catch (const std::runtime_error& err) {
+      std::string msg = err.what();
+      if (!std::isnan(ckpt_time))
+        msg += "; the last checkpoint, " + ckpt_file.string() + " (t = " + fmt(ckpt_time) +
+               " s after switch-on), is intact: restart_from resumes from it";
+      throw Error(msg);
+    }
     step = next;
     if ((step - n_settle) % interval == 0)
-      samples.push_back(dem::DiagnosticSample{static_cast<double>(step - n_settle) * e.dt,
-                                              sys->number_density(ncells), sys->mean_speed(),
-                                              sys->mean_omega()});
+      st.samples.push_back(dem::DiagnosticSample{static_cast<double>(step - n_settle) * e.dt,
+                                                 sys->number_density(ncells), sys->mean_speed(),
+                                                 sys->mean_omega()});
     if ((step - n_settle) % interval == 0 && sys->time() >= stats_from - 0.5 * e.dt)
       granular.sample(*sys);
     take_snapshots(step);
+    if (traj && step % traj_every == 0) {
+      traj->write(st.frames.size(), *sys);
+      st.frames.push_back(step);
+    }
+    if (ckpt_every > 0 && step % ckpt_every == 0 && step < total) {
+      write_checkpoint(ckpt_file, key, st, granular, *sys);
+      ckpt_time = sys->time() - t_on;
+    }
     ctx.progress(static_cast<double>(step) / total,
                  "t = " + fmt(sys->time() - t_on) + " s after switch-on, " +
                      std::to_string(sys->collisions().size()) + " collisions");
   }
+  const auto& samples = st.samples;
+  const auto& snaps = st.snaps;
   // Collisions starting in the last stats_window of the duration (never during the settling).
   const Window w{t_on, std::max(t_on, sys->time() - window), sys->time() + e.dt};
   const auto& species = sys->params().species;
@@ -136,6 +187,12 @@ void run_device(RunContext& ctx) {
   Table counts_t = collision_counts_table(*sys, w);
   Table gran = granular_state_table(species, granular, w);
   for (Table* t : {&col, &counts_t, &density, &speeds, &dist, &gran}) stamp(*t, *sys, t_on);
+  if (traj) {
+    col.meta["trajectory"] = traj->xdmf_path().string() + " (ParaView), " +
+                             traj->h5_path().string() + ", " + std::to_string(st.frames.size()) +
+                             " frames";
+  }
+  if (!restart.empty()) col.meta["restarted_from"] = restart;
   ctx.set_output("collisions", std::move(col));
   ctx.set_output("collision_counts", std::move(counts_t));
   ctx.set_output("number_density", std::move(density));
@@ -168,11 +225,18 @@ Component device() {
   };
   c.validate = validate_device;
   // the particles_file's contents join the cache key: editing the file reruns the node
-  c.cache_extra = [](const Params& p, const std::filesystem::path&) -> std::string {
-    const std::string file = particles_file_path(p);
-    if (file.empty()) return {};
-    std::ifstream in(file, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), {}};
+  // (and so do the checkpoint's, when the run restarts from one)
+  c.cache_extra = [](const Params& p, const std::filesystem::path& dir) -> std::string {
+    std::string out;
+    for (const std::string& file :
+         {particles_file_path(p), p.string("restart_from").empty()
+                                      ? std::string()
+                                      : resolve_path(dir, p.string("restart_from")).string()}) {
+      if (file.empty()) continue;
+      std::ifstream in(file, std::ios::binary);
+      out.append(std::istreambuf_iterator<char>(in), {});
+    }
+    return out;
   };
   c.run = run_device;
   return c;

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <numbers>
+#include <stdexcept>
+
+#include "engine/binary_io.hpp"
 
 namespace maic::dem {
 
@@ -53,6 +56,25 @@ std::vector<GranularStateAverage::Row> GranularStateAverage::rows() const {
       out.push_back(r);
     }
   return out;
+}
+
+void GranularStateAverage::save(std::ostream& os) const {
+  bin::write_pod(os, static_cast<std::int32_t>(samples_));
+  bin::write_vec(os, count_);
+  bin::write_vec(os, fluct_);
+}
+
+void GranularStateAverage::load(std::istream& is) {
+  std::int32_t n = 0;
+  bin::read_pod(is, n);
+  std::vector<double> c, f;
+  bin::read_vec(is, c);
+  bin::read_vec(is, f);
+  if (c.size() != count_.size() || f.size() != fluct_.size())
+    throw std::runtime_error("dem: checkpoint of a granular state with other species or cells");
+  samples_ = n;
+  count_ = std::move(c);
+  fluct_ = std::move(f);
 }
 
 }  // namespace maic::dem

@@ -3,6 +3,8 @@
 // collision rate (coating.kinetic_time) read it. SI throughout.
 #pragma once
 
+#include <istream>
+#include <ostream>
 #include <vector>
 
 #include "engine/system.hpp"
@@ -30,6 +32,11 @@ class GranularStateAverage {
   };
   std::vector<Row> rows() const;
   int samples() const { return samples_; }
+
+  // The accumulated sums, for a checkpoint of a long run (binary, engine/binary_io.hpp); load
+  // needs an object built from the same Params and cells.
+  void save(std::ostream& os) const;
+  void load(std::istream& is);
 
  private:
   std::vector<double> radius_;

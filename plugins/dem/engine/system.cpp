@@ -1,5 +1,6 @@
 #include "engine/system.hpp"
 
+#include "engine/binary_io.hpp"
 #include "engine/dipole_pairs.hpp"
 #include "engine/spin_barrier.hpp"
 
@@ -21,6 +22,8 @@
 #endif
 
 namespace maic::dem {
+
+using namespace bin;
 
 namespace {
 
@@ -55,42 +58,6 @@ struct Rng {
   }
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
 };
-
-template <class T>
-void write_pod(std::ostream& os, const T& v) {
-  os.write(reinterpret_cast<const char*>(&v), sizeof(T));
-}
-template <class T>
-void read_pod(std::istream& is, T& v) {
-  is.read(reinterpret_cast<char*>(&v), sizeof(T));
-  if (!is) throw std::runtime_error("dem: truncated checkpoint");
-}
-template <class T>
-void write_vec(std::ostream& os, const std::vector<T>& v) {
-  const std::uint64_t n = v.size();
-  write_pod(os, n);
-  if (n)
-    os.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-}
-template <class T>
-void read_vec(std::istream& is, std::vector<T>& v) {
-  std::uint64_t n = 0;
-  read_pod(is, n);
-  v.resize(n);
-  if (n) is.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-  if (!is) throw std::runtime_error("dem: truncated checkpoint");
-}
-void write_str(std::ostream& os, const std::string& s) {
-  const std::uint64_t n = s.size();
-  write_pod(os, n);
-  os.write(s.data(), static_cast<std::streamsize>(n));
-}
-void read_str(std::istream& is, std::string& s) {
-  std::uint64_t n = 0;
-  read_pod(is, n);
-  s.resize(n);
-  is.read(s.data(), static_cast<std::streamsize>(n));
-}
 
 }  // namespace
 

@@ -149,6 +149,20 @@ dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts
   return e;
 }
 
+std::filesystem::path resolve_path(const std::filesystem::path& workflow_dir,
+                                   const std::string& path) {
+  const std::filesystem::path f(path);
+  return f.is_absolute() ? f : (workflow_dir / f).lexically_normal();
+}
+
+std::string checkpoint_key(const Params& p) {
+  Params q = p;
+  q.set("restart_from", Value(""), false);
+  q.set("checkpoint_every", Value(0.0), false);
+  q.set("trajectory_every", Value(0.0), false);
+  return q.canonical();
+}
+
 std::vector<ParamSpec> device_param_specs() {
   return {
       Param::tree("box", "Box lengths {x, y, z}; z is vertical (gravity along -z)")
@@ -255,6 +269,21 @@ std::vector<ParamSpec> device_param_specs() {
                   "duration (settling collisions are never counted)")
           .non_negative()
           .def(0.0),
+      Param::real("trajectory_every", dim::time,
+                  "Interval of the trajectory frames (positions, velocities, angular velocities, "
+                  "orientations) written to <output>/<node>.trajectory.h5 with an .xdmf for "
+                  "ParaView, from the insertion on; 0: none")
+          .non_negative()
+          .def(0.0),
+      Param::real("checkpoint_every", dim::time,
+                  "Interval of the checkpoints of a long run, <output>/<node>.checkpoint (each "
+                  "replaces the last, written atomically); 0: none")
+          .non_negative()
+          .def(0.0),
+      Param::string("restart_from",
+                    "Checkpoint to resume the same run from (relative to the workflow file): "
+                    "the tables equal those of the uninterrupted run. Empty: start afresh")
+          .def(""),
       Param::integer("density_cells", "Horizontal cells of the number density")
           .range(1, 1000)
           .def(5),

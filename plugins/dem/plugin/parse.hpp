@@ -3,6 +3,7 @@
 // the offending value's file location.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -63,6 +64,14 @@ std::string particles_file_path(const Params& p);
 std::vector<dem::ParticleInit> placed_particles(const Params& p,
                                                 const std::vector<SpeciesSpec>& species,
                                                 const Eigen::Vector3d& box);
+
+// `path` relative to the workflow's directory (absolute paths as they are).
+std::filesystem::path resolve_path(const std::filesystem::path& workflow_dir,
+                                   const std::string& path);
+
+// The parameters that define a run, as text: a checkpoint may only restart the run it was
+// written by (restart_from, checkpoint_every and trajectory_every may differ).
+std::string checkpoint_key(const Params& p);
 
 // The `box` mapping {x, y, z} [m].
 Eigen::Vector3d parse_box(const Value& tree);

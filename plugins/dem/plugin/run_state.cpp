@@ -1,0 +1,123 @@
+// Checkpoint files of dem.device (run_state.hpp): a header line, the parameter key, the plugin's
+// run state, the granular sums and the engine's own checkpoint (System::save), all binary
+// (engine/binary_io.hpp).
+#include "plugin/run_state.hpp"
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "engine/binary_io.hpp"
+#include "maic/errors.hpp"
+
+namespace maic::dem_plugin {
+
+namespace {
+
+namespace bin = dem::bin;
+constexpr char kMagic[] = "MAIC dem.device checkpoint 1\n";
+
+void write_nested(std::ostream& os, const std::vector<std::vector<double>>& v) {
+  bin::write_pod(os, static_cast<std::uint64_t>(v.size()));
+  for (const auto& row : v) bin::write_vec(os, row);
+}
+
+void read_nested(std::istream& is, std::vector<std::vector<double>>& v) {
+  std::uint64_t n = 0;
+  bin::read_pod(is, n);
+  if (n > (1u << 20)) throw std::runtime_error("dem: corrupt checkpoint");
+  v.resize(n);
+  for (auto& row : v) bin::read_vec(is, row);
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& file, const std::string& key, const RunState& st,
+                      const dem::GranularStateAverage& granular, const dem::System& sys) {
+  const std::filesystem::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
+    if (!os) throw Error("dem.device: cannot write the checkpoint " + tmp.string());
+    os.write(kMagic, sizeof kMagic - 1);
+    bin::write_str(os, key);
+    bin::write_pod(os, static_cast<std::int64_t>(st.step));
+    bin::write_pod(os, static_cast<std::uint64_t>(st.samples.size()));
+    for (const auto& s : st.samples) {
+      bin::write_pod(os, s.t);
+      write_nested(os, s.number_density);
+      bin::write_vec(os, s.mean_speed);
+      bin::write_vec(os, s.mean_omega);
+    }
+    bin::write_pod(os, static_cast<std::uint64_t>(st.snaps.size()));
+    for (const auto& s : st.snaps) {
+      bin::write_pod(os, s.t);
+      write_nested(os, s.v);
+      write_nested(os, s.w);
+    }
+    bin::write_pod(os, static_cast<std::uint64_t>(st.next_snap));
+    bin::write_vec(os, st.frames);
+    granular.save(os);
+    sys.save(os);
+    os.flush();
+    if (!os) throw Error("dem.device: writing the checkpoint " + tmp.string() + " failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, file, ec);
+  if (ec)
+    throw Error("dem.device: cannot move the checkpoint to " + file.string() + ": " + ec.message());
+}
+
+void read_checkpoint(const std::filesystem::path& file, const std::string& key,
+                     const Location& where, RunState& st, dem::GranularStateAverage& granular,
+                     dem::System& sys) {
+  std::ifstream is(file, std::ios::binary);
+  if (!is) throw InputError(where, "restart_from: cannot open " + file.string());
+  std::string magic(sizeof kMagic - 1, '\0');
+  is.read(magic.data(), static_cast<std::streamsize>(magic.size()));
+  if (!is || magic != kMagic)
+    throw InputError(where, "restart_from: " + file.string() +
+                                " is not a dem.device checkpoint (checkpoint_every writes them)");
+  std::string k;
+  try {
+    bin::read_str(is, k);
+  } catch (const std::runtime_error& e) {
+    throw InputError(where, "restart_from: " + file.string() + ": " + e.what());
+  }
+  if (k != key)
+    throw InputError(where, "restart_from: " + file.string() +
+                                " was written by a run with other parameters; a restart "
+                                "continues the same run (only restart_from, checkpoint_every "
+                                "and trajectory_every may differ)");
+  try {
+    std::int64_t step = 0;
+    bin::read_pod(is, step);
+    st.step = static_cast<long>(step);
+    std::uint64_t n = 0;
+    bin::read_pod(is, n);
+    if (n > (1u << 26)) throw std::runtime_error("dem: corrupt checkpoint");
+    st.samples.resize(n);
+    for (auto& s : st.samples) {
+      bin::read_pod(is, s.t);
+      read_nested(is, s.number_density);
+      bin::read_vec(is, s.mean_speed);
+      bin::read_vec(is, s.mean_omega);
+    }
+    bin::read_pod(is, n);
+    if (n > (1u << 26)) throw std::runtime_error("dem: corrupt checkpoint");
+    st.snaps.resize(n);
+    for (auto& s : st.snaps) {
+      bin::read_pod(is, s.t);
+      read_nested(is, s.v);
+      read_nested(is, s.w);
+    }
+    bin::read_pod(is, n);
+    st.next_snap = static_cast<std::size_t>(n);
+    bin::read_vec(is, st.frames);
+    granular.load(is);
+    sys.load(is);
+  } catch (const std::runtime_error& e) {
+    throw InputError(where, "restart_from: " + file.string() + ": " + e.what());
+  }
+}
+
+}  // namespace maic::dem_plugin

@@ -51,14 +51,16 @@ nodes:
     sweep:
       guest_radius: [10 nm, 31.6228 nm, 100 nm, 316.228 nm, 1 um, 3.16228 um, 10 um]
 
-  # Section 4.4.1: a 100 nm alumina guest on each host-host collision of the sample log.
+  # Section 4.4.1: a 100 nm alumina guest on each host-host collision of the sample log, loaded
+  # by the log's own peak forces as in the thesis (force_from: dem; the sample has no reduced
+  # mass or radius columns to rebuild them from).
   collision_log:
     plugin: io.read_csv
     params: {path: data/collision_log_sample.csv, schema: collisions}
   bonds:
     plugin: impact.guest_host
     params: {guest: alumina, host: pmma, guest_radius: 100 nm, host_radius: 100 um,
-             pairs: [host-host]}
+             pairs: [host-host], force_from: dem}
     sweep:
       vdw_separation: [0.4 nm, 0.165 nm]
     inputs: {collisions: collision_log.table}

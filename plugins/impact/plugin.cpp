@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "engine/vdw.hpp"
 #include "maic/plugin.hpp"
 #include "maic/schemas/collisions.hpp"
+#include "plugin/force_reconstruction.hpp"
 #include "plugin/guest_host.hpp"
 #include "plugin/impacts.hpp"
 #include "plugin/materials.hpp"
@@ -225,6 +227,22 @@ double host_radius(const RunContext& ctx, const Table& collisions, std::string& 
   return R;
 }
 
+// The material of each colliding species (force_from: hertz_impact): species_materials, with
+// the species "host" taking the host material unless listed.
+std::map<std::string, Material> species_materials(const RunContext& ctx, const Pair& pair) {
+  std::map<std::string, Material> out{{"host", pair.host}};
+  const Value& v = ctx.value("species_materials");
+  if (v.is_null() || (v.is_map() && v.as_map().empty())) return out;
+  if (!v.is_map())
+    throw InputError(v.where(),
+                     "species_materials: expected a mapping {species: material}, got " + v.brief());
+  const auto file = materials_file(ctx.params(), ctx.workflow_dir());
+  const MaterialLibrary lib = MaterialLibrary::load(*file);
+  for (const auto& [name, m] : v.as_map())
+    out[name] = resolve_material(m, "species_materials." + name, lib);
+  return out;
+}
+
 void run_guest_host(RunContext& ctx) {
   const Pair pair = *resolve_pair(ctx.params(), ctx.workflow_dir());
   const Table& collisions = ctx.table("collisions");
@@ -238,7 +256,14 @@ void run_guest_host(RunContext& ctx) {
   in.separation = ctx.real("vdw_separation");
   in.formulas = formulas(ctx.params());
   in.bins_per_decade = static_cast<int>(ctx.integer("bins_per_decade"));
-  const SelectedCollisions selected = select_collisions(collisions, pair_names(ctx.value("pairs")));
+  SelectedCollisions selected = select_collisions(collisions, pair_names(ctx.value("pairs")));
+  // the load on the guest: the DEM's peak force, or the real-material Hertz impact force
+  const bool rebuild = ctx.string("force_from") == "hertz_impact";
+  RebuiltForces rebuilt;
+  if (rebuild) {
+    rebuilt = hertz_impact_forces(collisions, selected.rows, species_materials(ctx, pair));
+    selected.force = &rebuilt.force;
+  }
   auto tables = guest_host_tables(in, selected, [&](double f) {
     ctx.progress(f, "collisions");
     return !ctx.cancelled();
@@ -247,6 +272,20 @@ void run_guest_host(RunContext& ctx) {
   tables->bonds.meta["host_radius_source"] = host_source;
   tables->bonds.meta["yield_stress_source"] = pair.yield_label;
   tables->bonds.meta["pairs"] = join(pair_names(ctx.value("pairs")));
+  auto& meta = tables->bonds.meta;
+  meta["force_from"] = ctx.string("force_from");
+  if (rebuild) {
+    meta["force_from"] +=
+        ": the load is each collision's peak force rebuilt from its normal_velocity, reduced_mass "
+        "and effective_radius by Hertz impact theory with the real moduli (Johnson 1985, eqs "
+        "11.22-11.24); dem_force is the DEM's";
+    meta["hertz_impact_moduli"] = rebuilt.moduli;
+    meta["mean_dem_force"] = num(rebuilt.mean_dem, 10);
+    meta["mean_rebuilt_force"] = num(rebuilt.mean_rebuilt, 10);
+  }
+  for (const char* k : {"contact_model", "time_step"})
+    if (auto it = collisions.meta.find(k); it != collisions.meta.end())
+      meta[std::string("dem_") + k] = it->second;
   for (const auto& w : tables->warnings) ctx.warn(w);
   ctx.set_output("bonds", std::move(tables->bonds));
   ctx.set_output("bond_summary", std::move(tables->summary));
@@ -256,7 +295,7 @@ void run_guest_host(RunContext& ctx) {
 Component guest_host() {
   Component c;
   c.name = "impact.guest_host";
-  c.version = "1";
+  c.version = "2";  // 2: force_from (hertz_impact by default), dem_force column
   c.doc =
       "A guest riding on the host in each collision (thesis sec. 4.4.1): Rogers-Reed r_p, H_p from "
       "normal_velocity; Hertz, DMT, JKR, Maugis-Dugdale, Maugis-Pollock radii with "
@@ -281,6 +320,19 @@ Component guest_host() {
                          .def(Value(Value::List{Value("host-host")})));
   c.params.push_back(
       Param::integer("bins_per_decade", "Histogram bins per decade").range(1, 100).def(10));
+  c.params.push_back(
+      Param::choice("force_from", {"hertz_impact", "dem"},
+                    "The load on the guest: hertz_impact (default) rebuilds each collision's peak "
+                    "force from its impact speed, reduced mass and effective radius by Hertz "
+                    "impact theory with the real moduli, independent of the DEM's spring "
+                    "stiffness (ERRATA I40); dem takes the DEM's max_normal_force, as the thesis")
+          .def("hertz_impact"));
+  c.params.push_back(Param::tree("species_materials",
+                                 "Materials of the colliding species for force_from: "
+                                 "hertz_impact, {species: material}; the species 'host' has "
+                                 "the host material unless given" +
+                                     std::string(kMaterialDoc))
+                         .def(Value(Value::Map{})));
   c.inputs = {Port::table("collisions", schemas::collisions(),
                           "Collision log; uses pair, normal_velocity, max_normal_force")};
   c.outputs = {

@@ -48,7 +48,7 @@ double thesis_mean_force() {
 }
 
 TEST(ContactAreaTime, ThesisCoatingTimeBothCounts) {
-  auto out = maic::invoke(component("coating.contact_area_time"), {},
+  auto out = maic::invoke(component("coating.contact_area_time"), {{"force_from", Value("dem")}},
                           {{"collisions", collisions(968, thesis_mean_force())}});
   const Table& terms = std::get<Table>(out.at("terms"));
   ASSERT_EQ(terms.rows(), 2u);
@@ -67,15 +67,17 @@ TEST(ContactAreaTime, ThesisCoatingTimeBothCounts) {
 }
 
 TEST(ContactAreaTime, ParametersOverrideTheMeta) {
-  auto out = maic::invoke(component("coating.contact_area_time"),
-                          {{"window", Value("0.2 s")}, {"patch_count", Value("once")}},
-                          {{"collisions", collisions(968, thesis_mean_force())}});
+  auto out = maic::invoke(
+      component("coating.contact_area_time"),
+      {{"window", Value("0.2 s")}, {"patch_count", Value("once")}, {"force_from", Value("dem")}},
+      {{"collisions", collisions(968, thesis_mean_force())}});
   EXPECT_NEAR(std::get<Scalar>(out.at("coating_time")).value, 2 * 97.56, 0.02);
 }
 
 TEST(ContactAreaTime, NoHostHostCollisionsIsAClearError) {
   const std::string e = error_of([] {
-    maic::invoke(component("coating.contact_area_time"), {}, {{"collisions", collisions(0, 0.0)}});
+    maic::invoke(component("coating.contact_area_time"), {{"force_from", Value("dem")}},
+                 {{"collisions", collisions(0, 0.0)}});
   });
   EXPECT_TRUE(contains(e, "no 'host-host' collisions")) << e;
   EXPECT_TRUE(contains(e, "pairs present: magnet-host")) << e;
@@ -86,7 +88,8 @@ TEST(ContactAreaTime, ZeroWindowIsAClearError) {
   Table c = collisions(10, 0.01);
   c.meta["window"] = "[1, 1] s (t_start)";
   const std::string e = error_of([&] {
-    maic::invoke(component("coating.contact_area_time"), {}, {{"collisions", c}});
+    maic::invoke(component("coating.contact_area_time"), {{"force_from", Value("dem")}},
+                 {{"collisions", c}});
   });
   EXPECT_TRUE(contains(e, "window = 0 s")) << e;
   EXPECT_TRUE(contains(e, "(0, inf) s")) << e;
@@ -98,18 +101,20 @@ TEST(ContactAreaTime, MissingMetaNeedsTheParameterNotADefault) {
   Table c = collisions(10, 0.01);
   c.meta.erase("window");
   std::string e = error_of([&] {
-    maic::invoke(component("coating.contact_area_time"), {}, {{"collisions", c}});
+    maic::invoke(component("coating.contact_area_time"), {{"force_from", Value("dem")}},
+                 {{"collisions", c}});
   });
   EXPECT_TRUE(contains(e, "give the parameter window")) << e;
   c.meta.erase("count_host");
   e = error_of([&] {
-    maic::invoke(component("coating.contact_area_time"), {{"window", Value("0.1 s")}},
-                 {{"collisions", c}});
+    maic::invoke(component("coating.contact_area_time"),
+                 {{"window", Value("0.1 s")}, {"force_from", Value("dem")}}, {{"collisions", c}});
   });
   EXPECT_TRUE(contains(e, "give the parameter host_count")) << e;
-  auto out =
-      maic::invoke(component("coating.contact_area_time"),
-                   {{"window", Value("0.1 s")}, {"host_count", Value(500)}}, {{"collisions", c}});
+  auto out = maic::invoke(
+      component("coating.contact_area_time"),
+      {{"window", Value("0.1 s")}, {"host_count", Value(500)}, {"force_from", Value("dem")}},
+      {{"collisions", c}});
   const Table& terms = std::get<Table>(out.at("terms"));
   EXPECT_NEAR(terms.f64("host_surface")[0], 500 * 4 * std::numbers::pi * 1e-8, 1e-12);
 }

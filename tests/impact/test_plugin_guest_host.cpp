@@ -30,7 +30,12 @@ struct Out {
   Table bonds, summary, histograms;
 };
 
-Out guest_host(const Value::Map& params, const Table& collisions) {
+// These tables give the load P per row: the tests take it as it is (force_from: dem) unless they
+// set force_from themselves.
+Out guest_host(Value::Map params, const Table& collisions) {
+  bool given = false;
+  for (const auto& [k, v] : params) given = given || k == "force_from";
+  if (!given) params.emplace_back("force_from", Value("dem"));
   auto out = maic::invoke(component("impact.guest_host"), params, {{"collisions", collisions}});
   return {std::get<Table>(out.at("bonds")), std::get<Table>(out.at("bond_summary")),
           std::get<Table>(out.at("histograms"))};
@@ -323,6 +328,46 @@ TEST(GuestHostPlugin, BadInputNamesTheColumnOrParameterAndTheRange) {
   EXPECT_TRUE(
       contains(p({{"guest", maic::parse_yaml_text("{like: alumina, poisson_ratio: 0.51}", "w")}}),
                "guest: poisson_ratio: 0.51 is outside the allowed range (-1, 0.5]"));
+}
+
+// force_from: hertz_impact (the default) rebuilds each load from normal_velocity, reduced_mass
+// and effective_radius with the colliding species' real moduli: F_max = (4/3) E* sqrt(R*)
+// delta^{3/2}, delta = (15 m* v^2 / (16 E* sqrt(R*)))^{2/5} (Johnson 1985, eqs 11.22-11.24).
+TEST(GuestHostPlugin, HertzImpactLoadsFromTheImpactSpeedAndTheSpeciesModuli) {
+  Table c = collisions(kPairs, kV, kF);
+  const std::vector<double> m(4, 2.5e-9), R(4, 5e-5);
+  c.add("reduced_mass", "kg", m).add("effective_radius", "m", R);
+  const Value both(Value::List{Value("host-host"), Value("magnet-host")});
+  const std::string e = error_of([&] {
+    guest_host({{"force_from", "hertz_impact"}, {"pairs", both}}, c);
+  });
+  EXPECT_TRUE(contains(e, "species 'magnet'") || contains(e, "pair 'magnet-host'")) << e;
+  const Out out =
+      guest_host({{"force_from", "hertz_impact"},
+                  {"pairs", Value(Value::List{Value("host-host"), Value("magnet-host")})},
+                  {"species_materials", Value(Value::Map{{"magnet", Value("magnet")}})}},
+                 c);
+  ASSERT_EQ(out.bonds.rows(), 4u);
+  const double E = 3.3e9, nu = 0.5;  // pmma (materials.yaml, thesis Table 3.1)
+  const double e_hh = 1.0 / (2 * (1 - nu * nu) / E);
+  for (std::size_t i : {0u, 2u, 3u}) {
+    const double v = kV[i];
+    const double d = std::pow(15 * 2.5e-9 * v * v / (16 * e_hh * std::sqrt(5e-5)), 0.4);
+    const double F = 4.0 / 3.0 * e_hh * std::sqrt(5e-5) * std::pow(d, 1.5);
+    EXPECT_NEAR(out.bonds.f64("max_normal_force")[i] / F, 1.0, 1e-12) << i;
+    EXPECT_EQ(out.bonds.f64("dem_force")[i], kF[i]);
+  }
+  // the magnet-host row uses both materials: a stiffer partner gives a larger force
+  const double v = kV[1];
+  const double d = std::pow(15 * 2.5e-9 * v * v / (16 * e_hh * std::sqrt(5e-5)), 0.4);
+  EXPECT_GT(out.bonds.f64("max_normal_force")[1],
+            4.0 / 3.0 * e_hh * std::sqrt(5e-5) * std::pow(d, 1.5));
+  EXPECT_TRUE(contains(out.bonds.meta.at("hertz_impact_moduli"), "magnet-host: E*"));
+  // a table without the mass and radius columns cannot be rebuilt
+  EXPECT_TRUE(contains(error_of([&] {
+                         guest_host({{"force_from", "hertz_impact"}}, collisions(kPairs, kV, kF));
+                       }),
+                       "needs the column reduced_mass"));
 }
 
 }  // namespace

@@ -6,6 +6,8 @@ doc: >
   and its critical velocity, and the coating time and quality from them. Sizes are chosen for
   speed, not physics. The coating nodes read the sample log rather than the DEM's own (short,
   possibly collision-free) log, so that they always have host-host collisions.
+  The sample log has no reduced_mass or effective_radius columns, so the nodes that read it take
+  its peak forces as they are (force_from: dem).
 seed: 7
 nodes:
   log:
@@ -27,7 +29,7 @@ nodes:
   bonds:
     plugin: impact.guest_host
     params: {guest: alumina, host: pmma, guest_radius: 100 nm, host_radius: 100 um,
-             pairs: [host-host]}
+             pairs: [host-host], force_from: dem}
     sweep:
       vdw_separation: [0.4 nm, 0.165 nm]
     inputs: {collisions: log.table}
@@ -44,7 +46,7 @@ nodes:
              max_extensions: 2, equilibration_steps: 500, max_runs: 6}
   area:
     plugin: coating.contact_area_time
-    params: {window: 10 ms, host_count: 1000, host_radius: 100 um}
+    params: {window: 10 ms, host_count: 1000, host_radius: 100 um, force_from: dem}
     inputs: {collisions: log.table}
   quality:
     plugin: coating.alonso_quality
@@ -68,7 +70,7 @@ nodes:
   # A swept scalar: coating_time becomes a table with a patch_count column.
   area_counts:
     plugin: coating.contact_area_time
-    params: {window: 10 ms, host_count: 1000, host_radius: 100 um}
+    params: {window: 10 ms, host_count: 1000, host_radius: 100 um, force_from: dem}
     sweep:
       patch_count: [once, both]
     inputs: {collisions: log.table}

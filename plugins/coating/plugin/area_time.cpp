@@ -5,6 +5,8 @@
 #include <stdexcept>
 
 #include "engine/contact_area.hpp"
+#include "maic/contact/elastic.hpp"
+#include "maic/contact/hertz_impact.hpp"
 #include "maic/schemas/collisions.hpp"
 #include "plugin/collision_window.hpp"
 #include "plugin/common.hpp"
@@ -40,13 +42,37 @@ void run(RunContext& ctx) {
   const CollisionWindow w = read_collision_window(ctx, collisions);
   const double E = ctx.real("host_youngs_modulus"), nu = ctx.real("host_poisson_ratio");
   const double D = 2 * w.host_radius;
-  const auto& force = collisions.f64("max_normal_force");
-  double total = 0;
+  const auto& dem_force = collisions.f64("max_normal_force");
+  // the peak force of each collision: the DEM's, or rebuilt by Hertz impact with the real host
+  // modulus (issue 8: independent of the DEM's spring stiffness, ERRATA I40)
+  const bool rebuild = ctx.string("force_from") == "hertz_impact";
+  if (rebuild)
+    for (const char* col : {"normal_velocity", "reduced_mass", "effective_radius"})
+      if (!collisions.has(col) || collisions.column(col).type() != ColumnType::Float64)
+        throw Error(std::string("input 'collisions': force_from: hertz_impact needs the column ") +
+                    col + " (float64, SI; dem.device writes it), or set force_from: dem");
+  // E* of two host spheres, 1 / (2 (1 - nu^2) / E)
+  const double e_star = contact::reduced_modulus(E, nu, E, nu);
+  double total = 0, mean_dem = 0, mean_used = 0;
   for (std::size_t r : w.rows) {
-    if (!(force[r] >= 0) || !std::isfinite(force[r]))
+    if (!(dem_force[r] >= 0) || !std::isfinite(dem_force[r]))
       throw Error("input 'collisions': max_normal_force[" + std::to_string(r) +
-                  "] = " + num(force[r]) + " N is outside the allowed range [0, inf) N");
-    total += coating::host_host_patch_area(force[r], E, nu, D);
+                  "] = " + num(dem_force[r]) + " N is outside the allowed range [0, inf) N");
+    double F = dem_force[r];
+    if (rebuild) {
+      const double v = collisions.f64("normal_velocity")[r];
+      const double m = collisions.f64("reduced_mass")[r], R = collisions.f64("effective_radius")[r];
+      if (!(v >= 0 && std::isfinite(v)) || !(m > 0 && std::isfinite(m)) ||
+          !(R > 0 && std::isfinite(R)))
+        throw Error("input 'collisions': row " + std::to_string(r) + ": normal_velocity " + num(v) +
+                    " m/s, reduced_mass " + num(m) + " kg, effective_radius " + num(R) +
+                    " m must be finite, >= 0, > 0, > 0");
+      // Johnson (1985) eqs 11.22-11.24: F_max of the real-material impact [N]
+      F = contact::hertz_impact(v, m, R, e_star).force;
+    }
+    mean_dem += dem_force[r];
+    mean_used += F;
+    total += coating::host_host_patch_area(F, E, nu, D);
   }
   if (!(total > 0))
     throw Error("input 'collisions': the " + std::to_string(w.rows.size()) + " " + w.pair +
@@ -86,7 +112,15 @@ void run(RunContext& ctx) {
   terms.meta["inputs"] = describe(w, collisions.rows());
   terms.meta["default_count"] = ctx.params().string("patch_count");
   terms.meta["default_count_reason"] = kPatchCountReason;
-  terms.meta["force"] = "max_normal_force of the collisions table, as the DEM computed it";
+  const double nrows = static_cast<double>(w.rows.size());
+  terms.meta["force_from"] = ctx.string("force_from");
+  terms.meta["force"] =
+      rebuild ? "each collision's peak force rebuilt from normal_velocity, reduced_mass and "
+                "effective_radius by Hertz impact with E* " +
+                    num(e_star) + " Pa (Johnson 1985, eqs 11.22-11.24)"
+              : "max_normal_force of the collisions table, as the DEM computed it";
+  terms.meta["mean_dem_force"] = num(mean_dem / nrows);
+  terms.meta["mean_force_used"] = num(mean_used / nrows);
   ctx.set_output("coating_time", Scalar{chosen_time, "s"});
   ctx.set_output("terms", std::move(terms));
 }
@@ -96,7 +130,7 @@ void run(RunContext& ctx) {
 Component contact_area_time() {
   Component c;
   c.name = "coating.contact_area_time";
-  c.version = "1";
+  c.version = "2";  // 2: force_from, hertz_impact by default
   c.doc =
       "Coating time by contact-area accumulation (thesis sec. 4.4.1): t = window * A_hosts / "
       "(k * sum pi a^2), a^3 = (3/8)((1-nu^2)/E) F_n D (eq 4.42) over the window's host-host "
@@ -105,8 +139,16 @@ Component contact_area_time() {
   c.params = collision_window_params();
   for (auto& p : host_material_params()) c.params.push_back(std::move(p));
   c.params.push_back(patch_count_param());
+  c.params.push_back(
+      Param::choice("force_from", {"hertz_impact", "dem"},
+                    "Peak force of each host-host collision in eq 4.42: hertz_impact (default) "
+                    "rebuilds it from the impact speed, reduced mass and effective radius with "
+                    "the real host modulus, independent of the DEM's springs (ERRATA I40); dem "
+                    "takes the DEM's max_normal_force, as the thesis")
+          .def("hertz_impact"));
   c.inputs = {Port::table("collisions", schemas::collisions(),
-                          "Collision log; uses pair and max_normal_force; meta window_duration, "
+                          "Collision log; uses pair and max_normal_force (and normal_velocity, "
+                          "reduced_mass, effective_radius for hertz_impact); meta window_duration, "
                           "count_<host>, host_radius when present")};
   c.outputs = {Port::scalar("coating_time", dim::time, "With the patch_count chosen"),
                Port::table("terms", terms_schema(), "Both counts and the random-overlap times")};

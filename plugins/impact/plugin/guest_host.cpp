@@ -175,7 +175,9 @@ Schema bonds_schema() {
   std::vector<ColumnSpec> c = {
       {"collision", ColumnType::Int64, "1", "row of the collision in the input table (0-based)"},
       {"normal_velocity", ColumnType::Float64, "m/s", "impact velocity of the guest (the row's)"},
-      {"max_normal_force", ColumnType::Float64, "N", "load P on the guest contact (the row's)"},
+      {"max_normal_force", ColumnType::Float64, "N",
+       "load P on the guest contact: the row's, or rebuilt by Hertz impact (meta force_from)"},
+      {"dem_force", ColumnType::Float64, "N", "the row's max_normal_force (the DEM's peak force)"},
       {"a_hertz", ColumnType::Float64, "m", "Hertz contact radius, a^3 = P R_eff/K"},
       {"a_dmt", ColumnType::Float64, "m", "DMT contact radius, a^3 = R_eff (P + 2 pi w R_eff)/K"},
       {"a_jkr", ColumnType::Float64, "m", "JKR contact radius (thesis eq 4.44)"},
@@ -268,6 +270,7 @@ SelectedCollisions select_collisions(const Table& t, const std::vector<std::stri
   const auto& pair = t.str("pair");
   s.velocity = &t.f64("normal_velocity");
   s.force = &t.f64("max_normal_force");
+  s.dem_force = s.force;
   for (std::size_t i = 0; i < pair.size(); ++i) {
     if (!pair_selected(pair[i], pairs)) continue;
     const double v = (*s.velocity)[i], P = (*s.force)[i];
@@ -299,7 +302,7 @@ std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
   const GuestHostModel model(in, n ? P_lo : 0, n ? P_hi : 0, n);
 
   std::vector<std::int64_t> collision(n);
-  std::vector<double> velocity(n), force(n), H_p(n), delta(n);
+  std::vector<double> velocity(n), force(n), dem_force(n), H_p(n), delta(n);
   std::array<std::vector<double>, kTheories> a, Fv;
   std::array<std::vector<std::int64_t>, kTheories> bonded;
   std::array<double, kTheories> F_sep;
@@ -321,6 +324,7 @@ std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
     collision[i] = static_cast<std::int64_t>(row);
     velocity[i] = V[row];
     force[i] = F[row];
+    dem_force[i] = (*selected.dem_force)[row];
     H_p[i] = r.H_p;
     delta[i] = r.delta_dmt;
     for (int t = 0; t < kTheories; ++t) {
@@ -424,6 +428,7 @@ std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
   b.add("collision", "1", std::move(collision));
   b.add("normal_velocity", "m/s", std::move(velocity));
   b.add("max_normal_force", "N", std::move(force));
+  b.add("dem_force", "N", std::move(dem_force));
   for (int t : {kHertz, kDmt, kJkr, kMd, kMp})
     b.add(std::string("a_") + kTheoryNames[t], "m", std::move(a[t]));
   b.add("r_p", "m", std::move(a[kRp]));

@@ -104,11 +104,13 @@ struct GuestHostTables {
 // The rows of a collisions table to evaluate: those whose pair is one of `pairs` (or one of them
 // with its two species swapped), after checking that the table has the columns needed (pair,
 // normal_velocity, max_normal_force) and that their values there are finite and >= 0. Throws
-// maic::Error naming the column (and the row and the allowed range for a bad value).
+// maic::Error naming the column (and the row and the allowed range for a bad value). The load
+// is the table's max_normal_force; the caller may point `force` at rebuilt forces instead.
 struct SelectedCollisions {
-  std::vector<std::size_t> rows;                  // indices into the table
-  const std::vector<double>* velocity = nullptr;  // the table's normal_velocity [m/s]
-  const std::vector<double>* force = nullptr;     // the table's max_normal_force [N]
+  std::vector<std::size_t> rows;                   // indices into the table
+  const std::vector<double>* velocity = nullptr;   // the table's normal_velocity [m/s]
+  const std::vector<double>* force = nullptr;      // the load on the guest per row [N]
+  const std::vector<double>* dem_force = nullptr;  // the table's max_normal_force [N]
 };
 SelectedCollisions select_collisions(const Table& collisions,
                                      const std::vector<std::string>& pairs);

@@ -88,6 +88,41 @@ TEST(DemDevicePluginPhysics, HertzMindlinCollisionReboundsAtTheRequestedRestitut
   EXPECT_NEAR(elastic.duration, tc, 0.01 * tc);
 }
 
+// stiffness_scale multiplies the moduli: a Hertz collision then lasts (scale)^(-2/5) as long
+// (t_c ~ E*^(-2/5)); time_step 0 picks t_c / 25 of the stiffest pair at the engine's 1 m/s
+// reference speed, which resolves the collision (here at 1 m/s: 25 steps) and keeps its
+// restitution.
+TEST(DemDevicePluginPhysics, StiffnessScaleAndAutomaticTimeStep) {
+  const double R = 0.5e-3, rho = 1190, E = 3.3e9, nu = 0.35, v = 1.0, e = 0.7;
+  const Value::Map species{{"name", Value("s")},         {"count", Value(0)},
+                           {"radius", Value(R)},         {"density", Value(rho)},
+                           {"youngs_modulus", Value(E)}, {"poisson_ratio", Value(nu)},
+                           {"restitution", Value(e)},    {"friction", Value(0.0)}};
+  auto run = [&](double scale) {
+    Value::Map m = head_on(species, R, v, 0.2e-3);
+    param(m, "contact_model") = Value("hertz_mindlin");
+    param(m, "time_step") = Value(0.0);
+    param(m, "stiffness_scale") = Value(scale);
+    param(m, "duration") = Value(2e-3);
+    param(m, "sample_every") = Value(2e-3);
+    auto out = maic::invoke(device(), m);
+    return std::get<Table>(out.at("collisions"));
+  };
+  const Table stiff = run(1.0), soft = run(0.01);
+  ASSERT_EQ(stiff.rows(), 1u);
+  ASSERT_EQ(soft.rows(), 1u);
+  // (each logged duration resolves whole steps of t_c / 25: 2 steps of slack in the ratio)
+  EXPECT_NEAR(soft.f64("duration")[0] / stiff.f64("duration")[0], std::pow(100.0, 0.4),
+              0.08 * 6.3);
+  for (const Table* t : {&stiff, &soft}) {
+    const double dt = std::stod(t->meta.at("time_step"));
+    EXPECT_TRUE(t->meta.at("time_step").find("automatic") != std::string::npos);
+    EXPECT_GE(t->f64("duration")[0] / dt, 24.0);  // t_c / 25 at the 1 m/s of this impact
+    EXPECT_NEAR(t->f64("rebound_velocity")[0] / t->f64("normal_velocity")[0], e, 0.01 * e);
+  }
+  EXPECT_EQ(soft.meta.at("stiffness_scale"), "0.01");
+}
+
 // Walton-Braun (thesis eq 4.5): e = sqrt(K1/K2). The loading and unloading quarter periods
 // (pi/2) sqrt(m*/K1) and (pi/2) sqrt(m*/K2) end at the residual overlap alpha0 = alpha_max
 // (1 - e^2), alpha_max = v sqrt(m*/K1), which the spheres leave force-free at e v: the logged

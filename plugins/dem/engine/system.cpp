@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 #include <istream>
+#include <limits>
 #include <numeric>
 #include <ostream>
 #include <sstream>
@@ -106,6 +107,19 @@ std::string System::pair_type(int si, int sj) const {
   if (sj < 0) return p_.species[si].name + "-wall";
   if (sj < si) std::swap(si, sj);
   return p_.species[si].name + "-" + p_.species[sj].name;
+}
+
+double System::max_time_step() const {
+  double tmin = 1e300;
+  for (int a = 0; a < ns_; ++a)
+    for (int b = -1; b < ns_; ++b)
+      if (b < 0 || b >= a) tmin = std::min(tmin, coeffs_[coeff_index(a, b)].collision_time);
+  return tmin / p_.dt_safety;
+}
+
+double System::max_time_step(Params p) {
+  p.dt = std::numeric_limits<double>::min();  // a probe: any dt passes the check
+  return System(std::move(p)).max_time_step();
 }
 
 void System::check_time_step() const {

@@ -116,6 +116,10 @@ class System {
 
   // magnet-magnet pair evaluations a step (all pairs, or the cutoff list's length)
   std::size_t dipole_pairs() const { return dipoles_.pairs(); }
+  // The largest stable time step, t_c / dt_safety of the pair with the shortest collision
+  // time t_c (Hertz-Mindlin: at v_ref) [s]; the static form builds the pair table of p alone.
+  double max_time_step() const;
+  static double max_time_step(Params p);
   const PairCoeffs& pair_coeffs(int si, int sj) const {  // sj = -1: wall
     if (sj >= 0 && sj < si) std::swap(si, sj);
     return coeffs_[static_cast<std::size_t>(coeff_index(si, sj))];

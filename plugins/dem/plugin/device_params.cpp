@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/system.hpp"
 #include "maic/errors.hpp"
 #include "plugin/parse.hpp"
 
@@ -135,6 +136,15 @@ dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts
   e.box_hi = device_box(p);
   placed = placed_particles(p, species, e.box_hi);
   e.pair_overrides = parse_pairs(p.value("pairs"), species, is_walton_braun(p));
+  // stiffness_scale: every modulus and spring of the run, for stiffness studies (issue 8)
+  const double k = p.real("stiffness_scale");
+  for (dem::Species& s : e.species) {
+    s.material.youngs *= k;
+    s.material.kn *= k;
+  }
+  e.wall.youngs *= k;
+  e.wall.kn *= k;
+  for (dem::PairOverride& o : e.pair_overrides) o.kn *= k;  // NaN stays NaN
   e.gravity = Eigen::Vector3d(0.0, 0.0, -p.real("gravity"));
   e.model = is_walton_braun(p) ? dem::NormalModel::WaltonBraun : dem::NormalModel::HertzMindlin;
   e.wall = wall_material(p);
@@ -144,6 +154,13 @@ dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts
   e.hamaker = p.real("hamaker");
   e.vdw_cutoff = p.real("vdw_cutoff");
   e.dt = p.real("time_step");
+  if (e.dt == 0.0) {  // automatic: t_c / 25 of the stiffest pair (the engine refuses > t_c / 20)
+    try {
+      e.dt = dem::System::max_time_step(e) * e.dt_safety / 25.0;
+    } catch (const std::invalid_argument& err) {
+      throw Error(std::string("time_step: ") + err.what());
+    }
+  }
   e.threads = threads;
   e.collision_log = true;
   return e;
@@ -260,9 +277,16 @@ std::vector<ParamSpec> device_param_specs() {
           .positive(),
       Param::real("time_step", dim::time,
                   "Time step; must be below the engine's limit (collision time / 20 of the "
-                  "stiffest pair)")
-          .positive()
+                  "stiffest pair; Hertz-Mindlin at 1 m/s). 0: automatic, collision time / 25")
+          .non_negative()
           .def("1e-6 s"),
+      Param::real("stiffness_scale", dim::none,
+                  "Factor on every Young's modulus (Hertz-Mindlin) or spring K1 (Walton-Braun) "
+                  "of the species, walls and pairs: a softer DEM for longer time steps, or a "
+                  "stiffness study (workflows/stiffness_study.yaml). Forces that feed the "
+                  "adhesion models can be rebuilt independent of it (force_from: hertz_impact)")
+          .range(1e-6, 1e6)
+          .def(1.0),
       Param::real("stats_window", dim::time,
                   "Collisions (table and counts) starting in the last stats_window of the "
                   "duration, [duration - window, duration] after the switch-on; 0: the whole "

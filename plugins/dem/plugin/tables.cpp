@@ -55,7 +55,9 @@ Table collisions_table(const dem::System& sys, const Window& w, const Params& p)
   const auto& e = sys.params();
   const bool wb = is_walton_braun(p);
   t.meta["contact_model"] = p.string("contact_model");
-  t.meta["time_step"] = fmt(e.dt) + " s";
+  t.meta["time_step"] =
+      fmt(e.dt) + " s" + (p.real("time_step") == 0.0 ? " (automatic: collision time / 25)" : "");
+  t.meta["stiffness_scale"] = fmt(p.real("stiffness_scale"));
   t.meta["window"] = window_text(w);
   t.meta["settle"] = fmt(w.t_on) + " s (field off, before t = 0)";
   t.meta["id_2"] = "-1 for a wall";

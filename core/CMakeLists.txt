@@ -19,6 +19,7 @@ add_library(maic_core SHARED
   src/progress.cpp
   src/invoke.cpp
   src/context.cpp
+  src/validity.cpp
   src/yaml.cpp
 )
 add_library(maic::core ALIAS maic_core)

@@ -4,6 +4,7 @@
 
 #include "maic/errors.hpp"
 #include "maic/units.hpp"
+#include "maic/validity.hpp"
 
 namespace maic {
 
@@ -150,6 +151,20 @@ Table concatenate(const std::vector<Table>& parts) {
   // Rebuild column by column so each vector grows once.
   Table joined;
   joined.meta = out.meta;
+  // the validity ranges of the parts join as their union (maic/validity.hpp)
+  for (std::size_t p = 1; p < parts.size(); ++p)
+    for (const auto& [key, text] : parts[p].meta) {
+      if (key.rfind("valid_range:", 0) != 0) continue;
+      const std::string q = key.substr(12);
+      const auto mine = valid_range(joined, q), theirs = valid_range(parts[p], q);
+      if (!mine) {
+        joined.meta[key] = text;
+      } else if (theirs && theirs->unit == mine->unit) {
+        set_valid_range(joined, q,
+                        {std::min(mine->lo, theirs->lo), std::max(mine->hi, theirs->hi), mine->unit,
+                         mine->why});
+      }
+    }
   for (std::size_t i = 0; i < out.num_columns(); ++i) {
     Column::Data data = out.columns()[i].data();
     std::visit(

@@ -15,6 +15,7 @@
 #include "engine/relax.hpp"
 #include "maic/plugin.hpp"
 #include "maic/schemas/critical_velocity.hpp"
+#include "maic/validity.hpp"
 #include "plugin/tables.hpp"
 
 namespace {
@@ -447,16 +448,22 @@ void run_critical(RunContext& ctx) {
   t.meta["tolerance"] = num(s.rel_tol);
   t.meta["seeds"] = std::to_string(s.seeds.size()) + " from " + std::to_string(ctx.seed());
   t.meta["bracketed_seeds"] = std::to_string(r.bracketed);
-  t.meta["valid.molecules.min"] = std::to_string(std::min(s.molecules, s.molecules2));
-  t.meta["valid.molecules.max"] = std::to_string(std::max(s.molecules, s.molecules2));
-  t.meta["valid.diameter.min"] = num(std::min(r.diameter_si, r.diameter2_si));
-  t.meta["valid.diameter.max"] = num(std::max(r.diameter_si, r.diameter2_si));
-  t.meta["valid.epsilon.min"] = num(s.units.epsilon);
-  t.meta["valid.epsilon.max"] = num(s.units.epsilon);
-  t.meta["valid.velocity.min"] = num(vmin);
-  t.meta["valid.velocity.max"] = num(vmax);
-  t.meta["valid.offset.min"] = num(s.offset_fraction);
-  t.meta["valid.offset.max"] = num(s.offset_fraction);
+  // What this v_crit is valid for (maic/validity.hpp): the particles, the interaction and the
+  // impacts the runs sampled. Consumers count the values they apply it to outside these.
+  const double dmin = std::min(r.diameter_si, r.diameter2_si);
+  const double dmax = std::max(r.diameter_si, r.diameter2_si);
+  set_valid_range(t, "diameter",
+                  {dmin, dmax, "m",
+                   "the LJ particle diameters simulated (" +
+                       std::to_string(std::min(s.molecules, s.molecules2)) + "-" +
+                       std::to_string(std::max(s.molecules, s.molecules2)) + " molecules)"});
+  set_valid_range(t, "epsilon", {s.units.epsilon, s.units.epsilon, "J", "the LJ well depth run"});
+  set_valid_range(t, "impact_velocity",
+                  {0.0, vmax, "m/s",
+                   "up to the fastest impact the MD ran (" + num(vmin) + "-" + num(vmax) +
+                       " m/s sampled); slower impacts stick as the slowest sticking run did"});
+  set_valid_range(t, "offset",
+                  {s.offset_fraction, s.offset_fraction, "1", "the impact offset run (b / D)"});
   ctx.set_output("critical_velocity", std::move(t));
   ctx.set_output("runs", runs_table(r));
   ctx.set_output("seeds", md_plugin::seeds_table(r));

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "maic/validity.hpp"
 #include "plugin_test_support.hpp"
 
 namespace {
@@ -163,6 +164,58 @@ TEST(AlonsoQuality, ModelTransferFromBondsAndCriticalVelocity) {
     maic::invoke(component("coating.alonso_quality"), {}, {{"collisions", collisions(968, 0.01)}});
   });
   EXPECT_TRUE(contains(e, "needs the input 'bonds'")) << e;
+}
+
+// Issue 8: the MD's table says which impact speeds and particle sizes its v_crit holds for, the
+// bonds table which contact radii its theories hold for; the quality node counts the values it
+// applies them to outside those ranges, by how much, into the transfer table's meta.
+TEST(AlonsoQuality, CountsValuesOutsideTheRangesTheInputsCarry) {
+  Table bonds;
+  bonds.add("normal_velocity", "m/s", std::vector<double>{0.1, 0.5, 0.2, 0.9});
+  bonds.add("bonded_md", "1", std::vector<std::int64_t>{1, 1, 1, 1});
+  bonds.add("a_md", "m", std::vector<double>{1e-8, 2e-8, 6e-8, 9e-8});
+  maic::set_valid_range(bonds, "a_md", {0.0, 3e-8, "m", "small strain"});
+  Table vc;
+  vc.add("epsilon", "J", std::vector<double>{1e-21})
+      .add("molecules", "1", std::vector<std::int64_t>{152});
+  vc.add("diameter", "m", std::vector<double>{2e-9}).add("offset", "1", std::vector<double>{0});
+  vc.add("angle", "1", std::vector<double>{0}).add("v_crit", "m/s", std::vector<double>{1.0});
+  vc.add("v_stick", "m/s", std::vector<double>{0.9})
+      .add("v_nonstick", "m/s", std::vector<double>{1.1});
+  maic::set_valid_range(vc, "impact_velocity", {0.0, 0.45, "m/s", "sampled"});
+  maic::set_valid_range(vc, "diameter", {1.5e-9, 2.5e-9, "m", "simulated"});
+  auto out = maic::invoke(
+      component("coating.alonso_quality"), {{"theory", Value("md")}},
+      {{"collisions", collisions(968, 0.01)}, {"bonds", bonds}, {"critical_velocity", vc}});
+  const auto& meta = std::get<Table>(out.at("transfer")).meta;
+  EXPECT_TRUE(contains(meta.at("out_of_range:impact_velocity"), "2 of 4 guest impact speeds"))
+      << meta.at("out_of_range:impact_velocity");
+  EXPECT_TRUE(contains(meta.at("out_of_range:impact_velocity"), "farthest 2x above"));
+  // the 200 nm default guest against 1.5-2.5 nm MD particles: 80x the largest
+  EXPECT_TRUE(contains(meta.at("out_of_range:diameter"), "1 of 1 guest diameters"));
+  EXPECT_TRUE(contains(meta.at("out_of_range:diameter"), "farthest 80x above"));
+  EXPECT_TRUE(contains(meta.at("out_of_range:a_md"), "2 of 4 bonds"))
+      << meta.at("out_of_range:a_md");
+  EXPECT_TRUE(contains(meta.at("out_of_range:a_md"), "farthest 3x above"));
+}
+
+// Enskog with Carnahan-Starling holds below the freezing fraction 0.494: a denser slab is
+// counted.
+TEST(KineticTime, CountsSlabsDenserThanAFluid) {
+  Table g;
+  g.add("species", std::vector<std::string>{"host", "host"});
+  g.add("z_low", "m", std::vector<double>{0, 1e-3})
+      .add("z_high", "m", std::vector<double>{1e-3, 2e-3});
+  g.add("volume", "m^3", std::vector<double>{1e-7, 1e-7});
+  const double v = std::numbers::pi / 6 * 8e-12;  // a 200 um host's volume
+  g.add("number_density", "m^-3", std::vector<double>{0.55 / v, 0.2 / v});
+  g.add("solid_fraction", "1", std::vector<double>{0.55, 0.2});
+  g.add("granular_temperature", "m^2/s^2", std::vector<double>{1e-3, 1e-3});
+  auto out = maic::invoke(component("coating.kinetic_time"), {{"host_count", Value(1000)}},
+                          {{"granular_state", g}});
+  const auto& meta = std::get<Table>(out.at("terms")).meta;
+  EXPECT_TRUE(contains(meta.at("out_of_range:solid_fraction"), "1 of 2 slabs"))
+      << meta.at("out_of_range:solid_fraction");
 }
 
 TEST(AlonsoQuality, BadInput) {

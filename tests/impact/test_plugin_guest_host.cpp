@@ -7,6 +7,7 @@
 #include <map>
 #include <numbers>
 
+#include "maic/validity.hpp"
 #include "test_plugin_support.hpp"
 
 namespace impact_test {
@@ -368,6 +369,25 @@ TEST(GuestHostPlugin, HertzImpactLoadsFromTheImpactSpeedAndTheSpeciesModuli) {
                          guest_host({{"force_from", "hertz_impact"}}, collisions(kPairs, kV, kF));
                        }),
                        "needs the column reduced_mass"));
+}
+
+}  // namespace
+}  // namespace impact_test
+
+namespace impact_test {
+namespace {
+
+// The bonds table states the small-strain range of each contact theory (a < 0.3 R_guest), and
+// the node warns with the count of collisions beyond it (issue 8, ERRATA I41).
+TEST(GuestHostPlugin, BondsCarryTheSmallStrainRangeAndTheNodeCountsBeyondIt) {
+  const Out out = sample();
+  const auto r = maic::valid_range(out.bonds, "a_jkr");
+  ASSERT_TRUE(r.has_value());
+  EXPECT_DOUBLE_EQ(r->hi, 0.3 * 100e-9);  // the default 100 nm guest
+  std::size_t beyond = 0;
+  for (double a : out.bonds.f64("a_jkr")) beyond += a > r->hi;
+  EXPECT_GT(beyond, 0u);  // mN loads on a 100 nm guest
+  EXPECT_TRUE(maic::valid_range(out.bonds, "H_p").has_value());
 }
 
 }  // namespace

@@ -3,7 +3,9 @@
 // workflow through the maic command. Small particles, short runs.
 #include <dlfcn.h>
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include "maic/validity.hpp"
 
 #include <algorithm>
 #include <array>
@@ -262,8 +264,11 @@ TEST(MdPlugin, CriticalVelocityTableFitsTheSharedSchema) {
   EXPECT_GE(t.f64("v_spread")[0], 0.0);
   EXPECT_LE(t.f64("v_spread")[0], vn - vs);
   EXPECT_EQ(t.meta.at("schema"), "critical_velocity");
-  EXPECT_LE(std::stod(t.meta.at("valid.velocity.min")), vs * (1 + 1e-3));
-  EXPECT_GE(std::stod(t.meta.at("valid.velocity.max")), vn * (1 - 1e-3));
+  const auto range = maic::valid_range(t, "impact_velocity");
+  ASSERT_TRUE(range.has_value());
+  EXPECT_EQ(range->lo, 0.0);
+  EXPECT_GE(range->hi, vn * (1 - 1e-3));  // the fastest run is at least the non-sticking end
+  EXPECT_TRUE(maic::valid_range(t, "diameter").has_value());
   const Table& runs = std::get<Table>(out.at("runs"));
   EXPECT_EQ(static_cast<std::int64_t>(runs.rows()), t.i64("runs")[0]);
 }

@@ -14,6 +14,7 @@
 #include "maic/contact/elastic.hpp"
 #include "maic/schemas/collisions.hpp"
 #include "maic/schemas/granular_state.hpp"
+#include "maic/validity.hpp"
 #include "plugin/collision_window.hpp"
 #include "plugin/common.hpp"
 #include "plugin/components.hpp"
@@ -109,6 +110,15 @@ void run(RunContext& ctx) {
   }
   phi_mean /= weight;
   T_mean /= weight;
+  // Enskog with the Carnahan-Starling g0 holds for a fluid: solid fraction below the hard-sphere
+  // freezing point 0.494 (Hoover & Ree 1968); a denser slab is a packed bed, not a gas.
+  const ValidRange fluid{0.0, 0.494, "1",
+                         "Enskog / Carnahan-Starling fluid: below freezing, 0.494"};
+  std::vector<double> phis;
+  for (const auto& s : bed.slabs) phis.push_back(s.solid_fraction);
+  const OutOfRange dense = count_out_of_range(fluid, phis);
+  const std::string dense_msg = out_of_range_message("slabs' solid fractions are", dense, fluid);
+  if (!dense_msg.empty()) ctx.warn(dense_msg);
   const double rate = coating::host_host_collision_rate(bed.slabs, D);
   const double in_bed = weight;  // hosts the slabs hold
   const double per_host = 2 * rate / in_bed;
@@ -152,6 +162,9 @@ void run(RunContext& ctx) {
   if (w) terms.meta["inputs"] = describe(*w, ctx.table("collisions").rows());
   terms.meta["patch_count"] = p.string("patch_count");
   ctx.set_output("coating_time", Scalar{t, "s"});
+  terms.meta["out_of_range:solid_fraction"] =
+      dense_msg.empty() ? "0 of " + std::to_string(dense.total) + " outside " + range_text(fluid)
+                        : dense_msg;
   ctx.set_output("terms", std::move(terms));
 }
 

@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <stdexcept>
 
 #include "engine/alonso.hpp"
 #include "engine/transfer.hpp"
 #include "maic/schemas/collisions.hpp"
 #include "maic/schemas/critical_velocity.hpp"
+#include "maic/validity.hpp"
 #include "plugin/collision_window.hpp"
 #include "plugin/common.hpp"
 #include "plugin/components.hpp"
@@ -56,7 +58,39 @@ struct TransferResult {
   coating::Transfer t;
   std::string mode, theory;
   double vmin = NAN, vmax = NAN;
+  std::vector<std::pair<std::string, std::string>> ranges;  // quantity, out-of-range count
 };
+
+// The validity ranges the inputs carry (maic/validity.hpp), against the values this node applies
+// them to: the guests' impact speeds and diameter against what the MD sampled, and the contact
+// radius behind each bond against its theory's range. Each count goes to the transfer table's
+// meta; a nonzero one is also a warning of the node.
+void check_ranges(RunContext& ctx, const Table& bonds, TransferResult& r) {
+  auto report = [&](const std::string& quantity, const std::string& what, const ValidRange& range,
+                    std::span<const double> values) {
+    const OutOfRange o = count_out_of_range(range, values);
+    const std::string msg = out_of_range_message(what, o, range);
+    r.ranges.emplace_back(
+        quantity,
+        msg.empty() ? "0 of " + std::to_string(o.total) + " outside " + range_text(range) : msg);
+    if (!msg.empty()) ctx.warn(msg);
+  };
+  if (ctx.has_input("critical_velocity")) {
+    const Table& vc = ctx.table("critical_velocity");
+    if (auto range = valid_range(vc, "impact_velocity"))
+      report("impact_velocity", "guest impact speeds (bonds' normal_velocity) are", *range,
+             bonds.f64("normal_velocity"));
+    if (auto range = valid_range(vc, "diameter")) {
+      const double d = ctx.real("guest_diameter");
+      report("diameter", "guest diameters (guest_diameter) are, for the MD's sticking criterion,",
+             *range, std::span<const double>(&d, 1));
+    }
+  }
+  const std::string a = r.theory == "rp" ? "r_p" : "a_" + r.theory;
+  if (bonds.has(a))
+    if (auto range = valid_range(bonds, a))
+      report(a, "bonds rest on contact radii (" + a + ") that are", *range, bonds.f64(a));
+}
 
 TransferResult transfer(RunContext& ctx) {
   TransferResult r;
@@ -96,6 +130,7 @@ TransferResult transfer(RunContext& ctx) {
         "input 'bonds' has no rows: the adhesion model evaluated no host-host "
         "collisions, so P_t is undefined");
   r.t = coating::transfer_probability(bonds.i64(column), bonds.f64("normal_velocity"), v_crit);
+  check_ranges(ctx, bonds, r);
   return r;
 }
 
@@ -149,6 +184,7 @@ void run(RunContext& ctx) {
       .add("v_crit_max", "m/s", std::vector<double>{tr.vmax})
       .add("N_hex", "1", std::vector<double>{hex})
       .add("N_rnd", "1", std::vector<double>{rnd});
+  for (const auto& [q, msg] : tr.ranges) info.meta["out_of_range:" + q] = msg;
   info.meta["rule"] =
       "model: a bonds row transfers when bonded_<theory> = 1, weighted by the fraction of the "
       "critical_velocity rows with normal_velocity <= v_crit; P_t = transferred / rows";

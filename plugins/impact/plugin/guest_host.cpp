@@ -7,6 +7,7 @@
 #include "engine/contact_mechanics.hpp"
 #include "engine/vdw.hpp"
 #include "maic/errors.hpp"
+#include "maic/validity.hpp"
 #include "plugin/statistics.hpp"
 #include "plugin/text.hpp"
 
@@ -343,6 +344,25 @@ std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
   std::string above;
   for (int t = 0; t < kTheories; ++t)
     above += std::string(t ? ", " : "") + kTheoryNames[t] + " " + std::to_string(above_R[t]);
+  // Validity (maic/validity.hpp): the contact theories are small-strain, a well below the
+  // guest radius (a < 0.3 R_guest: Johnson 1985 sec. 4.2, the Hertz strain a/R < ~0.1-0.3 and
+  // the JKR/DMT/MD sphere approximations), Maugis-Pollock's plastic radius below the guest
+  // radius, and Rogers-Reed's depth H_p below the guest radius (r_p^2 = 2 R H_p).
+  const ValidRange small_strain{0.0, 0.3 * R1, "m",
+                                "small-strain contact: a < 0.3 R_guest (ERRATA I41)"};
+  const ValidRange below_radius{0.0, R1, "m", "below the guest radius"};
+  std::string strained;
+  std::size_t strained_max = 0;
+  for (int t : {kHertz, kDmt, kJkr, kMd, kMp}) {
+    const ValidRange& r = t == kMp ? below_radius : small_strain;
+    const OutOfRange o = count_out_of_range(r, a[t]);
+    if (o.outside() == 0) continue;
+    strained_max = std::max(strained_max, o.outside());
+    char f[32];
+    std::snprintf(f, sizeof f, "%.3g", o.worst_above);
+    strained += std::string(strained.empty() ? "" : ", ") + kTheoryNames[t] + " " +
+                std::to_string(o.outside()) + " (farthest " + f + "x)";
+  }
 
   // bond_summary. Quantiles without a selection per column: every radius except r_p is a
   // non-decreasing function of the load P, and every attraction a non-decreasing function of its
@@ -446,6 +466,10 @@ std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
     b.add(std::string("bonded_") + kTheoryNames[t], "1", std::move(bonded[t]));
 
   auto& m = b.meta;
+  for (int t : {kHertz, kDmt, kJkr, kMd})
+    set_valid_range(b, std::string("a_") + kTheoryNames[t], small_strain);
+  set_valid_range(b, "a_mp", below_radius);
+  set_valid_range(b, "H_p", {0.0, R1, "m", "Rogers-Reed: H_p below the guest radius"});
   const auto formulas = in.formulas == RogersReedInput::Formulas::thesis ? "thesis" : "corrected";
   m["guest"] = in.guest.name;
   m["host"] = in.host.name;
@@ -481,13 +505,12 @@ std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
 
   // warnings
   if (n == 0) out.warnings.push_back("no collision of the selected pairs in the input table");
-  std::size_t above_any = 0;
-  for (int t = 0; t < kTheories; ++t) above_any = std::max(above_any, above_R[t]);
-  if (above_any > 0)
+  if (strained_max > 0)
     out.warnings.push_back(
-        "ERRATA I41: in up to " + std::to_string(above_any) + " of " + std::to_string(n) +
-        " collisions a contact radius exceeds the guest radius (" + above +
-        "): the host-host force on a guest is outside small-strain contact theory");
+        "ERRATA I41: up to " + std::to_string(strained_max) + " of " + std::to_string(n) +
+        " collisions exceed the small-strain range of a contact theory (a > 0.3 R_guest = " +
+        num(0.3 * R1) + " m; Maugis-Pollock a > R_guest): " + strained +
+        "; the host-host force on a guest is outside small-strain contact theory there");
   if (rp_invalid > 0)
     out.warnings.push_back("Rogers-Reed: H_p >= guest radius in " + std::to_string(rp_invalid) +
                            " of " + std::to_string(n) +

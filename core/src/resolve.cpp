@@ -400,6 +400,51 @@ static void wire_inputs(Plan& plan, std::size_t idx,
   }
 }
 
+// The components' declare and advise hooks, upstream first: each node's declared outputs
+// (its instances' joined, so that validity ranges become their union) feed the advise hook of
+// every instance downstream. A warning is reported once per node, however many instances give it.
+static void advise(const Plan& plan, Diagnostics& diag) {
+  std::vector<std::map<std::string, Table>> declared(plan.nodes.size());
+  for (std::size_t v : plan.order) {
+    const PlanNode& node = plan.nodes[v];
+    const Component& c = *node.ref.component;
+    const std::string prefix = fmt::format("{} ({}): ", node.name(), c.name);
+    if (c.declare) {
+      std::map<std::string, std::vector<Table>> parts;
+      for (const Params& p : node.instances) {
+        try {
+          for (auto& [port, t] : c.declare(p)) parts[port].push_back(std::move(t));
+        } catch (const std::exception& e) {
+          diag.warning(node.decl.where,
+                       prefix + "cannot state its outputs before the run: " + e.what());
+          break;
+        }
+      }
+      for (auto& [port, tables] : parts) declared[v][port] = concatenate(tables);
+    }
+    if (!c.advise) continue;
+    std::map<std::string, Table> inputs;
+    for (const PlanInput& in : node.inputs) {
+      const auto& d = declared[in.source];
+      if (auto it = d.find(in.source_port); it != d.end()) inputs[in.port] = it->second;
+    }
+    std::vector<std::string> seen;
+    for (const Params& p : node.instances) {
+      std::vector<std::string> msgs;
+      try {
+        msgs = c.advise(p, inputs);
+      } catch (const std::exception& e) {
+        msgs = {std::string("cannot check its parameters before the run: ") + e.what()};
+      }
+      for (const auto& m : msgs)
+        if (std::find(seen.begin(), seen.end(), m) == seen.end()) {
+          seen.push_back(m);
+          diag.warning(node.decl.where, prefix + m);
+        }
+    }
+  }
+}
+
 Plan build_plan(Workflow wf, Registry& registry, Diagnostics& diag) {
   Plan plan;
   plan.workflow = std::move(wf);
@@ -480,6 +525,7 @@ Plan build_plan(Workflow wf, Registry& registry, Diagnostics& diag) {
   for (std::size_t v : plan.order)
     for (std::size_t p : plan.preds[v])
       plan.nodes[v].level = std::max(plan.nodes[v].level, plan.nodes[p].level + 1);
+  if (diag.ok()) advise(plan, diag);
   return plan;
 }
 

@@ -224,6 +224,7 @@ Component device() {
                   "Histograms of |v| and |omega| per species at speed_times"),
   };
   c.validate = validate_device;
+  c.advise = advise_device;
   // the particles_file's contents join the cache key: editing the file reruns the node
   // (and so do the checkpoint's, when the run restarts from one)
   c.cache_extra = [](const Params& p, const std::filesystem::path& dir) -> std::string {

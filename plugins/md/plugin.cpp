@@ -4,6 +4,7 @@
 // the critical-velocity bisection), the table building in plugin/tables.cpp.
 #include <cmath>
 #include <cstdint>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -375,6 +376,25 @@ void validate_critical(const Params& p) {
                          num(p.real("v_low")) + " m/s); allowed range (v_low, inf) m/s");
 }
 
+// Before the run: the particle sizes and the interaction this study will simulate (the lattice
+// spheres' diameters; the run's table gives the relaxed ones, which differ by a few percent).
+std::map<std::string, Table> declare_critical(const Params& p) {
+  const md::LJ lj(p.real("cutoff_sigma"), true);
+  const double a = md::fcc_equilibrium_lattice_constant(lj);
+  const md::Units u = units(p);
+  const double d1 =
+      u.to_si(md::build_fcc_sphere(static_cast<int>(p.integer("molecules")), a).diameter,
+              md::Units::Kind::Length);
+  const double d2 =
+      u.to_si(md::build_fcc_sphere(molecules_2(p), a).diameter, md::Units::Kind::Length);
+  Table t;
+  set_valid_range(t, "diameter",
+                  {std::min(d1, d2), std::max(d1, d2), "m",
+                   "the LJ particle diameters the MD will simulate (lattice spheres)"});
+  set_valid_range(t, "epsilon", {u.epsilon, u.epsilon, "J", "the LJ well depth"});
+  return {{"critical_velocity", std::move(t)}};
+}
+
 void run_critical(RunContext& ctx) {
   const Params& p = ctx.params();
   md::CriticalVelocitySpec s;
@@ -501,6 +521,7 @@ Component critical() {
                Port::any_table("runs", "Every run: seed_index, velocity, outcome"),
                Port::any_table("seeds", "Per seed: its bracket and v_crit (the spread)")};
   c.validate = validate_critical;
+  c.declare = declare_critical;
   c.run = run_critical;
   return c;
 }

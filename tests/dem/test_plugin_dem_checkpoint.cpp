@@ -163,3 +163,30 @@ TEST(DemDeviceTrajectory, FreeFallFramesFollowTheParabola) {
 }
 
 }  // namespace
+
+namespace {
+
+// `maic validate` warns about a time step near the stability bound (issue 8): the 200 um PMMA
+// host pair at 100 N/m has t_c = pi sqrt(m*/K1) = 15.7 us, so the bound is 0.785 us; 0.7 us is
+// 89 % of it, 0.9 us above it (the run would be refused), 0.5 us and automatic are quiet.
+TEST(DemDeviceAdvice, ValidateWarnsOfATimeStepNearTheStabilityBound) {
+  TempDir dir("dem_advice");
+  auto workflow = [&](const std::string& dt) {
+    dir.write("w.yaml",
+              "maic: 1\nnodes:\n  device:\n    plugin: dem.device\n    params:\n"
+              "      species:\n        - {name: host, count: 10, radius: 100 um, density: 1190,"
+              " stiffness: 100 N/m}\n      wall_stiffness: 100 N/m\n      duration: 1 ms\n"
+              "      time_step: " +
+                  dt + "\n");
+    return maic_test::run_maic("validate w.yaml", dir.path());
+  };
+  const auto near = workflow("0.7 us");
+  EXPECT_EQ(near.status, 0) << near.output;
+  EXPECT_TRUE(contains(near.output, "warning: device (dem.device): time_step 7e-07 s is 89."))
+      << near.output;
+  EXPECT_TRUE(contains(workflow("0.9 us").output, "the run will be refused"));
+  for (const char* quiet : {"0.5 us", "0"})
+    EXPECT_FALSE(contains(workflow(quiet).output, "warning")) << quiet;
+}
+
+}  // namespace

@@ -94,6 +94,19 @@ TEST(EndToEnd, PmmaAluminaTinyRunsAndRepeats) {
 namespace {
 
 // Every workflow shipped in workflows/ passes `maic validate` (units, ranges, wiring, foreach).
+// Issue 8: before the run, `maic validate` says that the sticking criterion of the main job
+// comes from LJ particles ~100x smaller than its 200 nm guests (md.critical_velocity declares
+// the sizes it will simulate; coating.alonso_quality compares its guest with them).
+TEST(Workflows, ValidateWarnsThatTheMdParticlesAreFarSmallerThanTheGuest) {
+  const auto r = maic_test::run_maic("validate workflows/maic_pmma_alumina.yaml", MAIC_SOURCE_DIR);
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_TRUE(maic_test::contains(r.output,
+                                  "warning: quality (coating.alonso_quality): 1 of 1 "
+                                  "guest diameters"))
+      << r.output;
+  EXPECT_TRUE(maic_test::contains(r.output, "104x above")) << r.output;
+}
+
 TEST(Workflows, EveryShippedWorkflowValidates) {
   int n = 0;
   for (const auto& f : fs::directory_iterator(fs::path(MAIC_SOURCE_DIR) / "workflows")) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -57,6 +58,17 @@ struct Component {
   // editing the file reruns the node. Called before each instance runs; may be empty.
   std::function<std::string(const Params&, const std::filesystem::path& workflow_dir)>
       cache_extra{};
+  // Optional, for the checks before a run: what the component can state about its outputs from
+  // its parameters alone, by output port, as tables that hold only metadata (typically validity
+  // ranges, maic/validity.hpp: the particle sizes an MD study will simulate). The advise hooks
+  // of the nodes downstream receive them.
+  std::function<std::map<std::string, Table>(const Params&)> declare{};
+  // Optional: warnings about a run that these parameters, and what the inputs declared (by input
+  // port; a swept source's instances joined), already show to be doubtful before it starts — a
+  // time step close to its stability bound, a guest far larger than the particles the MD study
+  // behind its sticking criterion simulates. `maic validate` and `maic run` print them.
+  std::function<std::vector<std::string>(const Params&, const std::map<std::string, Table>&)>
+      advise{};
 };
 
 struct Library {

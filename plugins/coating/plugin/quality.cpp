@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <span>
 #include <stdexcept>
 
@@ -192,6 +193,21 @@ void run(RunContext& ctx) {
   ctx.set_output("transfer", std::move(info));
 }
 
+// Before the run: a guest far outside the particle sizes behind the sticking criterion.
+std::vector<std::string> advise(const Params& p, const std::map<std::string, Table>& declared) {
+  std::vector<std::string> out;
+  auto it = declared.find("critical_velocity");
+  if (it == declared.end() || p.string("transfer") != "model") return out;
+  if (auto range = valid_range(it->second, "diameter")) {
+    const double d = p.real("guest_diameter");
+    const std::string msg = out_of_range_message(
+        "guest diameters (guest_diameter) are, for the MD's sticking criterion,",
+        count_out_of_range(*range, std::span<const double>(&d, 1)), *range);
+    if (!msg.empty()) out.push_back(msg);
+  }
+  return out;
+}
+
 void validate(const Params& p) {
   time_list(p.value("times"), "times");
 }
@@ -251,6 +267,7 @@ Component alonso_quality() {
   c.outputs = {Port::table("quality", quality_schema(), "Q at each requested time"),
                Port::table("transfer", transfer_schema(), "How P_t and N were obtained")};
   c.validate = validate;
+  c.advise = advise;
   c.run = run;
   return c;
 }

@@ -166,6 +166,27 @@ dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts
   return e;
 }
 
+std::vector<std::string> advise_device(const Params& p, const std::map<std::string, Table>&) {
+  std::vector<std::string> out;
+  if (p.real("time_step") == 0.0) return out;  // automatic: collision time / 25
+  std::vector<int> counts;
+  std::vector<dem::ParticleInit> placed;
+  dem::Params e = engine_params(p, 1, counts, placed);
+  const double bound = dem::System::max_time_step(e);
+  const double ratio = e.dt / bound;
+  if (ratio > 1.0)
+    out.push_back("time_step " + fmt(e.dt) + " s exceeds the stability bound " + fmt(bound) +
+                  " s (collision time / " + fmt(e.dt_safety) +
+                  " of the stiffest pair): the run will be refused; use at most that, or 0 "
+                  "(automatic)");
+  else if (ratio > 0.8)
+    out.push_back("time_step " + fmt(e.dt) + " s is " + fmt(100 * ratio) +
+                  " % of the stability bound " + fmt(bound) +
+                  " s (collision time / 20 of the stiffest pair): contacts are resolved by ~" +
+                  fmt(20 / ratio) + " steps; 0 picks collision time / 25");
+  return out;
+}
+
 std::filesystem::path resolve_path(const std::filesystem::path& workflow_dir,
                                    const std::string& path) {
   const std::filesystem::path f(path);

@@ -4,11 +4,13 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "engine/params.hpp"
 #include "maic/params.hpp"
+#include "maic/table.hpp"
 #include "maic/value.hpp"
 
 namespace maic::dem_plugin {
@@ -84,6 +86,8 @@ bool is_walton_braun(const Params& p);
 
 // Cross-parameter checks of dem.device, run by `maic validate`.
 void validate_device(const Params& p);
+// Warnings before the run: a time step close to (or above) the stability bound.
+std::vector<std::string> advise_device(const Params& p, const std::map<std::string, Table>&);
 
 // The engine's parameters; counts[s] receives the number of particles of species s to insert at
 // random, placed the explicitly placed particles.

@@ -194,7 +194,7 @@ TEST(AlonsoQuality, CountsValuesOutsideTheRangesTheInputsCarry) {
   // the 200 nm default guest against 1.5-2.5 nm MD particles: 80x the largest
   EXPECT_TRUE(contains(meta.at("out_of_range:diameter"), "1 of 1 guest diameters"));
   EXPECT_TRUE(contains(meta.at("out_of_range:diameter"), "farthest 80x above"));
-  EXPECT_TRUE(contains(meta.at("out_of_range:a_md"), "2 of 4 bonds"))
+  EXPECT_TRUE(contains(meta.at("out_of_range:a_md"), "2 of 4 bonds rest on a_md values"))
       << meta.at("out_of_range:a_md");
   EXPECT_TRUE(contains(meta.at("out_of_range:a_md"), "farthest 3x above"));
 }

@@ -87,10 +87,11 @@ void check_ranges(RunContext& ctx, const Table& bonds, TransferResult& r) {
              *range, std::span<const double>(&d, 1));
     }
   }
-  const std::string a = r.theory == "rp" ? "r_p" : "a_" + r.theory;
+  // the bond's own quantity: the theory's contact radius, or Rogers-Reed's depth H_p
+  const std::string a = r.theory == "rp" ? "H_p" : "a_" + r.theory;
   if (bonds.has(a))
     if (auto range = valid_range(bonds, a))
-      report(a, "bonds rest on contact radii (" + a + ") that are", *range, bonds.f64(a));
+      report(a, "bonds rest on " + a + " values that are", *range, bonds.f64(a));
 }
 
 TransferResult transfer(RunContext& ctx) {

@@ -63,6 +63,12 @@ target_compile_definitions(maic_cli_lib PRIVATE
   MAIC_INSTALL_REPORT_SUBDIR="${MAIC_INSTALL_REPORT_SUBDIR}")
 target_include_directories(maic_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(maic_cli_lib PUBLIC maic_core PRIVATE CLI11::CLI11 fmt::fmt HDF5::HDF5)
+# `mpirun -np N maic run`: node instances over MPI ranks (cli/mpi_pool.hpp)
+if(MAIC_WITH_MPI)
+  target_sources(maic_cli_lib PRIVATE cli/mpi_pool.cpp cli/datum_bytes.cpp)
+  target_link_libraries(maic_cli_lib PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(maic_cli_lib PUBLIC MAIC_WITH_MPI=1)
+endif()
 add_executable(maic cli/main.cpp)
 target_link_libraries(maic PRIVATE maic_cli_lib)
 set_target_properties(maic PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}

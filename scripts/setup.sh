@@ -9,6 +9,7 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config git
   libeigen3-dev libyaml-cpp-dev libhdf5-dev hdf5-tools libboost-graph-dev
   libgtest-dev googletest libbenchmark-dev libcli11-dev libfmt-dev libspdlog-dev libxxhash-dev
+  libopenmpi-dev openmpi-bin  # mpirun -np N maic run (issue 7) and its tests
   python3 python3-numpy python3-matplotlib python3-h5py chromium  # maic report and its render test
 )
 

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 #include <ranges>
 #include <thread>
@@ -18,6 +19,9 @@
 #include "report_command.hpp"
 #include "resolve.hpp"
 #include "show_command.hpp"
+#ifdef MAIC_WITH_MPI
+#include "mpi_pool.hpp"
+#endif
 #include "workflow.hpp"
 
 namespace fs = std::filesystem;
@@ -42,26 +46,26 @@ void print_diagnostics(const Diagnostics& d) {
 
 // Loads and checks a workflow. Returns false (after printing every error) when it is invalid.
 bool load_plan(const std::string& file, const Common& common, std::unique_ptr<Registry>& registry,
-               Plan& plan) {
+               Plan& plan, bool print = true) {
   Diagnostics diag;
   Workflow wf;
   try {
     wf = load_workflow(file, diag);
   } catch (const InputError& e) {
-    fmt::print(stderr, "{}\n", e.formatted());
+    if (print) fmt::print(stderr, "{}\n", e.formatted());
     return false;
   }
   if (!diag.ok()) {
-    print_diagnostics(diag);
-    fmt::print(stderr, "{} error(s); nothing was run\n", diag.errors.size());
+    if (print) print_diagnostics(diag);
+    if (print) fmt::print(stderr, "{} error(s); nothing was run\n", diag.errors.size());
     return false;
   }
   registry = std::make_unique<Registry>(
       Registry::compose_search_path(as_paths(common.plugin_path), wf.plugin_path));
   plan = build_plan(std::move(wf), *registry, diag);
-  print_diagnostics(diag);
+  if (print) print_diagnostics(diag);
   if (!diag.ok()) {
-    fmt::print(stderr, "{} error(s); nothing was run\n", diag.errors.size());
+    if (print) fmt::print(stderr, "{} error(s); nothing was run\n", diag.errors.size());
     return false;
   }
   return true;
@@ -148,6 +152,9 @@ int cmd_plugins(const Common& common, const std::string& show) {
 }  // namespace
 
 int main(int argc, char** argv, const std::atomic<bool>& cancel) {
+#ifdef MAIC_WITH_MPI
+  mpi::Session mpi_session(argc, argv);  // only when started by mpirun
+#endif
   CLI::App app{"maic: multiscale prediction of dry particle coating (MAIC)", "maic"};
   app.set_version_flag("--version", std::string("maic ") + MAIC_VERSION_STRING);
   app.require_subcommand(1);
@@ -165,10 +172,16 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
   auto* run = app.add_subcommand("run", "Validate and run a workflow, writing DIR/results.h5");
   run->add_option("file", file, "Workflow YAML file")->required()->check(CLI::ExistingFile);
   run->add_option("-o,--output", out_dir, "Output directory (created)")->required();
-  run->add_option("-j,--jobs", jobs, "Node instances run at the same time (default: cores)")
-      ->check(CLI::PositiveNumber);
-  run->add_option("-t,--threads", threads, "Cores shared among running instances (default: cores)")
-      ->check(CLI::PositiveNumber);
+  auto* jobs_opt =
+      run->add_option("-j,--jobs", jobs,
+                      "Node instances run at the same time (default: cores; under mpirun: the "
+                      "worker ranks)")
+          ->check(CLI::PositiveNumber);
+  auto* threads_opt =
+      run->add_option("-t,--threads", threads,
+                      "Cores shared among running instances (default: cores; under mpirun: "
+                      "workers x OMP_NUM_THREADS)")
+          ->check(CLI::PositiveNumber);
   run->add_option("--cache", cache_dir, "Cache directory (default: DIR/.cache)");
   run->add_flag("--no-cache", no_cache, "Rerun every node and do not store outputs");
   run->add_flag("-q,--quiet", quiet, "Only warnings, errors and the final summary");
@@ -220,7 +233,11 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
 
     std::unique_ptr<Registry> registry;
     Plan plan;
-    if (!load_plan(file, common, registry, plan)) return 2;
+    bool worker = false;
+#ifdef MAIC_WITH_MPI
+    worker = mpi_session.active() && mpi_session.rank() > 0 && run->parsed();
+#endif
+    if (!load_plan(file, common, registry, plan, !worker)) return 2;
     if (validate->parsed()) {
       std::size_t instances = 0;
       for (const auto& n : plan.nodes) instances += n.instances.size();
@@ -238,6 +255,29 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
     opts.jobs = jobs;
     opts.threads = threads;
     for (int i = 0; i < argc; ++i) opts.command_line += (i ? " " : "") + std::string(argv[i]);
+#ifdef MAIC_WITH_MPI
+    // Under mpirun: the workers run instances, rank 0 schedules them and writes results.h5.
+    std::unique_ptr<mpi::Pool> pool;
+    if (mpi_session.active()) {
+      if (worker) {
+        fs::create_directories(out_dir);  // for side files (trajectories) on this rank's disk
+        return mpi::worker_loop(plan, out_dir, cancel);
+      }
+      const int workers = mpi_session.size() - 1;
+      const char* omp = std::getenv("OMP_NUM_THREADS");
+      const int per_rank = omp ? std::max(1, std::atoi(omp)) : 1;
+      if (jobs_opt->count() == 0) opts.jobs = workers;
+      if (threads_opt->count() == 0) opts.threads = opts.jobs * per_rank;
+      pool = std::make_unique<mpi::Pool>(mpi_session.size());
+      opts.remote = [&](const RemoteTask& t) { return pool->run(plan, t); };
+      opts.mpi_layout = fmt::format(
+          "{} ranks: rank 0 schedules and writes results.h5, ranks 1-{} run node instances",
+          mpi_session.size(), workers);
+    }
+#else
+    (void)jobs_opt;
+    (void)threads_opt;
+#endif
     Progress progress(stderr, isatty(fileno(stderr)) != 0, quiet);
     RunOutcome outcome = execute(plan, opts, progress, cancel);
     for (const auto& line : outcome.produced) fmt::print("  {}\n", line);

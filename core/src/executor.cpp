@@ -35,6 +35,7 @@ struct NodeRun {
   std::vector<std::map<std::string, std::string>> part_hashes;
   std::vector<std::string> keys;
   std::vector<std::uint64_t> seeds;
+  std::vector<int> ranks;  // MPI rank that ran each instance (-1: reused from the cache)
   std::vector<std::pair<std::string, std::string>> input_hashes;
   std::map<std::string, const Datum*, std::less<>> inputs;
   h5::DatumMap outputs;
@@ -220,6 +221,7 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
         r.parts.resize(node.instances.size());
         r.keys.resize(node.instances.size());
         r.seeds.resize(node.instances.size());
+        r.ranks.assign(node.instances.size(), -1);
         progress.node_started(node.name(), node.decl.plugin, node.instances.size(),
                               node_threads[pick]);
       }
@@ -251,6 +253,7 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
       h5::DatumMap outputs;
       std::string error;
       bool was_cancelled = false, reused = false;
+      int ran_on = -1;
       std::vector<std::string> warnings;
       const bool cacheable = node.ref.component->cacheable && key_error.empty();
       if (auto hit = cacheable ? cache.load(key) : std::nullopt) {
@@ -261,7 +264,23 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
           warnings = std::get<Table>(w->second).str("warning");
           outputs.erase(w);
         }
+      } else if (opts.remote) {
+        RemoteResult rr =
+            opts.remote(RemoteTask{pick, idx, seed, node_threads[pick], label, std::move(inputs)});
+        warnings = std::move(rr.warnings);
+        ran_on = rr.rank;
+        if (!rr.error.empty()) {
+          error = std::move(rr.error);
+        } else {
+          outputs = std::move(rr.outputs);
+          if (cacheable) {
+            h5::DatumMap entry = outputs;
+            if (!warnings.empty()) entry[kWarningsEntry] = Table().add("warning", warnings);
+            cache.store(key, entry);
+          }
+        }
       } else {
+        ran_on = 0;
         try {
           InstanceContext ctx(*node.ref.component, node.instances[idx], std::move(inputs), seed,
                               node_threads[pick], plan.workflow.dir(), opts.out_dir, label,
@@ -296,6 +315,7 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
       r.any_ran |= !reused;
       r.keys[idx] = key;
       r.seeds[idx] = seed;
+      r.ranks[idx] = ran_on;
       for (auto& w : warnings) r.warnings.push_back(node.swept() ? label + ": " + w : w);
       if (!error.empty()) {
         if (r.error.empty()) r.error = node.swept() ? label + ": " + error : error;
@@ -423,6 +443,7 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
         not_run.push_back(node.name());
         break;
     }
+    if (!opts.mpi_layout.empty()) rec.ranks = r.ranks;
     record.nodes.push_back(std::move(rec));
   }
   const bool interrupted = cancel.load();
@@ -437,6 +458,7 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
   record.seed = plan.workflow.seed;
   record.jobs = opts.jobs;
   record.threads = opts.threads;
+  record.mpi_layout = opts.mpi_layout;
   record.end_time = iso_now();
   const bool sinks_only = plan.nodes.size() > 20;
   for (std::size_t v : plan.order) {

@@ -3,13 +3,36 @@
 #pragma once
 
 #include <atomic>
+#include <cstdint>
 #include <filesystem>
+#include <functional>
+#include <map>
 #include <string>
+#include <vector>
+
+#include "hdf5_store.hpp"
 
 #include "progress.hpp"
 #include "resolve.hpp"
 
 namespace maic {
+
+// One node instance handed to another process (an MPI rank, mpi_pool.hpp) instead of running
+// here; the inputs are this process's, valid until the call returns.
+struct RemoteTask {
+  std::size_t node = 0;      // index into Plan::nodes
+  std::size_t instance = 0;  // index into its instances
+  std::uint64_t seed = 0;
+  int threads = 1;
+  std::string label;  // "node" or "node[3]"
+  std::map<std::string, const Datum*, std::less<>> inputs;
+};
+struct RemoteResult {
+  h5::DatumMap outputs;
+  std::vector<std::string> warnings;
+  std::string error;  // non-empty: the instance failed (or was lost with its process)
+  int rank = 0;       // who ran it
+};
 
 struct RunOptions {
   std::filesystem::path out_dir;
@@ -18,6 +41,10 @@ struct RunOptions {
   int jobs = 1;     // concurrent node instances
   int threads = 1;  // cores shared among them
   std::string command_line;
+  // Set under MPI: runs an instance on another rank and waits for its outputs. The executor
+  // keeps scheduling, caching and writing here.
+  std::function<RemoteResult(const RemoteTask&)> remote;
+  std::string mpi_layout;  // for the provenance, e.g. "3 ranks: rank 0 schedules, 2 workers"
 };
 
 struct RunOutcome {

@@ -280,6 +280,10 @@ void write_node_record(Writer& w, hid_t parent, const NodeRecord& n) {
   w.strings(g, "warnings", n.warnings.data(), n.warnings.size());
   w.numbers(g, "seeds", n.seeds.data(), n.seeds.size());
   w.strings(g, "cache_keys", n.cache_keys.data(), n.cache_keys.size());
+  if (!n.ranks.empty()) {  // MPI runs only: serial provenance stays as it was
+    std::vector<std::int64_t> ranks(n.ranks.begin(), n.ranks.end());
+    w.numbers(g, "mpi_ranks", ranks.data(), ranks.size());
+  }
   auto unit_of = [&](const std::string& name) {
     auto it = n.param_units.find(name);
     return it == n.param_units.end() ? nullptr : &it->second;
@@ -471,6 +475,7 @@ void write_results(const fs::path& file, const std::map<std::string, DatumMap>& 
     w.attr_num(prov, "seed", run.seed);
     w.attr_num(prov, "jobs", std::int64_t{run.jobs});
     w.attr_num(prov, "threads", std::int64_t{run.threads});
+    if (!run.mpi_layout.empty()) w.attr(prov, "mpi", run.mpi_layout);
     Group records = w.group(prov, "nodes");
     for (const auto& n : run.nodes) write_node_record(w, records, n);
   });

@@ -33,6 +33,7 @@ struct NodeRecord {
   std::vector<std::string> warnings;
   std::vector<std::uint64_t> seeds;  // one per instance
   std::vector<std::string> cache_keys;
+  std::vector<int> ranks;  // under MPI: the rank that ran each instance (-1: from the cache)
   int instances = 1;
   int threads = 1;
   double wall_seconds = 0.0;
@@ -62,6 +63,7 @@ struct RunRecord {
   std::uint64_t seed = 0;
   int jobs = 1;
   int threads = 1;
+  std::string mpi_layout;  // empty unless run under MPI
   std::vector<NodeRecord> nodes;
 };
 

@@ -9,3 +9,16 @@ add_dependencies(maic_workflow_tests maic maic_plugin_md maic_plugin_dem maic_pl
                  maic_plugin_coating)
 gtest_discover_tests(maic_workflow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS workflows
                      TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+
+# Under mpirun (issue 7): only in an MPI build.
+if(MAIC_WITH_MPI)
+  add_executable(maic_mpi_tests test_mpi.cpp)
+  target_link_libraries(maic_mpi_tests PRIVATE maic_core GTest::gtest_main HDF5::HDF5)
+  target_include_directories(maic_mpi_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src
+                             ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(maic_mpi_tests PRIVATE MAIC_EXE="$<TARGET_FILE:maic>"
+                             MAIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(maic_mpi_tests maic maic_plugin_md maic_plugin_dem)
+  gtest_discover_tests(maic_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 300
+                       ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+endif()

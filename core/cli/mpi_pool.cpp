@@ -1,0 +1,169 @@
+#include "mpi_pool.hpp"
+
+#include <mpi.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <thread>
+
+#include "context.hpp"
+#include "datum_bytes.hpp"
+#include "maic/errors.hpp"
+
+namespace maic::mpi {
+
+namespace {
+
+constexpr int kTask = 1, kResult = 2, kStop = 3;
+
+bool launched_by_mpirun() {
+  for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
+    if (std::getenv(v)) return true;
+  return false;
+}
+
+void send(const std::string& bytes, int to, int tag) {
+  if (bytes.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
+    throw Error("a node instance's data exceed 2 GB, more than one MPI message carries");
+  MPI_Send(bytes.data(), static_cast<int>(bytes.size()), MPI_BYTE, to, tag, MPI_COMM_WORLD);
+}
+
+std::string receive(const MPI_Status& st) {
+  int n = 0;
+  MPI_Get_count(&st, MPI_BYTE, &n);
+  std::string bytes(static_cast<std::size_t>(n), '\0');
+  MPI_Recv(bytes.data(), n, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return bytes;
+}
+
+}  // namespace
+
+Session::Session(int& argc, char**& argv) {
+  if (!launched_by_mpirun()) return;
+  int provided = 0;
+  MPI_Init_thread(&argc, &argv, MPI_THREAD_SERIALIZED, &provided);
+  initialised_ = true;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank_);
+  MPI_Comm_size(MPI_COMM_WORLD, &size_);
+}
+
+Session::~Session() {
+  if (initialised_) MPI_Finalize();
+}
+
+Pool::Pool(int size) : size_(size) {
+  for (int r = size - 1; r >= 1; --r) idle_.push_back(r);
+}
+
+Pool::~Pool() {
+  std::lock_guard lock(mpi_);
+  for (int r = 1; r < size_; ++r) MPI_Send(nullptr, 0, MPI_BYTE, r, kStop, MPI_COMM_WORLD);
+}
+
+RemoteResult Pool::run(const Plan& plan, const RemoteTask& task) {
+  (void)plan;
+  int rank = 0;
+  {
+    std::unique_lock lock(idle_mu_);
+    idle_cv_.wait(lock, [&] { return !idle_.empty(); });
+    rank = idle_.back();  // the lowest idle rank (the list is kept descending)
+    idle_.pop_back();
+  }
+  bytes::Writer w;
+  w.u64(task.node);
+  w.u64(task.instance);
+  w.u64(task.seed);
+  w.u64(static_cast<std::uint64_t>(task.threads));
+  w.str(task.label);
+  w.u64(task.inputs.size());
+  for (const auto& [port, d] : task.inputs) {
+    w.str(port);
+    w.datum(*d);
+  }
+  {
+    std::lock_guard lock(mpi_);
+    send(w.data(), rank, kTask);
+  }
+  // Poll for the reply, so that the other executor threads can send meanwhile.
+  std::string reply;
+  for (;;) {
+    {
+      std::lock_guard lock(mpi_);
+      int flag = 0;
+      MPI_Status st;
+      MPI_Iprobe(rank, kResult, MPI_COMM_WORLD, &flag, &st);
+      if (flag) {
+        reply = receive(st);
+        break;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  {
+    std::lock_guard lock(idle_mu_);
+    idle_.push_back(rank);
+    std::sort(idle_.rbegin(), idle_.rend());
+  }
+  idle_cv_.notify_one();
+  RemoteResult out;
+  out.rank = rank;
+  bytes::Reader r(reply);
+  out.error = r.str();
+  out.warnings = r.strings();
+  if (out.error.empty()) out.outputs = r.datums();
+  return out;
+}
+
+int worker_loop(const Plan& plan, const std::filesystem::path& out_dir,
+                const std::atomic<bool>& cancel) {
+  for (;;) {
+    MPI_Status st;
+    MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
+    const std::string msg = receive(st);
+    if (st.MPI_TAG == kStop) return 0;
+    bytes::Reader r(msg);
+    const auto node_index = static_cast<std::size_t>(r.u64());
+    const auto instance = static_cast<std::size_t>(r.u64());
+    const std::uint64_t seed = r.u64();
+    const int threads = static_cast<int>(r.u64());
+    const std::string label = r.str();
+    h5::DatumMap held;
+    std::map<std::string, const Datum*, std::less<>> inputs;
+    for (std::uint64_t k = 0, n = r.u64(); k < n; ++k) {
+      std::string port = r.str();
+      held.emplace(port, r.datum());
+    }
+    for (const auto& [port, d] : held) inputs[port] = &d;
+    std::string error;
+    std::vector<std::string> warnings;
+    h5::DatumMap outputs;
+    try {
+      const PlanNode& node = plan.nodes.at(node_index);
+      InstanceContext ctx(*node.ref.component, node.instances.at(instance), std::move(inputs), seed,
+                          threads, plan.workflow.dir(), out_dir, label, nullptr, &cancel);
+      try {
+        auto out = ctx.run();
+        outputs.insert(out.begin(), out.end());
+      } catch (...) {
+        warnings = ctx.warnings();
+        throw;
+      }
+      warnings = ctx.warnings();
+    } catch (const Cancelled&) {
+      error = "interrupted";
+    } catch (const std::exception& e) {
+      error = e.what();
+    } catch (...) {
+      error = "unknown exception";
+    }
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    bytes::Writer w;
+    w.str(error.empty() ? error : error + " (on MPI rank " + std::to_string(rank) + ")");
+    w.strings(warnings);
+    if (error.empty()) w.datums(outputs);
+    send(w.data(), 0, kResult);
+  }
+}
+
+}  // namespace maic::mpi

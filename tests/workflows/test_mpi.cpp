@@ -1,0 +1,88 @@
+// `mpirun -np 3 maic run` (issue 7): rank 0 schedules, ranks 1 and 2 run the node instances.
+// The results.h5 datasets equal a serial run's with the same jobs and threads; the provenance
+// adds the rank layout; an instance that throws on a worker is reported with its rank while the
+// other nodes are saved; a rerun takes the finished instances from the cache.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "hdf5_store.hpp"
+#include "plugin_test_support.hpp"
+
+namespace {
+
+using maic_test::contains;
+namespace fs = std::filesystem;
+
+// md.collision (4 instances, tiny) and dem.device (2 instances; time_step: the second is above
+// the stability bound, which the engine refuses when the instance starts).
+std::string workflow(const std::string& dem_steps) {
+  return "maic: 1\nname: mpi-sweep\nseed: 3\nnodes:\n"
+         "  md:\n    plugin: md.collision\n"
+         "    params: {molecules: 13, velocity: 100 m/s, steps: 300, window_steps: 100,\n"
+         "             equilibration_steps: 200, max_extensions: 0, sample_every: 20}\n"
+         "    sweep:\n      offset: [0, 0.25, 0.5, 0.75]\n"
+         "  device:\n    plugin: dem.device\n    params:\n"
+         "      box: {x: 4 mm, y: 4 mm, z: 8 mm}\n"
+         "      species:\n"
+         "        - {name: host, count: 30, radius: 0.4 mm, density: 1190, stiffness: 1000 N/m}\n"
+         "      duration: 10 ms\n      settle: 5 ms\n"
+         "    sweep:\n      time_step: " +
+         dem_steps + "\n";
+}
+
+const std::string kMpirun = "mpirun --allow-run-as-root --oversubscribe -np 3 '" MAIC_EXE "'";
+
+maic_test::MaicRun run_mpi(const std::string& args, const fs::path& dir) {
+  const std::string cmd = "cd '" + dir.string() + "' && " + kMpirun + " " + args + " 2>&1";
+  maic_test::MaicRun r;
+  FILE* pipe = popen(cmd.c_str(), "r");
+  std::array<char, 4096> buf;
+  while (pipe && std::fgets(buf.data(), static_cast<int>(buf.size()), pipe)) r.output += buf.data();
+  const int rc = pipe ? pclose(pipe) : -1;
+  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+  return r;
+}
+
+TEST(Mpi, ThreeRanksGiveTheSerialDatasets) {
+  maic_test::TempDir dir("maic_mpi_same");
+  dir.write("w.yaml", workflow("[1 us, 0.5 us]"));
+  const auto serial = maic_test::run_maic("run w.yaml -o serial -j 2 -t 2 -q", dir.path());
+  ASSERT_EQ(serial.status, 0) << serial.output;
+  const auto par = run_mpi("run w.yaml -o par -q", dir.path());
+  ASSERT_EQ(par.status, 0) << par.output;
+  for (const char* node : {"md", "device"})
+    EXPECT_EQ(maic::h5::read_node(dir.path() / "serial/results.h5", node),
+              maic::h5::read_node(dir.path() / "par/results.h5", node))
+        << node;
+  const auto dump = maic_test::run_maic("show par md.outcome", dir.path());
+  EXPECT_EQ(dump.status, 0);
+  // the rank layout is in the provenance (h5dump: the attribute's text)
+  const std::string cmd =
+      "h5dump -a /provenance/mpi '" + (dir.path() / "par/results.h5").string() + "'";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string text;
+  std::array<char, 4096> buf;
+  while (p && std::fgets(buf.data(), static_cast<int>(buf.size()), p)) text += buf.data();
+  if (p) pclose(p);
+  EXPECT_TRUE(contains(text, "3 ranks: rank 0 schedules")) << text;
+}
+
+TEST(Mpi, AnInstanceThatThrowsIsReportedTheRestIsSavedAndTheRerunResumes) {
+  maic_test::TempDir dir("maic_mpi_fail");
+  dir.write("w.yaml", workflow("[1 us, 2 us]"));
+  const auto first = run_mpi("run w.yaml -o out", dir.path());
+  EXPECT_NE(first.status, 0) << first.output;
+  EXPECT_TRUE(contains(first.output, "'device' (dem.device): device[1]: time_step"))
+      << first.output;
+  EXPECT_TRUE(contains(first.output, "(on MPI rank ")) << first.output;
+  // the md node finished and is in results.h5
+  const auto md = maic::h5::read_node(dir.path() / "out/results.h5", "md");
+  EXPECT_EQ(std::get<maic::Table>(md.at("outcome")).rows(), 4u);
+  // the rerun takes md and device[0] from the cache and fails device[1] again
+  const auto second = run_mpi("run w.yaml -o out", dir.path());
+  EXPECT_TRUE(contains(second.output, "[md] reused")) << second.output;
+  EXPECT_TRUE(contains(second.output, "device[1]: time_step")) << second.output;
+}
+
+}  // namespace

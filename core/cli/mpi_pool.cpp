@@ -2,8 +2,14 @@
 
 #include <mpi.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
+#include <functional>
 #include <thread>
 
 #include "context.hpp"
@@ -34,6 +40,57 @@ std::string receive(const MPI_Status& st) {
   std::string bytes(static_cast<std::size_t>(n), '\0');
   MPI_Recv(bytes.data(), n, MPI_BYTE, st.MPI_SOURCE, st.MPI_TAG, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
   return bytes;
+}
+
+std::string last_death_;  // how the last isolated child ended, when it did not exit cleanly
+
+// Runs f in a forked child and returns the bytes it produced, or "" when the child died
+// (last_death_ says how). The child never calls MPI and leaves with _exit.
+std::string run_isolated(const std::function<std::string()>& f) {
+  int fds[2];
+  if (pipe(fds) != 0) return f();  // no pipe: run here, unprotected
+  const pid_t pid = fork();
+  if (pid < 0) {
+    close(fds[0]);
+    close(fds[1]);
+    return f();
+  }
+  if (pid == 0) {
+    close(fds[0]);
+    const std::string out = f();
+    std::size_t done = 0;
+    while (done < out.size()) {
+      const ssize_t k = write(fds[1], out.data() + done, out.size() - done);
+      if (k <= 0) _exit(3);
+      done += static_cast<std::size_t>(k);
+    }
+    close(fds[1]);
+    _exit(0);
+  }
+  close(fds[1]);
+  std::string out;
+  char buf[1 << 16];
+  for (ssize_t k; (k = read(fds[0], buf, sizeof buf)) != 0;) {
+    if (k < 0) {
+      if (errno == EINTR) continue;
+      break;
+    }
+    out.append(buf, static_cast<std::size_t>(k));
+  }
+  close(fds[0]);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  if (WIFSIGNALED(status)) {
+    last_death_ = std::string("signal ") + std::to_string(WTERMSIG(status)) + ": " +
+                  strsignal(WTERMSIG(status));
+    return {};
+  }
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
+    last_death_ = "exit status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1);
+    return {};
+  }
+  return out;
 }
 
 }  // namespace
@@ -134,35 +191,49 @@ int worker_loop(const Plan& plan, const std::filesystem::path& out_dir,
       held.emplace(port, r.datum());
     }
     for (const auto& [port, d] : held) inputs[port] = &d;
-    std::string error;
-    std::vector<std::string> warnings;
-    h5::DatumMap outputs;
-    try {
-      const PlanNode& node = plan.nodes.at(node_index);
-      InstanceContext ctx(*node.ref.component, node.instances.at(instance), std::move(inputs), seed,
-                          threads, plan.workflow.dir(), out_dir, label, nullptr, &cancel);
-      try {
-        auto out = ctx.run();
-        outputs.insert(out.begin(), out.end());
-      } catch (...) {
-        warnings = ctx.warnings();
-        throw;
-      }
-      warnings = ctx.warnings();
-    } catch (const Cancelled&) {
-      error = "interrupted";
-    } catch (const std::exception& e) {
-      error = e.what();
-    } catch (...) {
-      error = "unknown exception";
-    }
+    // The instance runs in a child process, so that a plugin that crashes (a memory error, an
+    // abort) loses that instance, not the rank and with it the whole MPI job.
+    const PlanNode* node = node_index < plan.nodes.size() ? &plan.nodes[node_index] : nullptr;
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    bytes::Writer w;
-    w.str(error.empty() ? error : error + " (on MPI rank " + std::to_string(rank) + ")");
-    w.strings(warnings);
-    if (error.empty()) w.datums(outputs);
-    send(w.data(), 0, kResult);
+    std::string reply = run_isolated([&] {
+      std::string error;
+      std::vector<std::string> warnings;
+      h5::DatumMap outputs;
+      try {
+        if (!node || instance >= node->instances.size())
+          throw Error("rank 0 sent an instance this rank's plan does not have");
+        InstanceContext ctx(*node->ref.component, node->instances[instance], std::move(inputs),
+                            seed, threads, plan.workflow.dir(), out_dir, label, nullptr, &cancel);
+        try {
+          auto out = ctx.run();
+          outputs.insert(out.begin(), out.end());
+        } catch (...) {
+          warnings = ctx.warnings();
+          throw;
+        }
+        warnings = ctx.warnings();
+      } catch (const Cancelled&) {
+        error = "interrupted";
+      } catch (const std::exception& e) {
+        error = e.what();
+      } catch (...) {
+        error = "unknown exception";
+      }
+      bytes::Writer w;
+      w.str(error.empty() ? error : error + " (on MPI rank " + std::to_string(rank) + ")");
+      w.strings(warnings);
+      if (error.empty()) w.datums(outputs);
+      return w.data();
+    });
+    if (reply.empty()) {  // the child died: the instance is lost
+      bytes::Writer w;
+      w.str("lost: the process running " + label + " on MPI rank " + std::to_string(rank) +
+            " died (" + last_death_ + ")");
+      w.strings({});
+      reply = w.data();
+    }
+    send(reply, 0, kResult);
   }
 }
 

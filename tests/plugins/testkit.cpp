@@ -1,6 +1,7 @@
 // A plugin library for the framework's own tests: sources, sinks, failures, slow nodes. It
 // carries no physics; each component exists to exercise one feature of the core.
 #include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -87,6 +88,8 @@ void run_slow(RunContext& ctx) {
 }
 
 void run_fail(RunContext& ctx) {
+  // the process dies, as a plugin with a memory error would (for the MPI worker isolation test)
+  if (ctx.boolean("crash")) std::abort();
   if (ctx.boolean("fail")) throw Error(ctx.string("message"));
   ctx.set_output("out", Scalar{1.0, "1"});
 }
@@ -208,7 +211,8 @@ Library make_library() {
                 "1",
                 "Throws when asked to",
                 {Param::boolean("fail", "Throw").def(true),
-                 Param::string("message", "The error").def("deliberate failure")},
+                 Param::string("message", "The error").def("deliberate failure"),
+                 Param::boolean("crash", "Abort the process instead").def(false)},
                 {Port::scalar("in", dim::none, "Ignored")},
                 {Port::scalar("out", dim::none, "1")},
                 run_fail,

@@ -17,8 +17,9 @@ if(MAIC_WITH_MPI)
   target_include_directories(maic_mpi_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src
                              ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(maic_mpi_tests PRIVATE MAIC_EXE="$<TARGET_FILE:maic>"
-                             MAIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(maic_mpi_tests maic maic_plugin_md maic_plugin_dem)
+                             MAIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             MAIC_TESTKIT_DIR="$<TARGET_FILE_DIR:maic_plugin_testkit>")
+  add_dependencies(maic_mpi_tests maic maic_plugin_md maic_plugin_dem maic_plugin_testkit)
   gtest_discover_tests(maic_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 300
                        ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endif()

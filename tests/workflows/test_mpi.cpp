@@ -85,4 +85,21 @@ TEST(Mpi, AnInstanceThatThrowsIsReportedTheRestIsSavedAndTheRerunResumes) {
   EXPECT_TRUE(contains(second.output, "device[1]: time_step")) << second.output;
 }
 
+// A plugin that kills its process (here: abort) on a worker rank loses that instance only: the
+// worker ran it in a child process, reports it lost with the signal, and serves the next one.
+TEST(Mpi, AnInstanceWhoseProcessDiesIsReportedLostAndTheRunGoesOn) {
+  maic_test::TempDir dir("maic_mpi_crash");
+  dir.write("w.yaml",
+            "maic: 1\nnodes:\n  ok:\n    plugin: testkit.fail\n    params: {fail: false}\n"
+            "    sweep:\n      message: [a, b, c]\n"
+            "  crash:\n    plugin: testkit.fail\n    params: {fail: false}\n"
+            "    sweep:\n      crash: [false, true]\n");
+  const auto r = run_mpi("run w.yaml -o out --plugin-path '" MAIC_TESTKIT_DIR "'", dir.path());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "crash[1]")) << r.output;
+  EXPECT_TRUE(contains(r.output, "died (signal 6")) << r.output;
+  const auto ok = maic::h5::read_node(dir.path() / "out/results.h5", "ok");
+  EXPECT_EQ(std::get<maic::Table>(ok.at("out")).rows(), 3u);
+}
+
 }  // namespace

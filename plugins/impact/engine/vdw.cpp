@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "engine/contact_mechanics.hpp"
+#include "maic/contact/van_der_waals.hpp"
 
 namespace maic::impact {
 namespace {
@@ -23,8 +24,7 @@ void require_hamaker_gap(double A, double z) {
 double vdw_sphere_sphere(double A, double R1, double R2, double z) {
   require_hamaker_gap(A, z);
   require(R1 > 0 && R2 > 0, "vdw_sphere_sphere: radii must be positive");
-  // Through R_eff, so that R2 = kFlat gives A R1/(6 z^2) rather than inf/inf.
-  return A * effective_radius(R1, R2) / (6 * z * z);
+  return contact::hamaker_sphere_sphere_force(A, R1, R2, z);  // R2 = kFlat: a plane
 }
 
 double vdw_sphere_plane(double A, double R, double z) {

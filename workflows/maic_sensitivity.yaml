@@ -6,7 +6,7 @@ doc: >
   workflows/maic_pmma_alumina.yaml (same small device: a box of half the thesis's lengths, 400
   PMMA hosts), with dem.device swept over current x frequency x magnets (3 x 3 x 3 = 27 device
   runs) and every downstream node run once per device run (`foreach`), so that each output table
-  carries the device's swept columns. About 10 minutes on 2 cores.
+  carries the device's swept columns. About a minute on 2 cores (47 s measured).
   Read the answer with: maic show out coating_time.coating_time; maic show out quality.quality -n 200
   Run: maic run workflows/maic_sensitivity.yaml -o out
 seed: 1

@@ -178,6 +178,16 @@ def _provenance(results):
     return "\n".join(out)
 
 
+def _warnings(results):
+    """Every node's warnings in one place: values outside the ranges their sources hold for
+    (validity ranges, small-strain limits), time steps near their bound, missing inputs."""
+    rows = [(name, w) for name, n in sorted(results.nodes.items()) for w in n.warnings]
+    if not rows:
+        return "<p>No node gave a warning.</p>"
+    items = "".join(f"<tr><th>{e(name)}</th><td>{e(w)}</td></tr>" for name, w in rows)
+    return f'<div class="scroll"><table>{items}</table></div>'
+
+
 def write_page(path, results, keys, figures, plotted, problems, out_dir):
     run = results.run
     name = run.get("workflow_name") or "results"
@@ -210,6 +220,10 @@ def write_page(path, results, keys, figures, plotted, problems, out_dir):
         '<section id="key-numbers">',
         "<h2>Key numbers</h2>",
         _key_numbers(keys),
+        "</section>",
+        '<section id="warnings">',
+        "<h2>Warnings</h2>",
+        _warnings(results),
         "</section>",
         '<section id="plots">',
         "<h2>Plots</h2>",

@@ -241,6 +241,9 @@ def step_page(a):
                 check(f"{node}.{port}" in text, f"{node}.{port} is not on the page")
         run_attrs = {k: (v.decode() if isinstance(v, bytes) else v)
                      for k, v in f["provenance"].attrs.items()}
+        node_warnings = [w for n in f["provenance/nodes"]
+                         if "warnings" in f["provenance/nodes"][n]
+                         for w in f["provenance/nodes"][n]["warnings"].asstr()[()]]
         workflow = f["provenance/workflow"].asstr()[()]
         vcrit = float(f["nodes/sticking/critical_velocity/v_crit"][0])
         summary = f["nodes/bonds/bond_summary"]
@@ -254,6 +257,11 @@ def step_page(a):
         swept_times = dict(zip(swept["patch_count"].asstr()[()], swept["coating_time"][()]))
         q = f["nodes/quality/quality"]
         real_q = list(zip(q["lambda"][()], q["t"][()], q["Q"][()], q["Q_hex"][()]))
+    # Every node warning (validity ranges and the like) is in the Warnings section; this run has
+    # some (the guest against the MD particles, contact radii beyond small strain).
+    check(node_warnings, "the report test's run gave no warning to show")
+    for w in node_warnings:
+        check(" ".join(w.split()) in text, f"warning not on the page: {w}")
     for key in ("workflow_name", "git_commit", "start_time", "command_line"):
         check(str(run_attrs[key]) in text, f"provenance {key} '{run_attrs[key]}' not on the page")
     pres = [n for n in root.walk() if n.tag == "pre"]

@@ -2,6 +2,7 @@
 
 #include <mpi.h>
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -20,7 +21,7 @@ namespace maic::mpi {
 
 namespace {
 
-constexpr int kTask = 1, kResult = 2, kStop = 3;
+constexpr int kTask = 1, kResult = 2, kStop = 3, kProgress = 4;
 
 bool launched_by_mpirun() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
@@ -44,20 +45,51 @@ std::string receive(const MPI_Status& st) {
 
 std::string last_death_;  // how the last isolated child ended, when it did not exit cleanly
 
+// The child's progress reports, as lines "fraction<TAB>message" on a pipe to its parent (at most
+// two a second: the user sees them through rank 0's own throttled progress lines).
+class PipeSink final : public ProgressSink {
+ public:
+  explicit PipeSink(int fd) : fd_(fd) {}
+  void report(const std::string&, double fraction, std::string_view message) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (fraction < 1.0 && now - last_ < std::chrono::milliseconds(500)) return;
+    last_ = now;
+    std::string line = std::to_string(fraction) + "\t" + std::string(message);
+    for (char& c : line)
+      if (c == '\n') c = ' ';
+    line += '\n';
+    if (write(fd_, line.data(), line.size()) < 0) return;  // a lost progress line is harmless
+  }
+  void warn(const std::string&, std::string_view) override {}  // warnings travel with the result
+
+ private:
+  int fd_;
+  std::chrono::steady_clock::time_point last_{};
+};
+
 // Runs f in a forked child and returns the bytes it produced, or "" when the child died
-// (last_death_ says how). The child never calls MPI and leaves with _exit.
-std::string run_isolated(const std::function<std::string()>& f) {
-  int fds[2];
-  if (pipe(fds) != 0) return f();  // no pipe: run here, unprotected
-  const pid_t pid = fork();
-  if (pid < 0) {
+// (last_death_ says how). f gets the child's progress sink; each line it reports reaches
+// on_progress here. The child never calls MPI and leaves with _exit.
+std::string run_isolated(const std::function<std::string(ProgressSink*)>& f,
+                         const std::function<void(const std::string&)>& on_progress) {
+  int fds[2], pfds[2];
+  if (pipe(fds) != 0) return f(nullptr);  // no pipe: run here, unprotected
+  if (pipe(pfds) != 0) {
     close(fds[0]);
     close(fds[1]);
-    return f();
+    return f(nullptr);
+  }
+  const pid_t pid = fork();
+  if (pid < 0) {
+    for (int fd : {fds[0], fds[1], pfds[0], pfds[1]}) close(fd);
+    return f(nullptr);
   }
   if (pid == 0) {
     close(fds[0]);
-    const std::string out = f();
+    close(pfds[0]);
+    PipeSink sink(pfds[1]);
+    const std::string out = f(&sink);
+    close(pfds[1]);
     std::size_t done = 0;
     while (done < out.size()) {
       const ssize_t k = write(fds[1], out.data() + done, out.size() - done);
@@ -68,16 +100,39 @@ std::string run_isolated(const std::function<std::string()>& f) {
     _exit(0);
   }
   close(fds[1]);
-  std::string out;
+  close(pfds[1]);
+  std::string out, partial;
   char buf[1 << 16];
-  for (ssize_t k; (k = read(fds[0], buf, sizeof buf)) != 0;) {
-    if (k < 0) {
+  bool result_open = true, progress_open = true;
+  while (result_open) {
+    pollfd p[2] = {{fds[0], POLLIN, 0}, {pfds[0], POLLIN, 0}};
+    if (poll(p, progress_open ? 2 : 1, -1) < 0) {
       if (errno == EINTR) continue;
       break;
     }
-    out.append(buf, static_cast<std::size_t>(k));
+    if (progress_open && (p[1].revents & (POLLIN | POLLHUP))) {
+      const ssize_t k = read(pfds[0], buf, sizeof buf);
+      if (k <= 0) {
+        progress_open = false;
+      } else {
+        partial.append(buf, static_cast<std::size_t>(k));
+        for (std::size_t nl; (nl = partial.find('\n')) != std::string::npos;) {
+          on_progress(partial.substr(0, nl));
+          partial.erase(0, nl + 1);
+        }
+      }
+    }
+    if (p[0].revents & (POLLIN | POLLHUP)) {
+      const ssize_t k = read(fds[0], buf, sizeof buf);
+      if (k < 0 && errno == EINTR) continue;
+      if (k <= 0)
+        result_open = false;
+      else
+        out.append(buf, static_cast<std::size_t>(k));
+    }
   }
   close(fds[0]);
+  close(pfds[0]);
   int status = 0;
   while (waitpid(pid, &status, 0) < 0 && errno == EINTR) {
   }
@@ -148,6 +203,14 @@ RemoteResult Pool::run(const Plan& plan, const RemoteTask& task) {
       std::lock_guard lock(mpi_);
       int flag = 0;
       MPI_Status st;
+      MPI_Iprobe(rank, kProgress, MPI_COMM_WORLD, &flag, &st);
+      if (flag) {  // "fraction<TAB>message" from the instance
+        const std::string line = receive(st);
+        const auto tab = line.find('\t');
+        if (task.on_progress && tab != std::string::npos)
+          task.on_progress(std::atof(line.substr(0, tab).c_str()), line.substr(tab + 1));
+        continue;
+      }
       MPI_Iprobe(rank, kResult, MPI_COMM_WORLD, &flag, &st);
       if (flag) {
         reply = receive(st);
@@ -196,36 +259,39 @@ int worker_loop(const Plan& plan, const std::filesystem::path& out_dir,
     const PlanNode* node = node_index < plan.nodes.size() ? &plan.nodes[node_index] : nullptr;
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    std::string reply = run_isolated([&] {
-      std::string error;
-      std::vector<std::string> warnings;
-      h5::DatumMap outputs;
-      try {
-        if (!node || instance >= node->instances.size())
-          throw Error("rank 0 sent an instance this rank's plan does not have");
-        InstanceContext ctx(*node->ref.component, node->instances[instance], std::move(inputs),
-                            seed, threads, plan.workflow.dir(), out_dir, label, nullptr, &cancel);
-        try {
-          auto out = ctx.run();
-          outputs.insert(out.begin(), out.end());
-        } catch (...) {
-          warnings = ctx.warnings();
-          throw;
-        }
-        warnings = ctx.warnings();
-      } catch (const Cancelled&) {
-        error = "interrupted";
-      } catch (const std::exception& e) {
-        error = e.what();
-      } catch (...) {
-        error = "unknown exception";
-      }
-      bytes::Writer w;
-      w.str(error.empty() ? error : error + " (on MPI rank " + std::to_string(rank) + ")");
-      w.strings(warnings);
-      if (error.empty()) w.datums(outputs);
-      return w.data();
-    });
+    auto forward = [&](const std::string& line) { send(line, 0, kProgress); };
+    std::string reply = run_isolated(
+        [&](ProgressSink* sink) {
+          std::string error;
+          std::vector<std::string> warnings;
+          h5::DatumMap outputs;
+          try {
+            if (!node || instance >= node->instances.size())
+              throw Error("rank 0 sent an instance this rank's plan does not have");
+            InstanceContext ctx(*node->ref.component, node->instances[instance], std::move(inputs),
+                                seed, threads, plan.workflow.dir(), out_dir, label, sink, &cancel);
+            try {
+              auto out = ctx.run();
+              outputs.insert(out.begin(), out.end());
+            } catch (...) {
+              warnings = ctx.warnings();
+              throw;
+            }
+            warnings = ctx.warnings();
+          } catch (const Cancelled&) {
+            error = "interrupted";
+          } catch (const std::exception& e) {
+            error = e.what();
+          } catch (...) {
+            error = "unknown exception";
+          }
+          bytes::Writer w;
+          w.str(error.empty() ? error : error + " (on MPI rank " + std::to_string(rank) + ")");
+          w.strings(warnings);
+          if (error.empty()) w.datums(outputs);
+          return w.data();
+        },
+        forward);
     if (reply.empty()) {  // the child died: the instance is lost
       bytes::Writer w;
       w.str("lost: the process running " + label + " on MPI rank " + std::to_string(rank) +

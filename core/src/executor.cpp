@@ -265,8 +265,9 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
           outputs.erase(w);
         }
       } else if (opts.remote) {
-        RemoteResult rr =
-            opts.remote(RemoteTask{pick, idx, seed, node_threads[pick], label, std::move(inputs)});
+        RemoteResult rr = opts.remote(RemoteTask{
+            pick, idx, seed, node_threads[pick], label, std::move(inputs),
+            [&progress, &label](double f, const std::string& m) { progress.report(label, f, m); }});
         warnings = std::move(rr.warnings);
         ran_on = rr.rank;
         if (!rr.error.empty()) {

@@ -26,6 +26,7 @@ struct RemoteTask {
   int threads = 1;
   std::string label;  // "node" or "node[3]"
   std::map<std::string, const Datum*, std::less<>> inputs;
+  std::function<void(double, const std::string&)> on_progress;  // the instance's reports
 };
 struct RemoteResult {
   h5::DatumMap outputs;

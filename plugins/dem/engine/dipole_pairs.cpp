@@ -14,9 +14,38 @@ struct Row {
   double *gx, *gy, *gz, *ax, *ay, *az, *bx, *by, *bz;
 };
 
+// The formulas of the header for one pair: r = x_a - x_b, ir2 = 1/r^2, c = mu0/(4 pi r^3) (0
+// beyond a cutoff), m_a = (ma, mb, mc), m_b = (nx, ny, nz). Force on a; torques on a and b.
+struct Terms {
+  double gx, gy, gz, ax, ay, az, bx, by, bz;
+};
+[[gnu::always_inline]] inline Terms pair_terms(double rx, double ry, double rz, double ir2,
+                                               double c, double ma, double mb, double mc, double nx,
+                                               double ny, double nz) {
+  const double da = ma * rx + mb * ry + mc * rz;  // m_a . r
+  const double db = nx * rx + ny * ry + nz * rz;  // m_b . r
+  const double mm = ma * nx + mb * ny + mc * nz;
+  const double cf = 3.0 * c * ir2, cr = mm - 5.0 * da * db * ir2;
+  // m_a x m_b, m_a x r, m_b x r
+  const double qx = mb * nz - mc * ny, qy = mc * nx - ma * nz, qz = ma * ny - mb * nx;
+  const double ux = mb * rz - mc * ry, uy = mc * rx - ma * rz, uz = ma * ry - mb * rx;
+  const double vx = ny * rz - nz * ry, vy = nz * rx - nx * rz, vz = nx * ry - ny * rx;
+  const double sa = 3.0 * db * ir2, sb = 3.0 * da * ir2;
+  return {cf * (da * nx + db * ma + cr * rx),
+          cf * (da * ny + db * mb + cr * ry),
+          cf * (da * nz + db * mc + cr * rz),
+          c * (sa * ux - qx),
+          c * (sa * uy - qy),
+          c * (sa * uz - qz),
+          c * (sb * vx + qx),
+          c * (sb * vy + qy),
+          c * (sb * vz + qz)};
+}
+
+constexpr double kK = kMu0 / (4.0 * 3.14159265358979323846);  // mu0 / (4 pi)
+
 template <bool Cut>
 void row_pairs(const Row& w, int a, int nm, double rc2) {
-  constexpr double k = kMu0 / (4.0 * 3.14159265358979323846);
   (void)rc2;
   const double* __restrict px = w.px;
   const double* __restrict py = w.py;
@@ -37,39 +66,28 @@ void row_pairs(const Row& w, int a, int nm, double rc2) {
   const int base = -(a + 1);  // slot of b is b + base (row pointers start at the row's slot 0)
 #pragma omp simd
   for (int b = a + 1; b < nm; ++b) {
-    // r = x_a - x_b; the formulas of the header
     const double rx = xa - px[b], ry = ya - py[b], rz = za - pz[b];
     const double r2 = rx * rx + ry * ry + rz * rz;
     const double ir2 = 1.0 / r2;
-    double c = k * ir2 * std::sqrt(ir2);
-    if constexpr (Cut) c = r2 < rc2 ? c : 0.0;        // a compare keeps GCC from vectorising
-    const double nx = mx[b], ny = my[b], nz = mz[b];  // m_b
-    const double da = ma * rx + mb * ry + mc * rz;    // m_a . r
-    const double db = nx * rx + ny * ry + nz * rz;    // m_b . r
-    const double mm = ma * nx + mb * ny + mc * nz;
-    const double cf = 3.0 * c * ir2, cr = mm - 5.0 * da * db * ir2;
-    // m_a x m_b, m_a x r, m_b x r
-    const double qx = mb * nz - mc * ny, qy = mc * nx - ma * nz, qz = ma * ny - mb * nx;
-    const double ux = mb * rz - mc * ry, uy = mc * rx - ma * rz, uz = ma * ry - mb * rx;
-    const double vx = ny * rz - nz * ry, vy = nz * rx - nx * rz, vz = nx * ry - ny * rx;
-    const double sa = 3.0 * db * ir2, sb = 3.0 * da * ir2;
+    double c = kK * ir2 * std::sqrt(ir2);
+    if constexpr (Cut) c = r2 < rc2 ? c : 0.0;  // a compare keeps GCC from vectorising
+    const Terms t = pair_terms(rx, ry, rz, ir2, c, ma, mb, mc, mx[b], my[b], mz[b]);
     const int s = b + base;
-    gx[s] = cf * (da * nx + db * ma + cr * rx);
-    gy[s] = cf * (da * ny + db * mb + cr * ry);
-    gz[s] = cf * (da * nz + db * mc + cr * rz);
-    tax[s] = c * (sa * ux - qx);
-    tay[s] = c * (sa * uy - qy);
-    taz[s] = c * (sa * uz - qz);
-    tbx[s] = c * (sb * vx + qx);
-    tby[s] = c * (sb * vy + qy);
-    tbz[s] = c * (sb * vz + qz);
+    gx[s] = t.gx;
+    gy[s] = t.gy;
+    gz[s] = t.gz;
+    tax[s] = t.ax;
+    tay[s] = t.ay;
+    taz[s] = t.az;
+    tbx[s] = t.bx;
+    tby[s] = t.by;
+    tbz[s] = t.bz;
   }
 }
 
 // The listed pairs (a, lb[s]) for s in [s0, s1): the terms of row_pairs<true>, gathered.
 void list_pairs(const Row& w, int a, const std::int32_t* lb, std::size_t s0, std::size_t s1,
                 double rc2) {
-  constexpr double k = kMu0 / (4.0 * 3.14159265358979323846);
   const double xa = w.px[a], ya = w.py[a], za = w.pz[a];
   const double ma = w.mx[a], mb = w.my[a], mc = w.mz[a];
   for (std::size_t s = s0; s < s1; ++s) {
@@ -77,26 +95,18 @@ void list_pairs(const Row& w, int a, const std::int32_t* lb, std::size_t s0, std
     const double rx = xa - w.px[b], ry = ya - w.py[b], rz = za - w.pz[b];
     const double r2 = rx * rx + ry * ry + rz * rz;
     const double ir2 = 1.0 / r2;
-    double c = k * ir2 * std::sqrt(ir2);
+    double c = kK * ir2 * std::sqrt(ir2);
     c = r2 < rc2 ? c : 0.0;
-    const double nx = w.mx[b], ny = w.my[b], nz = w.mz[b];
-    const double da = ma * rx + mb * ry + mc * rz;
-    const double db = nx * rx + ny * ry + nz * rz;
-    const double mm = ma * nx + mb * ny + mc * nz;
-    const double cf = 3.0 * c * ir2, cr = mm - 5.0 * da * db * ir2;
-    const double qx = mb * nz - mc * ny, qy = mc * nx - ma * nz, qz = ma * ny - mb * nx;
-    const double ux = mb * rz - mc * ry, uy = mc * rx - ma * rz, uz = ma * ry - mb * rx;
-    const double vx = ny * rz - nz * ry, vy = nz * rx - nx * rz, vz = nx * ry - ny * rx;
-    const double sa = 3.0 * db * ir2, sb = 3.0 * da * ir2;
-    w.gx[s] = cf * (da * nx + db * ma + cr * rx);
-    w.gy[s] = cf * (da * ny + db * mb + cr * ry);
-    w.gz[s] = cf * (da * nz + db * mc + cr * rz);
-    w.ax[s] = c * (sa * ux - qx);
-    w.ay[s] = c * (sa * uy - qy);
-    w.az[s] = c * (sa * uz - qz);
-    w.bx[s] = c * (sb * vx + qx);
-    w.by[s] = c * (sb * vy + qy);
-    w.bz[s] = c * (sb * vz + qz);
+    const Terms t = pair_terms(rx, ry, rz, ir2, c, ma, mb, mc, w.mx[b], w.my[b], w.mz[b]);
+    w.gx[s] = t.gx;
+    w.gy[s] = t.gy;
+    w.gz[s] = t.gz;
+    w.ax[s] = t.ax;
+    w.ay[s] = t.ay;
+    w.az[s] = t.az;
+    w.bx[s] = t.bx;
+    w.by[s] = t.by;
+    w.bz[s] = t.bz;
   }
 }
 

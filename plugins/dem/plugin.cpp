@@ -204,7 +204,7 @@ void run_device(RunContext& ctx) {
 Component device() {
   Component c;
   c.name = "dem.device";
-  c.version = "1";
+  c.version = "2";  // 2: unbiased granular temperature (n - 1)
   c.doc =
       "DEM of the MAIC device (thesis sec. 4.3, 4.4): spheres of several species inserted at "
       "random in a closed box, settling under gravity, then magnets driven by the coil's field; "

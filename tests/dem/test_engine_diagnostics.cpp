@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "engine/diagnostics.hpp"
+#include "engine/granular_state.hpp"
 #include "engine/magnetics.hpp"
 
 using namespace maic::dem;
@@ -52,6 +53,45 @@ TEST(DemDiagnostics, FieldIsOffBeforeSwitchOnAndItsPhaseStartsThere) {
   const ExternalField r(f);
   EXPECT_EQ(r.B(x, 0.1).norm(), 0.0);
   EXPECT_NEAR(r.B(x, 0.2).x(), b0 * std::cos(0.5), 1e-12 * b0);
+}
+
+}  // namespace
+
+
+namespace {
+
+// The granular temperature is the velocity variance about the slab's own mean, with the n - 1
+// degrees of freedom that mean leaves: two spheres at +-u along x give T = 2 u^2 / 3 (not u^2/3),
+// and a slab that holds one sphere has no temperature to give (0), though it has a density.
+TEST(DemGranularState, UnbiasedTemperatureAndLoneSpheres) {
+  Params p;
+  Species s;
+  s.name = "host";
+  s.radius = 1e-4;
+  s.material.kn = 100;
+  p.species = {s};
+  p.wall.kn = 100;  // the walls' Walton-Braun spring
+  p.box_lo = Eigen::Vector3d::Zero();
+  p.box_hi = Eigen::Vector3d(0.01, 0.01, 0.01);
+  p.gravity = Eigen::Vector3d::Zero();
+  p.dt = 1e-7;
+  System sys(p);
+  const double u = 0.3;
+  std::vector<ParticleInit> init(3);
+  init[0].x = {0.003, 0.005, 0.001};  // slab 0 of 2: the pair
+  init[0].v = {u, 0, 0};
+  init[1].x = {0.007, 0.005, 0.001};
+  init[1].v = {-u, 0, 0};
+  init[2].x = {0.005, 0.005, 0.008};  // slab 1: alone, moving
+  init[2].v = {0, 0, 0.5};
+  sys.insert(init);
+  GranularStateAverage g(sys.params(), 2);
+  g.sample(sys);
+  const auto rows = g.rows();
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_NEAR(rows[0].granular_temperature, 2 * u * u / 3, 1e-15);
+  EXPECT_EQ(rows[1].granular_temperature, 0.0);
+  EXPECT_NEAR(rows[1].number_density * rows[1].volume, 1.0, 1e-12);
 }
 
 }  // namespace

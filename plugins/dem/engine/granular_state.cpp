@@ -15,6 +15,7 @@ GranularStateAverage::GranularStateAverage(const Params& p, int cells) : cells_(
   area_ = (p.box_hi.x() - p.box_lo.x()) * (p.box_hi.y() - p.box_lo.y());
   count_.assign(radius_.size() * static_cast<std::size_t>(cells), 0.0);
   fluct_.assign(count_.size(), 0.0);
+  dof_.assign(count_.size(), 0.0);
 }
 
 void GranularStateAverage::sample(const System& sys) {
@@ -33,7 +34,10 @@ void GranularStateAverage::sample(const System& sys) {
     const std::size_t k = slot[static_cast<std::size_t>(i)];
     fluct_[k] += (sys.velocity(i) - sum[k] / n[k]).squaredNorm();
   }
-  for (std::size_t k = 0; k < slots; ++k) count_[k] += n[k];
+  for (std::size_t k = 0; k < slots; ++k) {
+    count_[k] += n[k];
+    dof_[k] += std::max(0.0, n[k] - 1);
+  }
   ++samples_;
 }
 
@@ -52,7 +56,7 @@ std::vector<GranularStateAverage::Row> GranularStateAverage::rows() const {
       r.number_density = samples_ > 0 ? count_[k] / (samples_ * volume) : 0.0;
       const double r3 = radius_[s] * radius_[s] * radius_[s];
       r.solid_fraction = r.number_density * 4.0 / 3.0 * std::numbers::pi * r3;
-      r.granular_temperature = count_[k] > 0 ? fluct_[k] / (3 * count_[k]) : 0.0;
+      r.granular_temperature = dof_[k] > 0 ? fluct_[k] / (3 * dof_[k]) : 0.0;
       out.push_back(r);
     }
   return out;
@@ -62,19 +66,22 @@ void GranularStateAverage::save(std::ostream& os) const {
   bin::write_pod(os, static_cast<std::int32_t>(samples_));
   bin::write_vec(os, count_);
   bin::write_vec(os, fluct_);
+  bin::write_vec(os, dof_);
 }
 
 void GranularStateAverage::load(std::istream& is) {
   std::int32_t n = 0;
   bin::read_pod(is, n);
-  std::vector<double> c, f;
+  std::vector<double> c, f, d;
   bin::read_vec(is, c);
   bin::read_vec(is, f);
-  if (c.size() != count_.size() || f.size() != fluct_.size())
+  bin::read_vec(is, d);
+  if (c.size() != count_.size() || f.size() != fluct_.size() || d.size() != dof_.size())
     throw std::runtime_error("dem: checkpoint of a granular state with other species or cells");
   samples_ = n;
   count_ = std::move(c);
   fluct_ = std::move(f);
+  dof_ = std::move(d);
 }
 
 }  // namespace maic::dem

@@ -25,9 +25,9 @@ class GranularStateAverage {
     double z_low, z_high, volume;  // m, m, m^3
     double number_density;         // mean particles per volume [1/m^3]
     double solid_fraction;         // number_density * (4/3) pi r^3 of the species
-    // <|v - u|^2> / 3 over the particles and samples [m^2/s^2]: the granular temperature per
-    // unit mass (one velocity component's variance about the local mean flow). 0 for an
-    // empty slab.
+    // sum |v - u|^2 / (3 sum (n - 1)) over the samples [m^2/s^2]: the granular temperature per
+    // unit mass (one velocity component's variance about the local mean flow, unbiased: the
+    // mean u is estimated from the same n particles). 0 for a slab that never held two.
     double granular_temperature;
   };
   std::vector<Row> rows() const;
@@ -42,7 +42,9 @@ class GranularStateAverage {
   std::vector<double> radius_;
   double z0_, dz_, area_;
   int cells_, samples_ = 0;
-  std::vector<double> count_, fluct_;  // [species * cells + cell]
+  // [species * cells + cell]: particles, sum of |v - u|^2, and its degrees of freedom n - 1 per
+  // slab and sample (u is the slab's own mean, which takes one of the n)
+  std::vector<double> count_, fluct_, dof_;
 };
 
 }  // namespace maic::dem

@@ -15,7 +15,7 @@ namespace maic::dem_plugin {
 namespace {
 
 namespace bin = dem::bin;
-constexpr char kMagic[] = "MAIC dem.device checkpoint 1\n";
+constexpr char kMagic[] = "MAIC dem.device checkpoint 2\n";  // 2: granular degrees of freedom
 
 void write_nested(std::ostream& os, const std::vector<std::vector<double>>& v) {
   bin::write_pod(os, static_cast<std::uint64_t>(v.size()));

@@ -262,33 +262,19 @@ int worker_loop(const Plan& plan, const std::filesystem::path& out_dir,
     auto forward = [&](const std::string& line) { send(line, 0, kProgress); };
     std::string reply = run_isolated(
         [&](ProgressSink* sink) {
-          std::string error;
-          std::vector<std::string> warnings;
-          h5::DatumMap outputs;
-          try {
-            if (!node || instance >= node->instances.size())
-              throw Error("rank 0 sent an instance this rank's plan does not have");
+          InstanceOutcome o;
+          if (!node || instance >= node->instances.size()) {
+            o.error = "rank 0 sent an instance this rank's plan does not have";
+          } else {
             InstanceContext ctx(*node->ref.component, node->instances[instance], std::move(inputs),
                                 seed, threads, plan.workflow.dir(), out_dir, label, sink, &cancel);
-            try {
-              auto out = ctx.run();
-              outputs.insert(out.begin(), out.end());
-            } catch (...) {
-              warnings = ctx.warnings();
-              throw;
-            }
-            warnings = ctx.warnings();
-          } catch (const Cancelled&) {
-            error = "interrupted";
-          } catch (const std::exception& e) {
-            error = e.what();
-          } catch (...) {
-            error = "unknown exception";
+            o = run_instance(ctx);
           }
           bytes::Writer w;
-          w.str(error.empty() ? error : error + " (on MPI rank " + std::to_string(rank) + ")");
-          w.strings(warnings);
-          if (error.empty()) w.datums(outputs);
+          w.str(o.error.empty() ? o.error
+                                : o.error + " (on MPI rank " + std::to_string(rank) + ")");
+          w.strings(o.warnings);
+          if (o.error.empty()) w.datums(h5::DatumMap(o.outputs.begin(), o.outputs.end()));
           return w.data();
         },
         forward);

@@ -130,4 +130,20 @@ std::map<std::string, Datum> InstanceContext::run() {
   return std::move(outputs_);
 }
 
+InstanceOutcome run_instance(InstanceContext& ctx) {
+  InstanceOutcome o;
+  try {
+    o.outputs = ctx.run();
+  } catch (const Cancelled&) {
+    o.cancelled = true;
+    o.error = "interrupted";
+  } catch (const std::exception& e) {
+    o.error = e.what();
+  } catch (...) {
+    o.error = "unknown exception";
+  }
+  o.warnings = ctx.warnings();
+  return o;
+}
+
 }  // namespace maic

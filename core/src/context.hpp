@@ -20,6 +20,18 @@ class ProgressSink {
   virtual void warn(const std::string& instance, std::string_view message) = 0;
 };
 
+class InstanceContext;
+
+// What one instance's run gave: its outputs, or the error it threw ("interrupted" for Cancelled).
+struct InstanceOutcome {
+  std::map<std::string, Datum> outputs;
+  std::vector<std::string> warnings;
+  std::string error;  // empty: it succeeded
+  bool cancelled = false;
+};
+// Runs ctx and catches whatever it throws (the executor's local runs and the MPI workers').
+InstanceOutcome run_instance(InstanceContext& ctx);
+
 class InstanceContext final : public RunContext {
  public:
   InstanceContext(const Component& component, const Params& params,

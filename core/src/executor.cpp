@@ -264,48 +264,36 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
           warnings = std::get<Table>(w->second).str("warning");
           outputs.erase(w);
         }
-      } else if (opts.remote) {
-        RemoteResult rr = opts.remote(RemoteTask{
-            pick, idx, seed, node_threads[pick], label, std::move(inputs),
-            [&progress, &label](double f, const std::string& m) { progress.report(label, f, m); }});
-        warnings = std::move(rr.warnings);
-        ran_on = rr.rank;
-        if (!rr.error.empty()) {
-          error = std::move(rr.error);
-        } else {
-          outputs = std::move(rr.outputs);
-          if (cacheable) {
-            h5::DatumMap entry = outputs;
-            if (!warnings.empty()) entry[kWarningsEntry] = Table().add("warning", warnings);
-            cache.store(key, entry);
-          }
-        }
       } else {
-        ran_on = 0;
-        try {
+        // here, or on an MPI worker rank
+        InstanceOutcome o;
+        if (opts.remote) {
+          RemoteResult rr =
+              opts.remote(RemoteTask{pick, idx, seed, node_threads[pick], label, std::move(inputs),
+                                     [&progress, &label](double f, const std::string& m) {
+                                       progress.report(label, f, m);
+                                     }});
+          o.outputs.insert(rr.outputs.begin(), rr.outputs.end());
+          o.warnings = std::move(rr.warnings);
+          o.error = std::move(rr.error);
+          ran_on = rr.rank;
+        } else {
           InstanceContext ctx(*node.ref.component, node.instances[idx], std::move(inputs), seed,
                               node_threads[pick], plan.workflow.dir(), opts.out_dir, label,
                               &progress, &cancel);
-          try {
-            auto out = ctx.run();
-            outputs.insert(out.begin(), out.end());
-          } catch (...) {
-            warnings = ctx.warnings();
-            throw;
-          }
-          warnings = ctx.warnings();
-          if (cacheable) {
+          o = run_instance(ctx);
+          ran_on = 0;
+        }
+        warnings = std::move(o.warnings);
+        was_cancelled = o.cancelled;
+        error = std::move(o.error);
+        if (error.empty()) {
+          outputs.insert(o.outputs.begin(), o.outputs.end());
+          if (cacheable) {  // the warnings of the run travel with the entry
             h5::DatumMap entry = outputs;
             if (!warnings.empty()) entry[kWarningsEntry] = Table().add("warning", warnings);
             cache.store(key, entry);
           }
-        } catch (const Cancelled&) {
-          was_cancelled = true;
-          error = "interrupted";
-        } catch (const std::exception& e) {
-          error = e.what();
-        } catch (...) {
-          error = "unknown exception";
         }
       }
 

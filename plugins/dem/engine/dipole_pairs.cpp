@@ -179,46 +179,32 @@ void DipolePairs::row(int a) {
 
 void DipolePairs::sum(int a, Eigen::Vector3d& f, Eigen::Vector3d& t) const {
   double fx = 0.0, fy = 0.0, fz = 0.0, tx = 0.0, ty = 0.0, tz = 0.0;
-  if (cut_) {  // the all-pairs order below, without the pairs beyond the list
-    for (int k = ibegin_[a]; k < ibegin_[a + 1]; ++k) {
-      const std::size_t s = in_[static_cast<std::size_t>(k)];
-      fx -= gx_[s];
-      fy -= gy_[s];
-      fz -= gz_[s];
-      tx += bx_[s];
-      ty += by_[s];
-      tz += bz_[s];
-    }
-    for (auto s = static_cast<std::size_t>(lbegin_[a]);
-         s < static_cast<std::size_t>(lbegin_[a + 1]); ++s) {
-      fx += gx_[s];
-      fy += gy_[s];
-      fz += gz_[s];
-      tx += ax_[s];
-      ty += ay_[s];
-      tz += az_[s];
-    }
-    f = Eigen::Vector3d(fx, fy, fz);
-    t = Eigen::Vector3d(tx, ty, tz);
-    return;
-  }
-  for (int b = 0; b < a; ++b) {  // pairs (b, a): a is the second member
-    const std::size_t s = offset(b) + static_cast<std::size_t>(a - b - 1);
+  auto second = [&](std::size_t s) {  // pair (b, a): a receives -F and the torque on b
     fx -= gx_[s];
     fy -= gy_[s];
     fz -= gz_[s];
     tx += bx_[s];
     ty += by_[s];
     tz += bz_[s];
-  }
-  const std::size_t s0 = offset(a);
-  for (std::size_t s = s0; s < s0 + static_cast<std::size_t>(nm_ - a - 1); ++s) {
+  };
+  auto first = [&](std::size_t s) {  // pair (a, b)
     fx += gx_[s];
     fy += gy_[s];
     fz += gz_[s];
     tx += ax_[s];
     ty += ay_[s];
     tz += az_[s];
+  };
+  // b ascending, the pairs with b < a first: the same order with or without a cutoff list
+  if (cut_) {
+    for (int k = ibegin_[a]; k < ibegin_[a + 1]; ++k) second(in_[static_cast<std::size_t>(k)]);
+    for (auto s = static_cast<std::size_t>(lbegin_[a]);
+         s < static_cast<std::size_t>(lbegin_[a + 1]); ++s)
+      first(s);
+  } else {
+    for (int b = 0; b < a; ++b) second(offset(b) + static_cast<std::size_t>(a - b - 1));
+    const std::size_t s0 = offset(a);
+    for (std::size_t s = s0; s < s0 + static_cast<std::size_t>(nm_ - a - 1); ++s) first(s);
   }
   f = Eigen::Vector3d(fx, fy, fz);
   t = Eigen::Vector3d(tx, ty, tz);

@@ -15,6 +15,7 @@ add_library(maic_core SHARED
   src/workflow.cpp
   src/resolve.cpp
   src/sampling.cpp
+  src/design.cpp
   src/graph.cpp
   src/cache.cpp
   src/executor.cpp

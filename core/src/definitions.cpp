@@ -253,6 +253,45 @@ Value Definitions::expand(std::string_view collection, const Value& reference, i
   return Value(std::move(out), reference.where());
 }
 
+const Value* Definitions::override_of(std::string_view collection, std::string_view name,
+                                      std::string_view field) const {
+  if (!overrides_) return nullptr;
+  auto it = overrides_->find(fmt::format("{}.{}.{}", collection, name, field));
+  return it == overrides_->end() ? nullptr : &it->second;
+}
+
+// The material a particle names, as a component's material parameter takes it, with the design
+// point's fields: {like: <key>, <field>: <value>} for a record of the files, the workflow's
+// record with the fields replaced otherwise.
+Value Definitions::material_with_overrides(const Value& key, Value expanded) const {
+  if (!overrides_ || !key.is_string()) return expanded;
+  const std::string prefix = fmt::format("{}.{}.", kMaterials, key.as_string());
+  Value::Map fields;
+  for (auto it = overrides_->lower_bound(prefix);
+       it != overrides_->end() && it->first.compare(0, prefix.size(), prefix) == 0; ++it)
+    fields.emplace_back(it->first.substr(prefix.size()), it->second);
+  if (fields.empty()) return expanded;
+  Value::Map out = expanded.is_map() ? expanded.as_map() : Value::Map{{std::string(kLike), key}};
+  for (const auto& [k, v] : fields) put(out, k, v);
+  return Value(std::move(out), key.where());
+}
+
+std::optional<Value> Definitions::material_field(std::string_view key,
+                                                 std::string_view field) const {
+  try {
+    return field_of_key(kMaterials, Value(std::string(key)), field, 0);
+  } catch (const InputError&) {
+    return std::nullopt;
+  }
+}
+
+std::optional<Value> Definitions::particle_field(std::string_view name,
+                                                 std::string_view field) const {
+  const Value* particle = particles_.is_map() ? particles_.find(name) : nullptr;
+  const Value* v = particle && particle->is_map() ? particle->find(field) : nullptr;
+  return v ? std::optional<Value>(*v) : std::nullopt;
+}
+
 std::optional<Bound> Definitions::find(std::string_view path) const {
   const std::vector<std::string> seg = split(path);
   if (seg.size() < 2 || !particles_.is_map()) return std::nullopt;
@@ -270,12 +309,20 @@ std::optional<Bound> Definitions::find(std::string_view path) const {
     if (!v) return std::nullopt;
     origin += "." + seg[i];
     const bool last = i + 1 == seg.size();
+    if (i == 1 && last)
+      if (const Value* o = override_of("particles", seg[0], seg[1]))
+        return Bound{*o, origin + " (the sample design's point)"};
     if (collection.empty() && seg[i] == kReferenceField) {
-      if (last) return Bound{expand(kMaterials, *v, 0), origin + " at " + v->where().str()};
+      if (last)
+        return Bound{material_with_overrides(*v, expand(kMaterials, *v, 0)),
+                     origin + " at " + v->where().str()};
       // Into the material: its key (or inline record) names the record to read on from.
       if (v->is_string()) {
         origin += " (" + v->as_string() + ")";
         const std::string rest = seg[i + 1];
+        if (i + 2 == seg.size())
+          if (const Value* o = override_of(kMaterials, v->as_string(), rest))
+            return Bound{*o, origin + "." + rest + " (the sample design's point)"};
         auto field = field_of_key(kMaterials, *v, rest, 0);
         if (!field) return std::nullopt;
         if (i + 2 == seg.size())

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -48,6 +49,17 @@ class Definitions {
   // Throws InputError at the reference for a material key that nothing defines.
   std::optional<Bound> find(std::string_view path) const;
 
+  // A design point's values for definitions' fields (the workflow's `sample:` design,
+  // design.hpp), keyed "particles.<name>.<field>" and "materials.<key>.<field>": find() gives
+  // them instead of the written ones, and a path that ends at a particle's material gives
+  // {like: <key>, <field>: <value>} (or the workflow's record with the field replaced). Null:
+  // none. The map must outlive the calls of find() it serves.
+  void set_overrides(const std::map<std::string, Value, std::less<>>* o) const { overrides_ = o; }
+  // The value of a material key's field as defined (the workflow's materials: section or the
+  // record files, through like:), or of a particle's field as written; nullopt if none.
+  std::optional<Value> material_field(std::string_view key, std::string_view field) const;
+  std::optional<Value> particle_field(std::string_view name, std::string_view field) const;
+
   // After every node is resolved: errors for particle fields that no node binds, warnings for
   // particles that no node read. `bound_fields`: the first field of every binding path.
   void check_use(const std::set<std::string>& bound_fields, Diagnostics& diag) const;
@@ -70,6 +82,10 @@ class Definitions {
   Value particles_, materials_;
   std::vector<FileRecords> files_;
   mutable std::set<std::string, std::less<>> read_;  // particles some binding found
+  mutable const std::map<std::string, Value, std::less<>>* overrides_ = nullptr;
+  const Value* override_of(std::string_view collection, std::string_view name,
+                           std::string_view field) const;
+  Value material_with_overrides(const Value& key, Value expanded) const;
 };
 
 // Whether two values written by users say the same thing: numbers and quantities ("3.3 GPa",

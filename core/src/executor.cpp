@@ -213,6 +213,13 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
       const PlanNode& node = plan.nodes[pick];
       NodeRun& r = runs[pick];
       const std::size_t idx = r.next++;
+      // An instance that repeats an earlier one of the design (PlanNode::same_as) is not run:
+      // it takes that one's outputs at the join.
+      while (r.next < node.instances.size() && !node.same_as.empty() &&
+             node.same_as[r.next] != r.next) {
+        ++r.next;
+        ++r.finished;
+      }
       ++r.running;
       tokens += node_threads[pick];
       if (!r.announced) {
@@ -333,6 +340,13 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
           h5::DatumMap joined;
           std::map<std::string, std::string> hashes;
           std::vector<std::map<std::string, std::string>> part_hashes;
+          for (std::size_t i = 0; i < node.same_as.size(); ++i)
+            if (const std::size_t j = node.same_as[i]; j != i) {
+              r.parts[i] = r.parts[j];
+              r.keys[i] = r.keys[j];
+              r.seeds[i] = r.seeds[j];
+              r.ranks[i] = r.ranks[j];
+            }
           try {
             joined = join_sweep(node, r.parts);
             for (const auto& [port, d] : joined) hashes[port] = hash_datum(d);
@@ -389,6 +403,12 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
     rec.library_version = node.ref.library->library->version;
     rec.library_hash = node.ref.library->hash;
     rec.instances = static_cast<int>(node.instances.size());
+    rec.distinct_instances = static_cast<int>(
+        node.same_as.empty()
+            ? node.instances.size()
+            : static_cast<std::size_t>(
+                  std::count_if(node.same_as.begin(), node.same_as.end(),
+                                [i = std::size_t{0}](std::size_t j) mutable { return j == i++; })));
     rec.threads = node_threads[v];
     rec.wall_seconds = r.seconds;
     rec.warnings = r.warnings;

@@ -275,6 +275,7 @@ void write_node_record(Writer& w, hid_t parent, const NodeRecord& n) {
   w.attr(g, "error", n.error);
   w.attr(g, "foreach", n.foreach);
   w.attr_num(g, "instances", std::int64_t{n.instances});
+  w.attr_num(g, "distinct_instances", std::int64_t{n.distinct_instances});
   w.attr_num(g, "threads", std::int64_t{n.threads});
   w.attr_num(g, "wall_seconds", n.wall_seconds);
   w.strings(g, "warnings", n.warnings.data(), n.warnings.size());

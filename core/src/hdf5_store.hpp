@@ -35,6 +35,8 @@ struct NodeRecord {
   std::vector<std::string> cache_keys;
   std::vector<int> ranks;  // under MPI: the rank that ran each instance (-1: from the cache)
   int instances = 1;
+  // Of them, the ones run or taken from the cache: a design's repeated points are not (design.hpp)
+  int distinct_instances = 1;
   int threads = 1;
   double wall_seconds = 0.0;
   // Resolved SI parameters of instance 0 (sweep values are in the output tables). Each is

@@ -1,5 +1,7 @@
 #include "resolve.hpp"
 
+#include "design.hpp"
+
 #include "hash.hpp"
 #include "sampling.hpp"
 
@@ -375,6 +377,16 @@ static void check_foreach(Plan& plan, std::size_t v,
 // sweep points. The foreach node's structure must already be known.
 static void expand_foreach(Plan& plan, std::size_t v, Diagnostics& diag) {
   PlanNode& node = plan.nodes[v];
+  if (node.in_design) {  // over the design's points, like every design node (design.hpp)
+    if (node.foreach != kNoNode && !plan.nodes[node.foreach].in_design)
+      diag.error(node.decl.foreach_where,
+                 fmt::format("node '{}' is in the workflow's sample design, so it runs once per "
+                             "design point; 'foreach: {}' (a node outside the design) cannot "
+                             "also apply",
+                             node.name(), plan.nodes[node.foreach].name()));
+    node.sweep_axes = {kDesignAxis};
+    return;
+  }
   if (node.foreach == kNoNode) {
     if (node.swept()) node.sweep_axes = {v};
     return;
@@ -440,7 +452,7 @@ static void expand_foreach(Plan& plan, std::size_t v, Diagnostics& diag) {
 // node's instance structure (it is the foreach node, or runs over the same instances as it or
 // as one of the nodes it follows).
 static bool takes_per_instance(const PlanNode& node, const PlanNode& src) {
-  return node.foreach != kNoNode && !src.sweep_axes.empty() &&
+  return (node.foreach != kNoNode || node.in_design) && !src.sweep_axes.empty() &&
          src.sweep_axes.size() <= node.sweep_axes.size() &&
          std::equal(src.sweep_axes.begin(), src.sweep_axes.end(), node.sweep_axes.begin());
 }
@@ -676,6 +688,8 @@ Plan build_plan(Workflow wf, Registry& registry, Diagnostics& diag) {
     }
   }
 
+  apply_workflow_design(plan, defs, diag);
+
   // Which particle fields are read is known only when every node's component is.
   if (std::all_of(plan.nodes.begin(), plan.nodes.end(),
                   [](const PlanNode& n) { return n.ref.component != nullptr; }))
@@ -705,6 +719,7 @@ Plan build_plan(Workflow wf, Registry& registry, Diagnostics& diag) {
     if (node.ref.component) node.outputs = effective_outputs(node, *node.ref.component);
   for (std::size_t i = 0; i < plan.nodes.size(); ++i)
     if (plan.nodes[i].ref.component) wire_inputs(plan, i, by_name, diag);
+  if (diag.ok()) mark_repeated_instances(plan);
 
   if (!cycle.empty()) {
     std::vector<std::string> names;

@@ -2,6 +2,8 @@
 // range-checked, every sweep expanded, every input wired to a compatible output, no cycles.
 #pragma once
 
+#include <deque>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -33,6 +35,8 @@ struct PlanInput {
 };
 
 inline constexpr std::size_t kNoNode = static_cast<std::size_t>(-1);
+// The sweep axis of the workflow's design (design.hpp): every node in it runs over its points.
+inline constexpr std::size_t kDesignAxis = static_cast<std::size_t>(-2);
 
 struct PlanNode {
   NodeDecl decl;
@@ -53,6 +57,12 @@ struct PlanNode {
   // Per instance, when the node samples the pseudo-parameter `seed` (sampling.hpp): the drawn
   // value that seeds it instead of its index; empty otherwise.
   std::vector<std::int64_t> instance_seed;
+  // In the workflow's design (design.hpp): its instances are the design's points.
+  bool in_design = false;
+  // Per instance, when the node runs over the design's points: the first instance with the same
+  // parameters, seed and upstream results (itself if none), whose run this one reuses; empty:
+  // every instance runs.
+  std::vector<std::size_t> same_as;
   std::vector<PlanInput> inputs;
   std::vector<PortSpec> outputs;  // what the node as a whole gives (a swept scalar is a table)
   int level = 0;                  // longest path from a source node
@@ -67,6 +77,9 @@ struct Plan {
   std::vector<std::size_t> order;               // a topological order
   std::vector<std::vector<std::size_t>> preds;  // distinct predecessor nodes
   std::vector<std::vector<std::size_t>> succs;
+  // The declarations the design infers for the fields it samples (a material's, a particle's, a
+  // structure parameter's item): PlanNode::sweep_specs point into it.
+  std::shared_ptr<std::deque<ParamSpec>> design_specs = std::make_shared<std::deque<ParamSpec>>();
 };
 
 // Builds the plan; errors go to `diag` (the plan is unusable unless diag.ok()).

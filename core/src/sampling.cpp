@@ -315,6 +315,24 @@ const ParamSpec& seed_spec() {
 
 SampleDesign draw_sample(const Value& sample, const Component& c, std::uint64_t seed,
                          Diagnostics& diag) {
+  std::vector<std::string> known;
+  for (const auto& s : c.params) known.push_back(s.name);
+  return draw_design(
+      sample,
+      [&](const std::string& name, const Value& dist, Diagnostics& d) -> const ParamSpec* {
+        auto found = std::find_if(c.params.begin(), c.params.end(),
+                                  [&](const ParamSpec& s) { return s.name == name; });
+        if (found != c.params.end()) return &*found;
+        if (name == "seed") return &seed_spec();
+        d.error(dist.key_where(), fmt::format("sample.params: unknown parameter '{}' of {}{}", name,
+                                              c.name, did_you_mean(name, known)));
+        return nullptr;
+      },
+      seed, diag);
+}
+
+SampleDesign draw_design(const Value& sample, const SpecLookup& lookup, std::uint64_t seed,
+                         Diagnostics& diag) {
   SampleDesign out;
   const std::size_t errors = diag.errors.size();
   if (!sample.is_map()) {
@@ -366,19 +384,9 @@ SampleDesign draw_sample(const Value& sample, const Component& c, std::uint64_t 
     return out;
   }
   std::vector<Quantile> qs;
-  std::vector<std::string> known;
-  for (const auto& s : c.params) known.push_back(s.name);
   for (const auto& [name, dist] : params->as_map()) {
-    auto found = std::find_if(c.params.begin(), c.params.end(),
-                              [&](const ParamSpec& s) { return s.name == name; });
-    const ParamSpec* spec = found != c.params.end() ? &*found
-                            : name == "seed"        ? &seed_spec()
-                                                    : nullptr;
-    if (!spec) {
-      diag.error(dist.key_where(), fmt::format("sample.params: unknown parameter '{}' of {}{}",
-                                               name, c.name, did_you_mean(name, known)));
-      continue;
-    }
+    const ParamSpec* spec = lookup(name, dist, diag);
+    if (!spec) continue;
     Parsed p = distribution(dist, *spec, "sample.params." + name, diag);
     if (!p.ok) continue;
     if (d == "morris" && !p.bounded) {

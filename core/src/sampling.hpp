@@ -30,6 +30,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,14 @@ struct SampleDesign {
   std::vector<std::vector<Value>> points;
 };
 SampleDesign draw_sample(const Value& sample, const Component& c, std::uint64_t seed,
+                         Diagnostics& diag);
+
+// The same for any parameters: `lookup` gives the declaration of the parameter a sample's key
+// names, or reports the key at its location and gives nullptr (the workflow's design,
+// design.hpp, names parameters of several nodes and fields of the definitions).
+using SpecLookup =
+    std::function<const ParamSpec*(const std::string& name, const Value& dist, Diagnostics&)>;
+SampleDesign draw_design(const Value& sample, const SpecLookup& lookup, std::uint64_t seed,
                          Diagnostics& diag);
 
 // The pseudo-parameter `seed` of a sample (for a component without a parameter of that name):

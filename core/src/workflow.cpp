@@ -202,9 +202,10 @@ Workflow load_workflow(const fs::path& file, Diagnostics& diag) {
     throw InputError(root.is_null() ? Location{label, 1, 1} : root.where(),
                      "a workflow is a mapping that starts with 'maic: 1'");
 
-  check_keys(root,
-             {"maic", "name", "seed", "plugin_path", "particles", "materials", "nodes", "doc"},
-             "top-level", diag);
+  check_keys(
+      root,
+      {"maic", "name", "seed", "plugin_path", "particles", "materials", "sample", "nodes", "doc"},
+      "top-level", diag);
   const Value* version = root.find("maic");
   if (!version) {
     diag.error(Location{label, 1, 1}, "missing format version: add 'maic: 1' at the top");
@@ -246,6 +247,7 @@ Workflow load_workflow(const fs::path& file, Diagnostics& diag) {
     if (const Value* d = root.find(section)) parse_definitions(*d, section, diag);
   if (const Value* p = root.find("particles"); p && p->is_map()) wf.particles = *p;
   if (const Value* m = root.find("materials"); m && m->is_map()) wf.materials = *m;
+  if (const Value* d = root.find("sample")) wf.sample = *d;  // checked with the plan (design.hpp)
   const Value* nodes = root.find("nodes");
   if (!nodes || !nodes->is_map() || nodes->as_map().empty()) {
     diag.error(nodes ? nodes->where() : Location{label, 1, 1},

@@ -46,6 +46,9 @@ struct Workflow {
   // records; each a Map as written, or null when the section is absent.
   Value particles;
   Value materials;
+  // The workflow's `sample:` design over parameters of several nodes and over definitions'
+  // fields (design.hpp); null when absent.
+  Value sample;
   std::filesystem::path dir() const { return file.parent_path(); }
 };
 

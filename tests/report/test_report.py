@@ -630,6 +630,10 @@ def step_any_workflow(a):
     cases = {"quickstart.yaml": {"collision_velocity", "collision_force"},
              "impact_chapter3.yaml": {"deformation", "vdw_force", "collision_velocity",
                                       "collision_force"}}
+    # A sampled design's analysis (uq.sobol, uq.statistics): tornado, convergence, histogram
+    # and CDF, and the band of a grouped output.
+    cases["../tests/report/uq_small.yaml"] = {"sobol_indices", "sobol_convergence",
+                                              "statistics_values", "statistics_band"}
     for name, want in cases.items():
         out = a.work / ("wf-" + Path(name).stem)
         if out.exists():

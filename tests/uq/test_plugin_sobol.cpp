@@ -157,3 +157,81 @@ nodes:
 }
 
 }  // namespace
+
+// The workflow's design across two nodes (design.hpp): testkit.source's total (6 scale) times
+// testkit.scale's factor, both uniform on [1, 3]: f = 6 x1 x2, whose indices are known in closed
+// form: V = (13/3)^2 - 4^2 = 25/9, V1 = V2 = Var(2 x) = 4/3, so S1 = 12/25 and ST = 13/25 for
+// each. The rows stay aligned through the chain, or the estimates would miss these.
+TEST(UqSobolPlugin, AWorkflowDesignAcrossTwoNodesGivesTheProductsIndices) {
+  maic_test::TempDir dir("maic_uq_chain");
+  dir.write("c.yaml", R"(maic: 1
+seed: 3
+sample:
+  design: saltelli
+  points: 2048
+  params:
+    src.scale: {uniform: [1 m, 3 m]}
+    sc.factor: {uniform: [1, 3]}
+nodes:
+  src:
+    plugin: testkit.source
+    params: {rows: 3}
+  sc:
+    plugin: testkit.scale
+    inputs: {length: src.total}
+  sobol:
+    plugin: uq.sobol
+    params: {output: out, inputs: [src.scale, sc.factor], bootstrap: 100}
+    inputs: {table: sc.out}
+)");
+  const auto r = maic_test::run_maic(
+      "run c.yaml -o out -q --no-cache --plugin-path '" MAIC_TESTKIT_DIR "'", dir.path());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto node = maic::h5::read_node(dir.path() / "out/results.h5", "sobol");
+  const Table& t = std::get<Table>(node.at("indices"));
+  ASSERT_EQ(t.rows(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    EXPECT_NEAR(t.f64("S1")[k], 12.0 / 25, 0.02) << k;
+    EXPECT_NEAR(t.f64("ST")[k], 13.0 / 25, 0.02) << k;
+  }
+}
+
+// uq.statistics with group_by and where: testkit.source gives 3 rows per instance, x = (i + 1)
+// scale for i = 0, 1, 2; with scale on 64 Latin-hypercube draws of U(1 m, 3 m) the mean of each
+// group is 2 (i + 1) m (to the LHS's accuracy, ~1e-3 of the range) and its sd (i + 1)/sqrt(3) m;
+// `where: {i: 1}` keeps the middle rows only. Without them the rows would mix three groups.
+TEST(UqStatisticsPlugin, GroupByAndWhereSummariseOneQuantityAtATime) {
+  maic_test::TempDir dir("maic_uq_groups");
+  dir.write("g.yaml", R"(maic: 1
+seed: 5
+nodes:
+  src:
+    plugin: testkit.source
+    params: {rows: 3}
+    sample: {design: lhs, points: 64, params: {scale: {uniform: [1 m, 3 m]}}}
+  by_row:
+    plugin: uq.statistics
+    params: {output: x, group_by: i, bootstrap: 50}
+    inputs: {table: src.samples}
+  middle:
+    plugin: uq.statistics
+    params: {output: x, where: {i: 1}, bootstrap: 0}
+    inputs: {table: src.samples}
+)");
+  const auto r =
+      maic_test::run_maic("run g.yaml -o out -q --plugin-path '" MAIC_TESTKIT_DIR "'", dir.path());
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto by = maic::h5::read_node(dir.path() / "out/results.h5", "by_row");
+  const Table& t = std::get<Table>(by.at("statistics"));
+  ASSERT_EQ(t.rows(), 15u);  // 3 groups x (mean, sd, q05, q50, q95)
+  for (std::size_t g = 0; g < 3; ++g) {
+    EXPECT_EQ(t.i64("i")[5 * g], static_cast<std::int64_t>(g));
+    EXPECT_EQ(t.str("statistic")[5 * g], "mean");
+    EXPECT_NEAR(t.f64("value")[5 * g], 2.0 * (g + 1), 0.01 * (g + 1));
+    EXPECT_NEAR(t.f64("value")[5 * g + 1], (g + 1) / std::sqrt(3.0), 0.02 * (g + 1));
+  }
+  const auto mid = maic::h5::read_node(dir.path() / "out/results.h5", "middle");
+  const Table& m = std::get<Table>(mid.at("statistics"));
+  EXPECT_EQ(m.meta.at("n"), "64");
+  EXPECT_DOUBLE_EQ(m.f64("value")[0], t.f64("value")[5]);
+}

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <variant>
+
 namespace maic::uq_plugin {
 
 const std::vector<double>& output_column(const RunContext& ctx, const Table& t) {
@@ -18,6 +20,57 @@ std::vector<std::string> input_columns(const RunContext& ctx, const Table& t, bo
     if (!t.has(n) || (real && t.column(n).type() != ColumnType::Float64))
       throw Error(fmt::format("input 'table': no {}column '{}' (inputs)", real ? "real " : "", n));
   return in;
+}
+
+namespace {
+
+// Whether row i of column c holds the value written: text for a string column, the number (SI)
+// for a numeric one.
+bool matches(const Table& t, const Column& c, std::size_t i, const Value& want) {
+  if (c.type() == ColumnType::String)
+    return want.is_string() ? t.str(c.name())[i] == want.as_string()
+                            : t.str(c.name())[i] == want.canonical();
+  if (!want.is_number()) return false;
+  return c.type() == ColumnType::Float64
+             ? t.f64(c.name())[i] == want.as_real()
+             : static_cast<double>(t.i64(c.name())[i]) == want.as_real();
+}
+
+}  // namespace
+
+ParamSpec where_param() {
+  return Param::tree("where",
+                     "Rows to analyse, {column: value, ...}: e.g. {quantity: 50 % coverage} for "
+                     "one row of coating.coverage's headline per instance; empty: every row")
+      .def(Value(Value::Map{}));
+}
+
+Table selected_rows(const RunContext& ctx) {
+  const Table& t = ctx.table("table");
+  const Value& where = ctx.value("where");
+  if (!where.is_map() || where.as_map().empty()) return t;
+  std::vector<char> keep(t.rows(), 1);
+  for (const auto& [col, want] : where.as_map()) {
+    if (!t.has(col)) throw Error(fmt::format("input 'table': no column '{}' (where)", col));
+    const Column& c = t.column(col);
+    for (std::size_t i = 0; i < t.rows(); ++i) keep[i] = keep[i] && matches(t, c, i, want);
+  }
+  Table out;
+  for (const Column& c : t.columns()) {
+    Column::Data data = std::visit(
+        [&](const auto& v) -> Column::Data {
+          std::decay_t<decltype(v)> kept;
+          for (std::size_t i = 0; i < v.size(); ++i)
+            if (keep[i]) kept.push_back(v[i]);
+          return kept;
+        },
+        c.data());
+    out.add(Column(c.name(), c.unit(), std::move(data)));
+  }
+  out.meta = t.meta;
+  if (out.rows() == 0)
+    throw Error(fmt::format("input 'table': no row matches where {}", where.canonical()));
+  return out;
 }
 
 Component component(std::string name, std::string doc) {

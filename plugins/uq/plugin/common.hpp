@@ -13,6 +13,12 @@ namespace maic::uq_plugin {
 const std::vector<double>& output_column(const RunContext& ctx, const Table& t);
 // The `inputs` parameter's names, each a column of t (real ones only when `real`).
 std::vector<std::string> input_columns(const RunContext& ctx, const Table& t, bool real);
+// The rows of the input `table` that the `where` parameter ({column: value, ...}) keeps: every
+// row when it is empty. A component's output that has several rows per instance (a headline
+// table's quantities) is analysed one quantity at a time.
+Table selected_rows(const RunContext& ctx);
+// The `where` parameter's declaration, shared by the components.
+ParamSpec where_param();
 // validate: `inputs` is a non-empty list of names.
 void check_inputs(const Params& p);
 

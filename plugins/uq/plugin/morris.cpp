@@ -37,7 +37,7 @@ std::vector<std::vector<uq::Move>> morris_moves(const Table& t,
 }
 
 void run_morris(RunContext& ctx) {
-  const Table& t = ctx.table("table");
+  const Table t = selected_rows(ctx);
   const std::string& out = ctx.string("output");
   const std::vector<double>& y = output_column(ctx, t);
   const std::vector<std::string> in = input_columns(ctx, t, true);
@@ -63,6 +63,7 @@ Component morris() {
   Component c = component("uq.morris",
                           "Morris screening (mu*, mu, sigma) of a node sampled with design morris");
   c.params = {
+      where_param(),
       Param::string("output", "The column of the model output to analyse"),
       Param::tree("inputs", "The sampled parameters' names, in the order of the sample's params"),
   };

@@ -32,8 +32,49 @@ void check_layout(const Table& t, const std::vector<std::string>& in, std::size_
     }
 }
 
+// The indices from the first N/4, N/2 and N base rows of each block (A, B, AB_k): whether the
+// estimates have settled (Sobol designs are balanced at every power of two, so each prefix is
+// itself a Saltelli design).
+Table convergence(const RunContext& ctx, const std::vector<double>& y,
+                  const std::vector<std::string>& in, std::size_t n) {
+  const std::size_t d = in.size();
+  std::vector<std::int64_t> rows;
+  std::vector<std::string> names;
+  std::vector<double> s1, s1_lo, s1_hi, st, st_lo, st_hi;
+  for (std::size_t m : {n / 4, n / 2, n}) {
+    if (m < 2) continue;
+    std::vector<double> sub;
+    for (std::size_t b = 0; b < d + 2; ++b)
+      sub.insert(sub.end(), y.begin() + static_cast<std::ptrdiff_t>(b * n),
+                 y.begin() + static_cast<std::ptrdiff_t>(b * n + m));
+    const auto s = uq::saltelli_indices(sub, d, static_cast<int>(ctx.integer("bootstrap")),
+                                        ctx.real("confidence"), ctx.seed());
+    for (std::size_t k = 0; k < d; ++k) {
+      rows.push_back(static_cast<std::int64_t>(m));
+      names.push_back(in[k]);
+      s1.push_back(s.s1[k]);
+      s1_lo.push_back(s.s1_lo[k]);
+      s1_hi.push_back(s.s1_hi[k]);
+      st.push_back(s.st[k]);
+      st_lo.push_back(s.st_lo[k]);
+      st_hi.push_back(s.st_hi[k]);
+    }
+  }
+  Table c;
+  c.add("N", "1", rows)
+      .add("input", names)
+      .add("S1", "1", s1)
+      .add("S1_low", "1", s1_lo)
+      .add("S1_high", "1", s1_hi)
+      .add("ST", "1", st)
+      .add("ST_low", "1", st_lo)
+      .add("ST_high", "1", st_hi);
+  c.meta["method"] = "the indices of the first N base rows of each block, N = N/4, N/2, N";
+  return c;
+}
+
 void run_sobol(RunContext& ctx) {
-  const Table& t = ctx.table("table");
+  const Table t = selected_rows(ctx);
   const std::string& out = ctx.string("output");
   const std::vector<double>& y = output_column(ctx, t);
   const std::vector<std::string> in = input_columns(ctx, t, false);
@@ -67,6 +108,7 @@ void run_sobol(RunContext& ctx) {
       "Saltelli et al. 2010 (Comput. Phys. Commun. 181, 259): S1 by their estimator (b), ST by "
       "Jansen's (f); *_low, *_high: bootstrap percentile interval over the N base rows";
   ctx.set_output("indices", std::move(r));
+  ctx.set_output("convergence", convergence(ctx, y, in, n));
 }
 
 }  // namespace
@@ -75,6 +117,7 @@ Component sobol() {
   Component c = component(
       "uq.sobol", "First-order and total Sobol indices of a node sampled with design saltelli");
   c.params = {
+      where_param(),
       Param::string("output", "The column of the model output to analyse"),
       Param::tree("inputs", "The sampled parameters' names, in the order of the sample's params"),
       Param::integer("bootstrap", "Bootstrap resamples for the intervals (0: none)")
@@ -86,7 +129,10 @@ Component sobol() {
   };
   c.inputs = {
       Port::any_table("table", "The joined outputs of the sampled node, in instance order")};
-  c.outputs = {Port::any_table("indices", "Per input: S1, ST and their intervals")};
+  c.outputs = {Port::any_table("indices", "Per input: S1, ST and their intervals"),
+               Port::any_table("convergence",
+                               "The indices from the first N/4, N/2 and N base rows: whether "
+                               "they have settled")};
   c.run = run_sobol;
   c.validate = check_inputs;
   return c;

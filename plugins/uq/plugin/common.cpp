@@ -73,10 +73,10 @@ Table selected_rows(const RunContext& ctx) {
   return out;
 }
 
-Component component(std::string name, std::string doc) {
+Component component(std::string name, std::string doc, char version) {
   Component c;
   c.name = std::move(name);
-  c.version = std::string(1, '1');
+  c.version = std::string(1, version);
   c.doc = std::move(doc);
   return c;
 }

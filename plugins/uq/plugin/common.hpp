@@ -22,8 +22,9 @@ ParamSpec where_param();
 // validate: `inputs` is a non-empty list of names.
 void check_inputs(const Params& p);
 
-// A component of this library (version 1) with its name and one-line doc.
-Component component(std::string name, std::string doc);
+// A component of this library with its name, one-line doc and version (one digit: a new one
+// whenever its results change, so that the cache does not serve the old ones).
+Component component(std::string name, std::string doc, char version);
 
 Component sobol();
 Component statistics();

@@ -60,8 +60,8 @@ void run_morris(RunContext& ctx) {
 }  // namespace
 
 Component morris() {
-  Component c = component("uq.morris",
-                          "Morris screening (mu*, mu, sigma) of a node sampled with design morris");
+  Component c = component(
+      "uq.morris", "Morris screening (mu*, mu, sigma) of a node sampled with design morris", '2');
   c.params = {
       where_param(),
       Param::string("output", "The column of the model output to analyse"),

@@ -114,8 +114,9 @@ void run_sobol(RunContext& ctx) {
 }  // namespace
 
 Component sobol() {
-  Component c = component(
-      "uq.sobol", "First-order and total Sobol indices of a node sampled with design saltelli");
+  Component c =
+      component("uq.sobol",
+                "First-order and total Sobol indices of a node sampled with design saltelli", '2');
   c.params = {
       where_param(),
       Param::string("output", "The column of the model output to analyse"),

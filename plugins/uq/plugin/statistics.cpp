@@ -103,7 +103,7 @@ void run_statistics(RunContext& ctx) {
 Component statistics() {
   Component c = component(
       "uq.statistics",
-      "Mean, standard deviation and 5/50/95 % quantiles of a sampled output, with intervals");
+      "Mean, standard deviation and 5/50/95 % quantiles of a sampled output, with intervals", '2');
   c.params = {
       where_param(),
       Param::string("output", "The column of the model output"),

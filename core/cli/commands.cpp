@@ -159,6 +159,8 @@ int cmd_plugins(const Common& common, const std::string& show) {
 
 }  // namespace
 
+std::atomic<bool> g_exit_on_interrupt{true};
+
 int main(int argc, char** argv, const std::atomic<bool>& cancel) {
 #ifdef MAIC_WITH_MPI
   mpi::Session mpi_session(argc, argv);  // only when started by mpirun
@@ -236,7 +238,10 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
 
   try {
     if (plugins->parsed()) return cmd_plugins(common, show);
-    if (report->parsed()) return cmd_report(report_opts, cancel);
+    if (report->parsed()) {
+      g_exit_on_interrupt.store(false);  // the report passes the interrupt on to its Python
+      return cmd_report(report_opts, cancel);
+    }
     if (show_sub->parsed()) return cmd_show(show_opts);
 
     std::unique_ptr<Registry> registry;
@@ -269,6 +274,7 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
     if (mpi_session.active()) {
       if (worker) {
         fs::create_directories(out_dir);  // for side files (trajectories) on this rank's disk
+        g_exit_on_interrupt.store(false);
         return mpi::worker_loop(plan, out_dir, cancel);
       }
       const int workers = mpi_session.size() - 1;
@@ -287,6 +293,8 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
     (void)threads_opt;
 #endif
     Progress progress(stderr, isatty(fileno(stderr)) != 0, quiet);
+    g_exit_on_interrupt.store(false);
+    if (cancel.load()) return 130;
     RunOutcome outcome = execute(plan, opts, progress, cancel);
     for (const auto& line : outcome.produced) fmt::print("  {}\n", line);
     if (!outcome.summary.empty()) fmt::print(stderr, "{}\n", outcome.summary);

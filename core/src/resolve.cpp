@@ -305,8 +305,18 @@ static void expand_sweep(PlanNode& node, const Component& c, Diagnostics& diag) 
     node.sweep_specs.push_back(spec);
     axes.push_back(std::move(axis));
   }
-  std::size_t total = 1;
-  for (const auto& a : axes) total *= a.size();
+  double product = 1;  // in floating point: the product of long axes overflows an integer
+  for (const auto& a : axes) product *= static_cast<double>(a.size());
+  if (product > static_cast<double>(kMaxInstances)) {
+    diag.error(node.decl.sweep.front().second.key_where(),
+               fmt::format("the sweep makes {:.0f} instances, more than the {} a node may have; "
+                           "sweep fewer values or split the study into nodes",
+                           product, kMaxInstances));
+    node.sweep_names.clear();
+    node.sweep_specs.clear();
+    return;
+  }
+  const auto total = static_cast<std::size_t>(product);
   if (axes.empty() || total == 0) return;
   for (std::size_t i = 0; i < total; ++i) {
     std::vector<Value> point(axes.size());
@@ -430,6 +440,14 @@ static void expand_foreach(Plan& plan, std::size_t v, Diagnostics& diag) {
     node.sweep_specs.insert(node.sweep_specs.begin(), src.sweep_specs.begin(),
                             src.sweep_specs.end());
     node.sweep_axes = src.sweep_axes;  // the same instances as upstream, not a product
+    return;
+  }
+  if (static_cast<double>(outer) * static_cast<double>(own_instances.size()) >
+      static_cast<double>(kMaxInstances)) {
+    diag.error(node.decl.foreach_where,
+               fmt::format("'foreach: {}' makes {} x {} instances, more than the {} a node may "
+                           "have",
+                           src.name(), outer, own_instances.size(), kMaxInstances));
     return;
   }
   for (std::size_t o = 0; o < outer; ++o)

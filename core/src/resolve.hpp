@@ -35,6 +35,9 @@ struct PlanInput {
 };
 
 inline constexpr std::size_t kNoNode = static_cast<std::size_t>(-1);
+// The most instances a node may have (a sweep's product, foreach times its own sweep, a design's
+// points): beyond it a workflow is refused at its location instead of exhausting the memory.
+inline constexpr std::size_t kMaxInstances = 1000000;
 // The sweep axis of the workflow's design (design.hpp): every node in it runs over its points.
 inline constexpr std::size_t kDesignAxis = static_cast<std::size_t>(-2);
 

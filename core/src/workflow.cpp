@@ -40,8 +40,30 @@ static Value plain_scalar(const std::string& s, Location where) {
   return Value(s, where);
 }
 
-static Value convert(const YAML::Node& n, const std::string& file) {
+// Limits on what a parsed document may expand to. An alias is a reference, so a few bytes can
+// name a tree of any size ("billion laughs": 7 levels of 10 aliases are 10^7 nodes) or none at
+// all (`&d [*d]` contains itself). A document without aliases has fewer nodes than bytes, so
+// the budget is a multiple of the file's size; nesting has a fixed limit far above any workflow.
+struct ConvertBudget {
+  std::string file;
+  std::size_t nodes_left = 0;
+  std::size_t budget = 0;
+};
+constexpr int kMaxDepth = 64;
+
+static Value convert(const YAML::Node& n, ConvertBudget& b, int depth) {
+  const std::string& file = b.file;
   Location where = at(file, n.Mark());
+  if (depth > kMaxDepth)
+    throw InputError(where, fmt::format("nesting deeper than {} levels (an alias that contains "
+                                        "itself, or a runaway structure)",
+                                        kMaxDepth));
+  if (b.nodes_left == 0)
+    throw InputError(where, fmt::format("the document expands to more than {} values (aliases "
+                                        "that multiply each other); write the data out or "
+                                        "read it from a file",
+                                        b.budget));
+  --b.nodes_left;
   switch (n.Type()) {
     case YAML::NodeType::Null:
     case YAML::NodeType::Undefined:
@@ -52,17 +74,19 @@ static Value convert(const YAML::Node& n, const std::string& file) {
       return plain_scalar(n.Scalar(), where);
     case YAML::NodeType::Sequence: {
       Value::List l;
-      for (const auto& item : n) l.push_back(convert(item, file));
+      for (const auto& item : n) l.push_back(convert(item, b, depth + 1));
       return Value(std::move(l), where);
     }
     case YAML::NodeType::Map: {
       Value::Map m;
       std::unordered_set<std::string> seen;
       for (const auto& kv : n) {
+        if (!kv.first.IsScalar())
+          throw InputError(at(file, kv.first.Mark()), "a mapping key must be a plain value");
         std::string key = kv.first.as<std::string>();
         if (!seen.insert(key).second)
           throw InputError(at(file, kv.first.Mark()), fmt::format("duplicate key '{}'", key));
-        Value item = convert(kv.second, file);
+        Value item = convert(kv.second, b, depth + 1);
         // "key:" with no value has no position of its own; point at the key.
         if (item.is_null()) item = Value::null_at(at(file, kv.first.Mark()));
         item.set_key_where(at(file, kv.first.Mark()));
@@ -76,9 +100,16 @@ static Value convert(const YAML::Node& n, const std::string& file) {
 
 Value parse_yaml(const std::string& text, const std::string& file_label) {
   try {
-    return convert(YAML::Load(text), file_label);
+    ConvertBudget b{file_label, 0, 0};
+    b.budget = b.nodes_left = std::max<std::size_t>(100000, 4 * text.size());
+    return convert(YAML::Load(text), b, 0);
   } catch (const YAML::Exception& e) {
-    throw InputError(at(file_label, e.mark), fmt::format("YAML syntax: {}", e.msg));
+    // yaml-cpp's parser stops nesting at its own depth with no reason but "bad file".
+    throw InputError(at(file_label, e.mark),
+                     fmt::format("YAML syntax: {}{}", e.msg,
+                                 e.msg == "bad file" ? " (e.g. nesting deeper than the parser's "
+                                                       "limit of about 500 levels)"
+                                                     : ""));
   }
 }
 
@@ -188,7 +219,22 @@ static void parse_definitions(const Value& section, std::string_view what, Diagn
   }
 }
 
+// A workflow larger than this is not one someone wrote (sweeps and designs make instances from
+// a few lines; data belongs in files that nodes read).
+constexpr std::uintmax_t kMaxWorkflowBytes = 16u << 20;
+
 Workflow load_workflow(const fs::path& file, Diagnostics& diag) {
+  // A FIFO or a device would block the read forever or never end: only regular files.
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec))
+    throw InputError(Location{file.string()},
+                     fs::exists(file, ec) ? "not a regular file: a workflow must be a file (not "
+                                            "a FIFO, device or directory)"
+                                          : "no such file");
+  if (fs::file_size(file, ec) > kMaxWorkflowBytes)
+    throw InputError(Location{file.string()},
+                     fmt::format("the file is {} bytes, more than the {} a workflow may have",
+                                 fs::file_size(file, ec), kMaxWorkflowBytes));
   std::ifstream in(file, std::ios::binary);
   if (!in) throw InputError(Location{file.string()}, "cannot read the workflow file");
   std::stringstream ss;

@@ -1,5 +1,8 @@
 // End-to-end runs of the maic command on test plugins: results and provenance read back,
 // sweeps, caching, reproducibility, failure isolation, interruption and thread budgets.
+#include <unistd.h>
+
+#include <chrono>
 #include <csignal>
 #include <thread>
 
@@ -246,6 +249,44 @@ nodes:
   ASSERT_TRUE(fs::exists(out / "results.h5")) << log;
   EXPECT_EQ(h5::read_node(out / "results.h5", "quick").count("samples"), 1u);
   EXPECT_THROW(h5::read_node(out / "results.h5", "slow"), Error);
+}
+
+// Issue 16: `validate` ignored the first SIGTERM (the graceful handler of a run only sets a
+// flag that nothing read while validating). Before a run starts an interrupt ends the process at
+// once with 130; `run` on a workflow still being validated writes no output directory.
+TEST(Run, AnInterruptDuringValidationEndsItAtOnce) {
+  ScratchDir d;
+  auto wf = d.write("v.yaml", R"(maic: 1
+nodes:
+  slow:
+    plugin: testkit.slow
+    params: {validate_pause: 30 s}
+)");
+  for (const char* sub : {"validate", "run"}) {
+    SCOPED_TRACE(sub);
+    const fs::path out = d.path() / (std::string("out-") + sub);
+    const std::string cmd = std::string("exec ") + MAIC_EXE + " " + sub + " " + wf.string() +
+                            (std::string(sub) == "run" ? " -o " + out.string() : "") + " " +
+                            plugins_arg() + " > " + (d.path() / "log").string() + " 2>&1";
+    const auto start = std::chrono::steady_clock::now();
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+      _exit(127);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(700));
+    kill(pid, SIGTERM);
+    int status = 0;
+    ASSERT_EQ(waitpid(pid, &status, 0), pid);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ASSERT_TRUE(WIFEXITED(status)) << slurp(d.path() / "log");
+    EXPECT_EQ(WEXITSTATUS(status), 130) << slurp(d.path() / "log");
+    EXPECT_LT(seconds, 10.0);
+    EXPECT_NE(slurp(d.path() / "log").find("interrupted; nothing was run"), std::string::npos);
+    EXPECT_FALSE(fs::exists(out));
+  }
 }
 
 TEST(Run, ConcurrentNodesShareTheThreadBudget) {

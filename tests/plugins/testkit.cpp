@@ -236,11 +236,19 @@ Library make_library() {
                 "1",
                 "Sleeps in steps, reporting progress",
                 {Param::integer("steps", "Steps").range(1, 100000).def(5),
-                 Param::real("pause", dim::time, "Pause per step").range(0, 10).def("10 ms")},
+                 Param::real("pause", dim::time, "Pause per step").range(0, 10).def("10 ms"),
+                 Param::real("validate_pause", dim::time,
+                             "Pause in the validate hook (a slow "
+                             "validation, for the interrupt test)")
+                     .range(0, 100)
+                     .def("0 s")},
                 {},
                 {Port::scalar("steps", dim::none, "Steps done")},
                 run_slow,
                 nullptr});
+  lib.components.back().validate = [](const Params& p) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(p.real("validate_pause")));
+  };
   lib.components.push_back(
       Component{"testkit.fail",
                 "1",

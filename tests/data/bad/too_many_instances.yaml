@@ -1,0 +1,7 @@
+# expect: :6:13: error: the sweep makes 1010000 instances, more than the 1000000 a node may have
+# issue 16: a 1000 x 1000 sweep never finished validating; the limit is an error at the sweep
+maic: 1
+nodes:
+  src:
+    sweep: {rows: [1,2,3,4,5,6,7,8,9,10,11,12,13,14,15,16,17,18,19,20,21,22,23,24,25,26,27,28,29,30,31,32,33,34,35,36,37,38,39,40,41,42,43,44,45,46,47,48,49,50,51,52,53,54,55,56,57,58,59,60,61,62,63,64,65,66,67,68,69,70,71,72,73,74,75,76,77,78,79,80,81,82,83,84,85,86,87,88,89,90,91,92,93,94,95,96,97,98,99,100,101], scale: [1 mm,2 mm,3 mm,4 mm,5 mm,6 mm,7 mm,8 mm,9 mm,10 mm,11 mm,12 mm,13 mm,14 mm,15 mm,16 mm,17 mm,18 mm,19 mm,20 mm,21 mm,22 mm,23 mm,24 mm,25 mm,26 mm,27 mm,28 mm,29 mm,30 mm,31 mm,32 mm,33 mm,34 mm,35 mm,36 mm,37 mm,38 mm,39 mm,40 mm,41 mm,42 mm,43 mm,44 mm,45 mm,46 mm,47 mm,48 mm,49 mm,50 mm,51 mm,52 mm,53 mm,54 mm,55 mm,56 mm,57 mm,58 mm,59 mm,60 mm,61 mm,62 mm,63 mm,64 mm,65 mm,66 mm,67 mm,68 mm,69 mm,70 mm,71 mm,72 mm,73 mm,74 mm,75 mm,76 mm,77 mm,78 mm,79 mm,80 mm,81 mm,82 mm,83 mm,84 mm,85 mm,86 mm,87 mm,88 mm,89 mm,90 mm,91 mm,92 mm,93 mm,94 mm,95 mm,96 mm,97 mm,98 mm,99 mm,100 mm], label: [l0,l1,l2,l3,l4,l5,l6,l7,l8,l9,l10,l11,l12,l13,l14,l15,l16,l17,l18,l19,l20,l21,l22,l23,l24,l25,l26,l27,l28,l29,l30,l31,l32,l33,l34,l35,l36,l37,l38,l39,l40,l41,l42,l43,l44,l45,l46,l47,l48,l49,l50,l51,l52,l53,l54,l55,l56,l57,l58,l59,l60,l61,l62,l63,l64,l65,l66,l67,l68,l69,l70,l71,l72,l73,l74,l75,l76,l77,l78,l79,l80,l81,l82,l83,l84,l85,l86,l87,l88,l89,l90,l91,l92,l93,l94,l95,l96,l97,l98,l99]}
+    plugin: testkit.source

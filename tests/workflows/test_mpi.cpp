@@ -130,3 +130,28 @@ TEST(Mpi, ASampledDesignGivesTheSerialDatasets) {
 }
 
 }  // namespace
+
+namespace {
+
+// The workflow's own design across two nodes (design.hpp) under mpirun: the repeated points are
+// not sent to a worker, and the datasets equal the serial run's.
+TEST(Mpi, AWorkflowDesignGivesTheSerialDatasets) {
+  maic_test::TempDir dir("maic_mpi_design");
+  dir.write("d.yaml",
+            "maic: 1\nseed: 5\nsample:\n  design: saltelli\n  points: 4\n  params:\n"
+            "    src.scale: {uniform: [1 m, 3 m]}\n    sc.factor: {uniform: [1, 3]}\n"
+            "nodes:\n  src:\n    plugin: testkit.source\n    params: {rows: 3}\n"
+            "  sc:\n    plugin: testkit.scale\n    inputs: {length: src.total}\n");
+  const std::string plugins = " --plugin-path '" MAIC_TESTKIT_DIR "'";
+  const auto serial =
+      maic_test::run_maic("run d.yaml -o serial -j 2 -t 2 -q" + plugins, dir.path());
+  ASSERT_EQ(serial.status, 0) << serial.output;
+  const auto par = run_mpi("run d.yaml -o par -q" + plugins, dir.path());
+  ASSERT_EQ(par.status, 0) << par.output;
+  for (const char* node : {"src", "sc"})
+    EXPECT_EQ(maic::h5::read_node(dir.path() / "serial/results.h5", node),
+              maic::h5::read_node(dir.path() / "par/results.h5", node))
+        << node;
+}
+
+}  // namespace

@@ -17,6 +17,7 @@ add_library(maic_core SHARED
   src/sampling.cpp
   src/design.cpp
   src/graph.cpp
+  src/datum_bytes.cpp
   src/cache.cpp
   src/executor.cpp
   src/progress.cpp
@@ -68,7 +69,7 @@ target_include_directories(maic_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src $
 target_link_libraries(maic_cli_lib PUBLIC maic_core PRIVATE CLI11::CLI11 fmt::fmt HDF5::HDF5)
 # `mpirun -np N maic run`: node instances over MPI ranks (cli/mpi_pool.hpp)
 if(MAIC_WITH_MPI)
-  target_sources(maic_cli_lib PRIVATE cli/mpi_pool.cpp cli/datum_bytes.cpp)
+  target_sources(maic_cli_lib PRIVATE cli/mpi_pool.cpp)
   target_link_libraries(maic_cli_lib PUBLIC MPI::MPI_CXX)
   target_compile_definitions(maic_cli_lib PUBLIC MAIC_WITH_MPI=1)
 endif()

@@ -1,5 +1,14 @@
 #include "cache.hpp"
 
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <thread>
+
+#include "datum_bytes.hpp"
 #include "hash.hpp"
 
 namespace fs = std::filesystem;
@@ -16,18 +25,44 @@ std::string cache_key(const Component& c, const Params& params, std::uint64_t se
   return h.hex();
 }
 
+// An entry is one file: a header line, the key, the XXH3-128 of the payload (hex, one line
+// each), then the payload (datum_bytes.hpp). The checksum makes a damaged entry a miss instead
+// of data: a flipped byte anywhere changes it (issue 16). Written to a temporary name and
+// renamed, so a crash leaves the old entry or none, never half of one.
+constexpr std::string_view kEntryMagic = "maic-cache-entry 2\n";
+
 fs::path Cache::entry_path(const std::string& key) const {
-  return dir_ / key.substr(0, 2) / (key + ".h5");
+  return dir_ / key.substr(0, 2) / (key + ".bin");
 }
 
 std::optional<h5::DatumMap> Cache::load(const std::string& key) const {
   if (!enabled()) return std::nullopt;
   fs::path p = entry_path(key);
   std::error_code ec;
-  if (!fs::exists(p, ec)) return std::nullopt;
+  if (!fs::exists(p, ec)) {
+    // Entries of maic before the binary format (HDF5, no checksum) are still read.
+    fs::path legacy = p;
+    legacy.replace_extension(".h5");
+    if (!fs::exists(legacy, ec)) return std::nullopt;
+    try {
+      return h5::read_entry(legacy, key);
+    } catch (const std::exception&) {
+      return std::nullopt;
+    }
+  }
+  std::ifstream in(p, std::ios::binary);
+  std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t head = kEntryMagic.size() + 2 * 33;  // magic, key and checksum lines
+  if (!in.good() && !in.eof()) return std::nullopt;
+  if (data.size() < head || data.compare(0, kEntryMagic.size(), kEntryMagic) != 0 ||
+      data.compare(kEntryMagic.size(), 32, key) != 0)
+    return std::nullopt;
+  const std::string payload = data.substr(head);
+  if (data.compare(kEntryMagic.size() + 33, 32, hash_text(payload)) != 0) return std::nullopt;
   try {
-    return h5::read_entry(p, key);
-  } catch (const Error&) {
+    bytes::Reader r(payload);
+    return r.datums();
+  } catch (const std::exception&) {
     return std::nullopt;
   }
 }
@@ -35,8 +70,26 @@ std::optional<h5::DatumMap> Cache::load(const std::string& key) const {
 bool Cache::store(const std::string& key, const h5::DatumMap& outputs) const {
   if (!enabled()) return false;
   try {
-    fs::create_directories(entry_path(key).parent_path());
-    h5::write_entry(entry_path(key), outputs, key);
+    const fs::path p = entry_path(key);
+    fs::create_directories(p.parent_path());
+    bytes::Writer w;
+    w.datums(outputs);
+    const std::string checksum = hash_text(w.data());
+    // A name of this process and thread: two writers of one key never share a temporary.
+    const fs::path tmp =
+        p.string() + fmt::format(".tmp-{}-{}", static_cast<long>(getpid()),
+                                 std::hash<std::thread::id>{}(std::this_thread::get_id()));
+    {
+      std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+      out << kEntryMagic << key << '\n' << checksum << '\n' << w.data();
+      out.close();
+      if (!out) {
+        std::error_code ec;
+        fs::remove(tmp, ec);
+        return false;
+      }
+    }
+    fs::rename(tmp, p);
     return true;
   } catch (const std::exception&) {
     return false;

@@ -145,7 +145,7 @@ TEST(Foreach, AMixedNodeTakesTheChainPerInstanceAndOtherNodesJoined) {
 
 static std::size_t cache_entries(const fs::path& dir) {
   std::size_t n = 0;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) n += e.path().extension() == ".h5";
+  for (const auto& e : fs::recursive_directory_iterator(dir)) n += e.path().extension() == ".bin";
   return n;
 }
 

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <fstream>
 #include <thread>
 
 #include "hdf5_store.hpp"
@@ -143,6 +144,38 @@ TEST(Run, SameSeedGivesIdenticalDatasetsAndOtherSeedsDiffer) {
   auto c = run("c", "");
   EXPECT_NE(std::get<Table>(a.at("samples")).f64("r"), std::get<Table>(c.at("samples")).f64("r"));
   EXPECT_EQ(std::get<Table>(a.at("samples")).f64("x"), std::get<Table>(c.at("samples")).f64("x"));
+}
+
+// Issue 16 item 8: one flipped byte in a cache entry made every rerun segfault, and others
+// changed the results silently. Entries carry a checksum (cache.cpp): an entry with any byte
+// changed, or cut short, is a miss, the node reruns and the results are those of a clean run.
+TEST(Run, ADamagedCacheEntryIsAMissNotData) {
+  ScratchDir d;
+  auto wf = d.write("chain.yaml", kChain);
+  const fs::path out = d.path() / "out";
+  const std::string cmd = "run " + wf.string() + " -o " + out.string() + " " + plugins_arg();
+  ASSERT_EQ(maic(cmd).status, 0);
+  const auto clean = h5::read_node(out / "results.h5", "src");
+  std::vector<fs::path> entries;
+  for (const auto& e : fs::recursive_directory_iterator(out / ".cache"))
+    if (e.is_regular_file() && e.path().extension() == ".bin") entries.push_back(e.path());
+  ASSERT_FALSE(entries.empty());
+  for (int damage = 0; damage < 2; ++damage) {
+    for (const auto& p : entries) {
+      std::string bytes = slurp(p);
+      if (damage == 0)
+        bytes[bytes.size() - 9] ^= 0x10;  // one bit of the payload's last number
+      else
+        bytes.resize(bytes.size() / 2);
+      std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
+    }
+    const Result r = maic(cmd);
+    ASSERT_EQ(r.status, 0) << r.out;
+    EXPECT_EQ(r.out.find("reused"), std::string::npos) << r.out;
+    EXPECT_TRUE(h5::read_node(out / "results.h5", "src") == clean);
+  }
+  // The rerun wrote good entries again: the next run reuses them.
+  EXPECT_NE(maic(cmd).out.find("[src] reused"), std::string::npos);
 }
 
 TEST(Run, RerunReusesTheCacheAndAnEditRerunsOnlyDescendants) {

@@ -63,7 +63,7 @@ void Writer::datums(const h5::DatumMap& m) {
 }
 
 void Reader::take(void* p, std::size_t n) {
-  if (at_ + n > data_.size()) throw Error("truncated message between MPI ranks");
+  if (at_ + n > data_.size()) throw Error("truncated data");
   std::memcpy(p, data_.data() + at_, n);
   at_ += n;
 }
@@ -79,13 +79,15 @@ double Reader::f64() {
 }
 std::string Reader::str() {
   const std::uint64_t n = u64();
-  if (n > data_.size() - at_) throw Error("truncated message between MPI ranks");
+  if (n > data_.size() - at_) throw Error("truncated data");
   std::string s = data_.substr(at_, n);
   at_ += n;
   return s;
 }
 std::vector<std::string> Reader::strings() {
-  std::vector<std::string> v(u64());
+  const std::uint64_t n = u64();
+  if (n > (data_.size() - at_) / 8) throw Error("truncated data");
+  std::vector<std::string> v(n);
   for (auto& s : v) s = str();
   return v;
 }
@@ -104,8 +106,13 @@ Datum Reader::datum() {
   }
   for (std::uint64_t k = 0, n = u64(); k < n; ++k) {
     std::string name = str(), unit = str();
-    const auto type = static_cast<ColumnType>(u64());
+    const std::uint64_t type_code = u64();
     const std::uint64_t rows = u64();
+    // Counts come from the data: check them before allocating (a damaged count must not ask
+    // for terabytes). A string takes at least its 8-byte length, a number 8 bytes.
+    if (type_code > 2) throw Error("bad column type in the data");
+    if (rows > (data_.size() - at_) / 8) throw Error("truncated data");
+    const auto type = static_cast<ColumnType>(type_code);
     if (type == ColumnType::String) {
       std::vector<std::string> v(rows);
       for (auto& s : v) s = str();

@@ -1,6 +1,8 @@
-// Datums as bytes, for sending node inputs and outputs between MPI ranks (mpi_pool.cpp). The
-// encoding is exact (doubles bit for bit, strings and metadata verbatim) and for a reader of the
-// same build: native byte order, length-prefixed.
+// Datums as bytes, for sending node inputs and outputs between MPI ranks (mpi_pool.cpp) and for
+// the cache's entries (cache.cpp). The encoding is exact (doubles bit for bit, strings and
+// metadata verbatim) and for a reader of the same architecture: native byte order,
+// length-prefixed. The reader checks every count against the bytes left and throws Error on
+// data that ends early; it does not detect changed bytes (the cache checksums its entries).
 #pragma once
 
 #include <cstdint>

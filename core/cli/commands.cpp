@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <ranges>
 #include <thread>
@@ -161,6 +162,27 @@ int cmd_plugins(const Common& common, const std::string& show) {
 
 std::atomic<bool> g_exit_on_interrupt{true};
 
+namespace {
+
+// Empty when `dir` exists (created if need be) and a file can be made in it; else why not.
+std::string writable_dir(const fs::path& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return fmt::format("cannot create the folder '{}': {}", dir.string(), ec.message());
+  const fs::path probe = dir / fmt::format(".maic-write-test-{}", static_cast<long>(getpid()));
+  {
+    std::ofstream f(probe);
+    if (!(f << "x") || !(f.flush())) {
+      fs::remove(probe, ec);
+      return fmt::format("cannot write in the folder '{}'", dir.string());
+    }
+  }
+  fs::remove(probe, ec);
+  return {};
+}
+
+}  // namespace
+
 int main(int argc, char** argv, const std::atomic<bool>& cancel) {
 #ifdef MAIC_WITH_MPI
   mpi::Session mpi_session(argc, argv);  // only when started by mpirun
@@ -292,6 +314,17 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
     (void)jobs_opt;
     (void)threads_opt;
 #endif
+    // An output or cache folder that cannot be written is found before anything runs, not
+    // when the results are written (issue 16: the whole DAG ran, then nothing was kept).
+    for (const fs::path& dir :
+         {opts.out_dir,
+          opts.use_cache && !cache_dir.empty() ? fs::path(cache_dir) : opts.out_dir / ".cache"}) {
+      if (const std::string why = writable_dir(dir); !why.empty()) {
+        fmt::print(stderr, "error: {}; nothing was run\n", why);
+        return 2;
+      }
+      if (!opts.use_cache) break;
+    }
     Progress progress(stderr, isatty(fileno(stderr)) != 0, quiet);
     g_exit_on_interrupt.store(false);
     if (cancel.load()) return 130;

@@ -287,6 +287,31 @@ nodes:
 // Issue 16: `validate` ignored the first SIGTERM (the graceful handler of a run only sets a
 // flag that nothing read while validating). Before a run starts an interrupt ends the process at
 // once with 130; `run` on a workflow still being validated writes no output directory.
+// Issue 16 item 7: an output folder that cannot be written was found only after the whole DAG
+// had run. Now it is refused before anything runs (exit 2): here a path through a regular
+// file, which root cannot create either, and an impossible cache folder.
+TEST(Run, AnUnwritableOutputOrCacheFolderIsRefusedBeforeAnythingRuns) {
+  ScratchDir d;
+  auto wf = d.write("s.yaml", R"(maic: 1
+nodes:
+  slow:
+    plugin: testkit.slow
+    params: {steps: 100, pause: 50 ms}
+)");
+  const fs::path file = d.write("a_file", "x");
+  for (const std::string& args :
+       {" -o " + (file / "out").string(),
+        " -o " + (d.path() / "ok").string() + " --cache " + (file / "cache").string()}) {
+    const auto start = std::chrono::steady_clock::now();
+    const Result r = maic("run " + wf.string() + args + " " + plugins_arg());
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find("cannot create the folder"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("nothing was run"), std::string::npos) << r.out;
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+              3.0);  // the 5 s node never started
+  }
+}
+
 TEST(Run, AnInterruptDuringValidationEndsItAtOnce) {
   ScratchDir d;
   auto wf = d.write("v.yaml", R"(maic: 1

@@ -99,6 +99,19 @@ Component read_csv() {
   return c;
 }
 
+// io.write_csv writes inside the output directory: a workflow is a file users exchange, and
+// one that writes to ../../.bashrc or /etc must say so (issue 16, security).
+void check_write_path(const Params& params) {
+  check_path(params);
+  if (params.boolean("outside_output")) return;
+  const Value& v = params.value("path");
+  const fs::path p = fs::path(v.as_string()).lexically_normal();
+  if (p.is_absolute() || (!p.empty() && *p.begin() == ".."))
+    throw InputError(v.where(), fmt::format("path: '{}' leaves the output directory; give a path "
+                                            "inside it, or set outside_output: true to allow it",
+                                            v.as_string()));
+}
+
 Component write_csv() {
   Component c;
   c.name = "io.write_csv";
@@ -112,11 +125,15 @@ Component write_csv() {
                      "Significant digits of real values; 17 reads back as the identical number")
           .def(17)
           .range(1, 17),
+      Param::boolean("outside_output",
+                     "Allow a path outside the output directory (absolute, or with '..' leaving "
+                     "it); refused otherwise")
+          .def(false),
   };
   c.inputs = {Port::any_table("table", "The table to write")};
   c.outputs = {Port::scalar("rows", dim::none, "Number of rows written")};
   c.run = run_write;
-  c.validate = check_path;
+  c.validate = check_write_path;
   c.cacheable = false;  // writing the file is the point: a rerun must write it again
   return c;
 }

@@ -33,6 +33,7 @@ namespace {
 
 struct Common {
   std::vector<std::string> plugin_path;
+  bool allow_workflow_plugins = false;
 };
 
 std::vector<fs::path> as_paths(const std::vector<std::string>& v) {
@@ -59,6 +60,19 @@ bool load_plan(const std::string& file, const Common& common, std::unique_ptr<Re
   if (!diag.ok()) {
     if (print) print_diagnostics(diag);
     if (print) fmt::print(stderr, "{} error(s); nothing was run\n", diag.errors.size());
+    return false;
+  }
+  // A workflow's own plugin folders hold code that runs as soon as it is loaded: a workflow is a
+  // file people exchange, so it may bring plugins only when the user says it is trusted.
+  const char* env = std::getenv("MAIC_ALLOW_WORKFLOW_PLUGINS");
+  if (!wf.plugin_path.empty() && !common.allow_workflow_plugins && !(env && env[0] == '1')) {
+    if (print)
+      fmt::print(stderr,
+                 "{}: error: plugin_path: this workflow brings its own plugin folders, whose "
+                 "libraries run code when loaded; trust it with --allow-workflow-plugins (or "
+                 "MAIC_ALLOW_WORKFLOW_PLUGINS=1), or give the folder as --plugin-path\n"
+                 "1 error(s); nothing was run\n",
+                 wf.plugin_path_where.str());
     return false;
   }
   registry = std::make_unique<Registry>(
@@ -194,6 +208,8 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
   auto add_plugin_path = [&](CLI::App* sub) {
     sub->add_option("--plugin-path", common.plugin_path,
                     "Directory searched for plugin libraries first (repeatable)");
+    sub->add_flag("--allow-workflow-plugins", common.allow_workflow_plugins,
+                  "Load plugins from the workflow's own plugin_path (their code runs)");
   };
 
   std::string file, out_dir, cache_dir;

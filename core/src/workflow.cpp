@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <fstream>
@@ -155,6 +156,16 @@ static NodeDecl parse_node(const std::string& name, const Value& v, Diagnostics&
   if (const Value* p = v.find("plugin"); p && p->is_string() && !p->as_string().empty()) {
     node.plugin = p->as_string();
     node.plugin_where = p->where();
+    // The library is a plain name looked up on the plugin path, never a path: `/x/abs.comp`
+    // would load /x/abs.so (issue 16, security).
+    const std::string lib = node.plugin.substr(0, node.plugin.find('.'));
+    if (lib.empty() || !std::all_of(lib.begin(), lib.end(), [](char c) {
+          return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+        }))
+      diag.error(p->where(), fmt::format("plugin: '{}': the library '{}' must be a plain name "
+                                         "(letters, digits, '_', '-'), found on the plugin path; "
+                                         "a path is not allowed",
+                                         node.plugin, lib));
   } else {
     diag.error(p ? p->where() : v.where(),
                fmt::format("node '{}' needs 'plugin: <library>.<component>'", name));
@@ -279,6 +290,7 @@ Workflow load_workflow(const fs::path& file, Diagnostics& diag) {
                  fmt::format("'seed' must be a non-negative integer, got '{}'", s->brief()));
   }
   if (const Value* pp = root.find("plugin_path")) {
+    wf.plugin_path_where = pp->key_where();
     Value::List dirs = pp->is_list() ? pp->as_list() : Value::List{*pp};
     for (const auto& d : dirs) {
       if (!d.is_string()) {

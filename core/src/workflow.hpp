@@ -40,6 +40,7 @@ struct Workflow {
   std::string name;
   std::uint64_t seed = 0;
   std::vector<std::filesystem::path> plugin_path;  // absolute (relative ones are to the file)
+  Location plugin_path_where;
   std::vector<NodeDecl> nodes;
   // The definitions nodes bind to (docs/writing-workflows.md, "Particles and materials"):
   // `particles:` maps particle names to records of fields, `materials:` material keys to

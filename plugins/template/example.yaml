@@ -1,6 +1,6 @@
 # Chains the two components of the hello plugin: a ramp of lengths, then y = factor * x + offset.
-#   maic validate example.yaml
-#   maic run example.yaml -o out        # writes out/results.h5
+#   maic validate example.yaml --allow-workflow-plugins   # plugin_path below: trust it
+#   maic run example.yaml -o out --allow-workflow-plugins        # writes out/results.h5
 #   h5dump -d /nodes/scaled/out/y out/results.h5
 maic: 1
 name: hello_example

@@ -80,13 +80,22 @@ TEST(Registry, SearchOrderCliThenEnvironmentThenWorkflow) {
   auto copy = [&](const std::string& out) {
     return std::get<Scalar>(h5::read_node(d.path() / out / "results.h5", "w").at("copy")).value;
   };
-  ASSERT_EQ(maic("run " + wf.string() + " -o " + (d.path() / "o1").string()).status, 0);
+  // The workflow's own folder is used only when the user trusts the workflow (issue 16).
+  const Result untrusted = maic("run " + wf.string() + " -o " + (d.path() / "o0").string());
+  EXPECT_EQ(untrusted.status, 2);
+  EXPECT_NE(untrusted.out.find("--allow-workflow-plugins"), std::string::npos) << untrusted.out;
+  EXPECT_FALSE(fs::exists(d.path() / "o0"));
+  const std::string trust = " --allow-workflow-plugins";
+  ASSERT_EQ(maic("run " + wf.string() + " -o " + (d.path() / "o1").string() + trust).status, 0);
   EXPECT_EQ(copy("o1"), 2.0);  // only the workflow's directory has it
   const std::string env = "MAIC_PLUGIN_PATH=" + (kPlugins / "dup_A").string();
-  ASSERT_EQ(maic("run " + wf.string() + " -o " + (d.path() / "o2").string(), env).status, 0);
+  ASSERT_EQ(maic("run " + wf.string() + " -o " + (d.path() / "o2").string() + trust, env).status,
+            0);
   EXPECT_EQ(copy("o2"), 1.0);  // the environment beats the workflow
   const std::string cli = " --plugin-path " + (d.path() / "wf" / "plugins_b").string();
-  ASSERT_EQ(maic("run " + wf.string() + " -o " + (d.path() / "o3").string() + cli, env).status, 0);
+  ASSERT_EQ(
+      maic("run " + wf.string() + " -o " + (d.path() / "o3").string() + cli + trust, env).status,
+      0);
   EXPECT_EQ(copy("o3"), 2.0);  // the command line beats the environment
 }
 

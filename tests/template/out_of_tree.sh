@@ -103,7 +103,7 @@ for line in "plugin_path: \\[$tpl\\]" "value: $value_mm mm" "rows: $rows" "facto
   grep -q "^ *$line\$" run/example.yaml || fail "example.yaml has no line '$line' to set"
 done
 status=0
-"$prefix/bin/maic" run run/example.yaml -o run/out -j 1 >run/log 2>&1 || status=$?
+"$prefix/bin/maic" run run/example.yaml -o run/out -j 1 --allow-workflow-plugins >run/log 2>&1 || status=$?
 cat run/log
 [[ $status -eq 0 ]] || fail "maic run exited with $status"
 [[ -f run/out/results.h5 ]] || fail "no run/out/results.h5"

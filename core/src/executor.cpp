@@ -3,9 +3,14 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <signal.h>
+
 #include <algorithm>
+#include <cctype>
+#include <cerrno>
 #include <chrono>
 #include <condition_variable>
+#include <cstdlib>
 #include <ctime>
 #include <map>
 #include <mutex>
@@ -119,6 +124,22 @@ h5::DatumMap join_sweep(const PlanNode& node, const std::vector<h5::DatumMap>& p
 
 }  // namespace
 
+// A run killed while writing results.h5 (kill -9, a power cut) leaves results.h5.tmp-<pid>
+// behind: removed here when that process no longer exists (issue 16: 15-28 MB left forever).
+static void remove_stale_temporaries(const fs::path& out_dir) {
+  std::error_code ec;
+  const std::string prefix = "results.h5.tmp-";
+  for (const auto& e : fs::directory_iterator(out_dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.empty() || !std::all_of(digits.begin(), digits.end(), ::isdigit)) continue;
+    const long pid = std::strtol(digits.c_str(), nullptr, 10);
+    if (pid > 0 && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+      fs::remove(e.path(), ec);
+  }
+}
+
 std::vector<int> threads_per_node(const Plan& plan, int jobs, int threads) {
   std::map<int, std::size_t> width;
   for (const auto& n : plan.nodes) width[n.level] += std::max<std::size_t>(1, n.instances.size());
@@ -143,6 +164,7 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
       if (in.stride) keep_parts[in.source] = 1;
 
   fs::create_directories(opts.out_dir);
+  remove_stale_temporaries(opts.out_dir);
   Cache cache(opts.use_cache ? (opts.cache_dir.empty() ? opts.out_dir / ".cache" : opts.cache_dir)
                              : fs::path());
   RunOutcome outcome;

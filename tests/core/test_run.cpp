@@ -290,6 +290,25 @@ nodes:
 // Issue 16 item 7: an output folder that cannot be written was found only after the whole DAG
 // had run. Now it is refused before anything runs (exit 2): here a path through a regular
 // file, which root cannot create either, and an impossible cache folder.
+// Issue 16 item 12: kill -9 while results.h5 was written left results.h5.tmp-<pid> forever. The
+// next run into the folder removes the temporaries of processes that no longer exist, and
+// leaves a live writer's alone.
+TEST(Run, StaleTemporariesOfDeadRunsAreRemoved) {
+  ScratchDir d;
+  auto wf = d.write("q.yaml", "maic: 1\nnodes:\n  src: {plugin: testkit.source}\n");
+  const fs::path out = d.path() / "out";
+  fs::create_directories(out);
+  const fs::path dead =
+      out / "results.h5.tmp-4194303";  // the largest pid Linux can give: never this test's
+  const fs::path live = out / ("results.h5.tmp-" + std::to_string(getpid()));
+  d.write("out/" + dead.filename().string(), "partial");
+  d.write("out/" + live.filename().string(), "partial");
+  ASSERT_EQ(maic("run " + wf.string() + " -o " + out.string() + " -q " + plugins_arg()).status, 0);
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(out / "results.h5"));
+}
+
 TEST(Run, AnUnwritableOutputOrCacheFolderIsRefusedBeforeAnythingRuns) {
   ScratchDir d;
   auto wf = d.write("s.yaml", R"(maic: 1

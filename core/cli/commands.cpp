@@ -224,12 +224,12 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
       run->add_option("-j,--jobs", jobs,
                       "Node instances run at the same time (default: cores; under mpirun: the "
                       "worker ranks)")
-          ->check(CLI::PositiveNumber);
+          ->check(CLI::Range(1, 1024));
   auto* threads_opt =
       run->add_option("-t,--threads", threads,
                       "Cores shared among running instances (default: cores; under mpirun: "
                       "workers x OMP_NUM_THREADS)")
-          ->check(CLI::PositiveNumber);
+          ->check(CLI::Range(1, 4096));
   run->add_option("--cache", cache_dir, "Cache directory (default: DIR/.cache)");
   run->add_flag("--no-cache", no_cache, "Rerun every node and do not store outputs");
   run->add_flag("-q,--quiet", quiet, "Only warnings, errors and the final summary");

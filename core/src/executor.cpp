@@ -408,7 +408,20 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
   };
 
   std::vector<std::thread> pool;
-  for (int j = 0; j < std::max(1, opts.jobs); ++j) pool.emplace_back(worker);
+  // Fewer workers than asked when the system refuses threads (a memory cap): the results do not
+  // depend on how many workers there are, only on each instance's thread count.
+  for (int j = 0; j < std::max(1, opts.jobs); ++j) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      if (pool.empty()) {
+        outcome.exit_code = 1;
+        outcome.summary = "error: cannot start a worker thread (the system refused it)";
+        return outcome;
+      }
+      break;
+    }
+  }
   for (auto& t : pool) t.join();
 
   // ---- results and provenance ----

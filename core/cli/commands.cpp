@@ -1,6 +1,8 @@
 #include "commands.hpp"
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <sys/file.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -195,6 +197,40 @@ std::string writable_dir(const fs::path& dir) {
   return {};
 }
 
+// An exclusive lock on DIR/.maic-lock (flock: released by the kernel when the process ends,
+// so a killed run never leaves the folder locked); the file holds the holder's pid.
+struct OutputLock {
+  int fd = -1;
+  std::string error;
+  explicit OutputLock(const fs::path& dir) {
+    const fs::path file = dir / ".maic-lock";
+    fd = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd < 0) {
+      error = fmt::format("cannot open '{}'", file.string());
+      return;
+    }
+    if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+      char buf[32] = {};
+      const ssize_t n = ::pread(fd, buf, sizeof buf - 1, 0);
+      error = fmt::format(
+          "the output folder '{}' is in use by another maic run{}", dir.string(),
+          n > 0 ? fmt::format(" (pid {})", std::string(buf, static_cast<std::size_t>(n))) : "");
+      ::close(fd);
+      fd = -1;
+      return;
+    }
+    const std::string pid = std::to_string(static_cast<long>(getpid()));
+    if (::ftruncate(fd, 0) != 0 || ::pwrite(fd, pid.data(), pid.size(), 0) < 0) {
+      // the pid is for the message of a second run only: the lock holds without it
+    }
+  }
+  ~OutputLock() {
+    if (fd >= 0) ::close(fd);
+  }
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+};
+
 }  // namespace
 
 int main(int argc, char** argv, const std::atomic<bool>& cancel) {
@@ -340,6 +376,13 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
         return 2;
       }
       if (!opts.use_cache) break;
+    }
+    // One run at a time per output folder (issue 16: two workflows run into one folder both
+    // exited 0 and one results.h5 was lost). The lock goes with the process, however it ends.
+    OutputLock lock(opts.out_dir);
+    if (!lock.error.empty()) {
+      fmt::print(stderr, "error: {}; nothing was run\n", lock.error);
+      return 2;
     }
     Progress progress(stderr, isatty(fileno(stderr)) != 0, quiet);
     g_exit_on_interrupt.store(false);

@@ -309,6 +309,36 @@ TEST(Run, StaleTemporariesOfDeadRunsAreRemoved) {
   EXPECT_TRUE(fs::exists(out / "results.h5"));
 }
 
+// Issue 16 item 13: two runs into one output folder both exited 0 and one results.h5 was lost.
+// The second is refused while the first runs (naming its pid), and runs once the first is done.
+TEST(Run, ASecondRunIntoABusyOutputFolderIsRefused) {
+  ScratchDir d;
+  auto slow = d.write("slow.yaml", R"(maic: 1
+nodes:
+  slow:
+    plugin: testkit.slow
+    params: {steps: 30, pause: 50 ms}
+)");
+  auto quick = d.write("quick.yaml", "maic: 1\nnodes:\n  src: {plugin: testkit.source}\n");
+  const fs::path out = d.path() / "out";
+  const std::string cmd = std::string(MAIC_EXE) + " run " + slow.string() + " -o " + out.string() +
+                          " -q " + plugins_arg() + " > /dev/null 2>&1 & echo $!";
+  FILE* p = popen(cmd.c_str(), "r");
+  int pid = 0;
+  ASSERT_EQ(fscanf(p, "%d", &pid), 1);
+  pclose(p);
+  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  const Result busy = maic("run " + quick.string() + " -o " + out.string() + " " + plugins_arg());
+  EXPECT_EQ(busy.status, 2) << busy.out;
+  EXPECT_NE(busy.out.find("is in use by another maic run (pid " + std::to_string(pid) + ")"),
+            std::string::npos)
+      << busy.out;
+  for (int i = 0; i < 200 && kill(pid, 0) == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(maic("run " + quick.string() + " -o " + out.string() + " -q " + plugins_arg()).status,
+            0);
+}
+
 TEST(Run, AnUnwritableOutputOrCacheFolderIsRefusedBeforeAnythingRuns) {
   ScratchDir d;
   auto wf = d.write("s.yaml", R"(maic: 1

@@ -40,18 +40,45 @@ nodes:
       max_extensions: 8
       open_brackets: report  # an orientation that never sticks is a result, not an error
     sweep:
-      # Not a decade in diameter (5.5x): 26000 molecules (D = 38.4 sigma, 10.0x the 13-molecule
-      # particle) would make it one, but a collision run of that size costs ~20 CPU-minutes
-      # (measured: the first of a bisection to 20 %, at about 6 runs per orientation), about 4
-      # CPU-hours for the pair (docs/sticking.md); io.concat can join such a node's table to this
-      # one's for the fit.
       molecules: [13, 40, 135, 250, 430, 800, 1400, 4400]
       angle: [0.3, 0.7]    # two lattice orientations per size (rad; particle 2 at -angle)
+  ladder_large:
+    # The decade's end: 26000 molecules (D = 38.4 sigma, 10.0x the 13-molecule particle). Same
+    # settings as the ladder but bisected to 20 %: one collision run costs ~20 CPU-minutes
+    # (docs/sticking.md), so this node is about 3 CPU-hours. A separate node so that the ladder's
+    # 16 cached instances stay reusable; io.concat joins the two tables for the fit.
+    plugin: md.critical_velocity
+    params:
+      epsilon_12: 0.1
+      target_ke: 1.0e-5
+      seeds: 1
+      tolerance: 0.2
+      v_low_law: 1.0
+      v_high_law: 2.0
+      max_runs: 12
+      dt_tau: 0.01
+      steps: 8000
+      window_steps: 2000
+      extension_steps: 4000
+      max_extensions: 8
+      open_brackets: report
+    sweep:
+      molecules: [26000]
+      angle: [0.3, 0.7]
+  all_sizes:
+    plugin: io.concat
+    inputs: {first: ladder.critical_velocity, second: ladder_large.critical_velocity}
+  all_seeds:
+    plugin: io.concat
+    inputs: {first: ladder.seeds, second: ladder_large.seeds}
+  all_runs:
+    plugin: io.concat
+    inputs: {first: ladder.runs, second: ladder_large.runs}
   fit:
     plugin: impact.sticking_law
     params: {guest: alumina, host: pmma, guest_radius: 100 nm, host_radius: 100 um,
              fit_min_molecules: 100}
-    inputs: {ladder: ladder.critical_velocity, ladder_seeds: ladder.seeds}
+    inputs: {ladder: all_sizes.table, ladder_seeds: all_seeds.table}
   fit_csv:
     plugin: io.write_csv
     params: {path: md_size_ladder_fit.csv, precision: 6}
@@ -67,12 +94,12 @@ nodes:
   ladder_csv:
     plugin: io.write_csv
     params: {path: md_size_ladder.csv, precision: 6}
-    inputs: {table: ladder.critical_velocity}
+    inputs: {table: all_sizes.table}
   seeds_csv:
     plugin: io.write_csv
     params: {path: md_size_ladder_seeds.csv, precision: 6}
-    inputs: {table: ladder.seeds}
+    inputs: {table: all_seeds.table}
   runs_csv:
     plugin: io.write_csv
     params: {path: md_size_ladder_runs.csv, precision: 6}
-    inputs: {table: ladder.runs}
+    inputs: {table: all_runs.table}

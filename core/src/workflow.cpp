@@ -114,6 +114,25 @@ Value parse_yaml(const std::string& text, const std::string& file_label) {
   }
 }
 
+// A name that becomes an HDF5 group or a file name: no separators, no spaces and no control
+// characters (a newline or a NUL validated before and then failed when results.h5 was written).
+static bool bad_name(const std::string& name) {
+  return name.empty() || name.find_first_of("./[] ") != std::string::npos ||
+         std::any_of(name.begin(), name.end(),
+                     [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; });
+}
+
+// The name as a message can show it: control characters escaped.
+static std::string shown(const std::string& name) {
+  std::string out;
+  for (char c : name)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      out += fmt::format("\\x{:02x}", static_cast<unsigned char>(c));
+    else
+      out += c;
+  return out;
+}
+
 static void check_keys(const Value& map, const std::vector<std::string>& allowed,
                        std::string_view what, Diagnostics& diag) {
   for (const auto& [k, v] : map.as_map()) {
@@ -220,10 +239,11 @@ static void parse_definitions(const Value& section, std::string_view what, Diagn
     return;
   }
   for (const auto& [name, v] : section.as_map()) {
-    if (name.empty() || name.find_first_of("./[] ") != std::string::npos)
-      diag.error(v.key_where(), fmt::format("{} name '{}' may not contain '.', '/', '[', ']' or "
-                                            "spaces",
-                                            what == "particles" ? "particle" : "material", name));
+    if (bad_name(name))
+      diag.error(v.key_where(),
+                 fmt::format("{} name '{}' may not contain '.', '/', '[', ']', "
+                             "spaces or control characters",
+                             what == "particles" ? "particle" : "material", shown(name)));
     if (!v.is_map())
       diag.error(v.where(),
                  fmt::format("{}.{}: expected a mapping of fields, got {}", what, name, v.brief()));
@@ -313,9 +333,10 @@ Workflow load_workflow(const fs::path& file, Diagnostics& diag) {
     return wf;
   }
   for (const auto& [name, v] : nodes->as_map()) {
-    if (name.empty() || name.find_first_of("./[] ") != std::string::npos)
-      diag.error(v.where(),
-                 fmt::format("node name '{}' may not contain '.', '/', '[', ']' or spaces", name));
+    if (bad_name(name))
+      diag.error(v.where(), fmt::format("node name '{}' may not contain '.', '/', '[', ']', "
+                                        "spaces or control characters",
+                                        shown(name)));
     wf.nodes.push_back(parse_node(name, v, diag));
   }
   return wf;

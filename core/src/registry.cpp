@@ -1,10 +1,13 @@
 #include "registry.hpp"
 
 #include <dlfcn.h>
+#include <elf.h>
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <set>
 
 #include "hash.hpp"
@@ -127,9 +130,47 @@ void check_component(const Component& c, const std::string& lib) {
   }
 }
 
+namespace {
+
+// Checks that `file` is a whole 64-bit ELF shared object before dlopen maps it: a truncated one
+// (a copy cut short, a full disk) killed maic with SIGBUS inside dlopen, which no error
+// handling can catch (issue 16). Every program header's bytes and the section header table
+// must lie inside the file. Throws Error naming what is wrong.
+void check_elf(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::error_code ec;
+  const std::uintmax_t size = fs::file_size(file, ec);
+  Elf64_Ehdr eh{};
+  if (!in.read(reinterpret_cast<char*>(&eh), sizeof eh) || ec ||
+      std::memcmp(eh.e_ident, ELFMAG, SELFMAG) != 0 || eh.e_ident[EI_CLASS] != ELFCLASS64)
+    throw Error(fmt::format("{} is not a 64-bit ELF shared library", file.string()));
+  auto inside = [&](std::uint64_t off, std::uint64_t len) {
+    return off <= size && len <= size - off;
+  };
+  if (eh.e_phentsize != sizeof(Elf64_Phdr) ||
+      !inside(eh.e_phoff, std::uint64_t{eh.e_phnum} * eh.e_phentsize) ||
+      !inside(eh.e_shoff, std::uint64_t{eh.e_shnum} * eh.e_shentsize))
+    throw Error(
+        fmt::format("{} is truncated or damaged: its ELF headers point past its end ({} "
+                    "bytes)",
+                    file.string(), size));
+  for (unsigned i = 0; i < eh.e_phnum; ++i) {
+    Elf64_Phdr ph{};
+    in.seekg(static_cast<std::streamoff>(eh.e_phoff + std::uint64_t{i} * sizeof ph));
+    if (!in.read(reinterpret_cast<char*>(&ph), sizeof ph) || !inside(ph.p_offset, ph.p_filesz))
+      throw Error(
+          fmt::format("{} is truncated or damaged: segment {} lies past its end ({} "
+                      "bytes)",
+                      file.string(), i, size));
+  }
+}
+
+}  // namespace
+
 const LoadedLibrary& Registry::load_file(const fs::path& file) {
   for (const auto& l : libraries_)
     if (l->path == file) return *l;
+  check_elf(file);
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw Error(fmt::format("cannot load plugin {}: {}", file.string(), dlerror()));
   auto entry =

@@ -113,3 +113,21 @@ TEST(Registry, ShowPrintsParametersWithDimensionsDefaultsAndRanges) {
 }
 
 }  // namespace maic::test
+
+namespace maic::test {
+
+// Issue 16 item 9: a truncated plugin library killed maic with SIGBUS inside dlopen. The file is
+// checked before it is mapped: it is reported and skipped, and the other plugins still load.
+TEST(Registry, ATruncatedPluginIsReportedAndSkipped) {
+  ScratchDir d;
+  const std::string whole = slurp(fs::path(MAIC_TEST_PLUGIN_DIR) / "testkit.so");
+  ASSERT_GT(whole.size(), 90000u);
+  d.write("cut/zzz.so", whole.substr(0, 90000));
+  const Result r = maic("plugins --plugin-path " + (d.path() / "cut").string() + " " +
+                        plugins_arg());
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("zzz.so is truncated or damaged"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("testkit.source"), std::string::npos) << r.out;
+}
+
+}  // namespace maic::test

@@ -435,4 +435,21 @@ bool same_unit(std::string_view a, std::string_view b) {
   return std::abs(qa.value - qb.value) <= 1e-12 * std::max(std::abs(qa.value), std::abs(qb.value));
 }
 
+bool parse_decimal(std::string_view t, double& out, bool* out_of_range) {
+  if (out_of_range) *out_of_range = false;
+  const std::size_t sign = (!t.empty() && (t[0] == '+' || t[0] == '-')) ? 1 : 0;
+  if (t.size() <= sign || !(is_digit(t[sign]) || t[sign] == '.')) return false;
+  // from_chars reads "0x10" as 0 and stops; "0x" and every other tail fail the full-match test.
+  const char* first = t.data() + (t[0] == '+' ? 1 : 0);  // from_chars rejects a leading '+'
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(first, t.data() + t.size(), v, std::chars_format::general);
+  if (ec == std::errc::result_out_of_range) {
+    if (out_of_range) *out_of_range = true;
+    return false;
+  }
+  if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v)) return false;
+  out = v;
+  return true;
+}
+
 }  // namespace maic

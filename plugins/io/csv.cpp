@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <system_error>
 #include <variant>
@@ -150,14 +151,20 @@ class Reader {
 };
 
 // std::errc::invalid_argument when the text is not a number at all.
+// The workflows' number syntax (maic::parse_decimal: no "Infinity", "0x10", "1e400" or a text
+// cut at a NUL; issue 16 item 14), plus exactly the three spellings of non-finite values that
+// write_csv itself produces ("inf", "-inf", "nan"): a results table may hold a time never
+// reached, and a file maic wrote must read back bit for bit.
 std::errc parse_number(std::string_view s, double& out) {
   s = trim(s);
-  const bool plus = s.starts_with('+');  // from_chars takes '-' but not '+'
-  if (plus) s.remove_prefix(1);
-  if (s.empty() || (plus && s.front() == '-')) return std::errc::invalid_argument;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), out);
-  if (ec != std::errc()) return ec;
-  return end == s.data() + s.size() ? std::errc() : std::errc::invalid_argument;
+  if (s == "inf" || s == "-inf" || s == "nan") {
+    out = s == "nan" ? std::numeric_limits<double>::quiet_NaN()
+                     : (s[0] == '-' ? -1.0 : 1.0) * std::numeric_limits<double>::infinity();
+    return std::errc();
+  }
+  bool too_large = false;
+  if (parse_decimal(s, out, &too_large)) return std::errc();
+  return too_large ? std::errc::result_out_of_range : std::errc::invalid_argument;
 }
 
 // Prefixes make most factors 1e-n, which no double holds exactly. Dividing by 10^n (exact up to
@@ -225,7 +232,12 @@ void add_value(ColumnBuilder& c, const Field& f, const std::string& label) {
                        quoted_name(f.text) + " is not a number" +
                            (ec == std::errc::result_out_of_range ? " (out of range)" : "") +
                            " in column " + quoted_name(c.name));
-    c.numbers.push_back(to_si(x, c.factor));
+    const double si = to_si(x, c.factor);
+    if (std::isfinite(x) && !std::isfinite(si))  // "1e306 km": no double holds it in metres
+      throw InputError(Location{label, f.line, f.column}, quoted_name(f.text) + " in column " +
+                                                              quoted_name(c.name) +
+                                                              " is out of range in SI units");
+    c.numbers.push_back(si);
     return;
   }
   c.texts.push_back(f.text);
@@ -294,6 +306,16 @@ void put_number(std::string& out, const std::string& s, int) {
 
 Table read_csv_text(std::string_view text, const std::string& label,
                     const std::vector<std::string>& required) {
+  // A NUL byte is no text a cell may hold: it cut numbers short and made names HDF5 cannot
+  // store (issue 16 items 5 and 14).
+  if (const std::size_t nul = text.find('\0'); nul != std::string_view::npos) {
+    const std::size_t line_start = text.rfind('\n', nul);
+    const auto line =
+        1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(nul), '\n');
+    const auto column =
+        static_cast<int>(nul - (line_start == std::string_view::npos ? 0 : line_start + 1)) + 1;
+    throw InputError(Location{label, static_cast<int>(line), column}, "a NUL byte in the file");
+  }
   Reader reader(text, label);
   Record header;
   if (!reader.next(header))

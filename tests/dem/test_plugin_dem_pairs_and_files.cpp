@@ -184,6 +184,23 @@ TEST(DemDeviceParticlesFile, BadRowsAreErrorsAtTheirLineAndColumn) {
   param(p, "particles") = Value(Value::List{});
   param(p, "particles_file") = Value((dir.path() / "missing.csv").string());
   EXPECT_TRUE(contains(input_error(p).message, "cannot open"));
+  // Issue 16 item 14: the workflows' number syntax (maic::parse_decimal): hex and a number cut
+  // at a NUL byte are errors (strtod read 0x10 as 16 and stopped at the NUL)
+  e = error_for("species,x,y,z\na,0x1p-12,2e-4,2e-4\n");
+  EXPECT_TRUE(contains(e.message, "column x: '0x1p-12' is not a finite number")) << e.message;
+  e = error_for(std::string("species,x,y,z\na,2e-4") + '\0' + "9,2e-4,2e-4\n");
+  EXPECT_TRUE(contains(e.message, "column x:")) << e.message;
+}
+
+// A spreadsheet's UTF-8 byte order mark before the header is not part of its first cell (it was
+// an "unknown column" whose name showed an invisible character).
+TEST(DemDeviceParticlesFile, AByteOrderMarkIsNotPartOfTheHeader) {
+  TempDir dir("dem_csv_bom");
+  Value::Map p = head_on("a", "b");
+  param(p, "particles") = Value(Value::List{});
+  param(p, "particles_file") = Value(dir.write("bom.csv", "\xEF\xBB\xBF" + head_on_csv()).string());
+  const Table from_bom = collisions(p);
+  EXPECT_EQ(from_bom.rows(), 1u);
 }
 
 }  // namespace

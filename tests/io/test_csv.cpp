@@ -146,6 +146,30 @@ TEST(Csv, InfersFloatOrStringForColumnsWithoutUnit) {
   EXPECT_EQ(t.f64("unitless"), (std::vector<double>{7.0, 8.0}));
 }
 
+// Issue 16 item 14: one number syntax for YAML and data files. "Infinity", "INF", hex, a
+// number cut at a NUL byte and "1e306 km" (finite, but not in metres) are refused in a column
+// with a unit; without a unit they make the column text. Only write_csv's own "inf", "-inf" and
+// "nan" are read as non-finite numbers (so its files read back).
+TEST(Csv, OneNumberSyntaxRefusesHexInfinityAndOverflow) {
+  for (const std::string cell : std::vector<std::string>{"Infinity", "INF", "0x10", "1e400",
+                                                         "1e306", std::string("1\0", 2) + "5"}) {
+    SCOPED_TRACE(cell);
+    const std::string unit = cell == "1e306" ? "km" : "m";
+    EXPECT_THROW(read_csv_text("x[" + unit + "]\n" + cell + "\n", "t.csv"), maic::InputError);
+    if (cell.find('\0') != std::string::npos) {  // anywhere in the file: refused
+      EXPECT_THROW(read_csv_text("x\n" + cell + "\n", "t.csv"), maic::InputError);
+    } else if (cell != "1e306") {  // no unit: a text column (1e306 is a number there)
+      const Table t = read_csv_text("x\n" + cell + "\n", "t.csv");
+      EXPECT_EQ(t.column("x").type(), maic::ColumnType::String);
+    }
+  }
+  const Table t = read_csv_text("x[m]\ninf\n-inf\nnan\n1e306\n", "t.csv");
+  EXPECT_EQ(t.f64("x")[0], std::numeric_limits<double>::infinity());
+  EXPECT_EQ(t.f64("x")[1], -std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(t.f64("x")[2]));
+  EXPECT_EQ(t.f64("x")[3], 1e306);
+}
+
 TEST(Csv, StringsAreKeptVerbatim) {
   const Table t = read_csv_text("name,x\n  spaced  ,1\n", "t.csv");
   EXPECT_EQ(t.str("name")[0], "  spaced  ");

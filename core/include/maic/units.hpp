@@ -85,6 +85,13 @@ struct Quantity {
   Dimension dimension{};
 };
 
+// The one number syntax of workflows and data files (YAML values, CSV cells, particle and
+// field-map files): an optional sign, then a decimal number that starts with a digit or a point
+// ("1", "-2.5e-3", ".5"), the whole text, finite. Not "inf", "nan", "0x10", "1e400" (out of
+// range), "1 2" or a text with a NUL byte. Gives false and leaves `out` alone otherwise;
+// `out_of_range` (when given) says whether the text was a number too large for a double.
+bool parse_decimal(std::string_view text, double& out, bool* out_of_range = nullptr);
+
 // Parses a unit expression into its SI factor and dimension: "nm" -> {1e-9, length},
 // "g/cm^3" -> {1000, density}, "m s^-1", "kg*m/s^2", "emu", "1" or "" (dimensionless).
 // Throws UnitError naming the part it does not know.

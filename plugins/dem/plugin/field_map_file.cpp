@@ -13,6 +13,7 @@
 
 #include "engine/field_map.hpp"
 #include "maic/errors.hpp"
+#include "maic/units.hpp"
 #include "plugin/csv_cells.hpp"
 #include "plugin/parse.hpp"
 
@@ -46,9 +47,8 @@ std::vector<std::size_t> header(const std::vector<std::string>& cells, const Loc
 }
 
 double number(const std::string& cell, const Location& at, const char* column) {
-  char* end = nullptr;
-  const double v = std::strtod(cell.c_str(), &end);
-  if (cell.empty() || end != cell.c_str() + cell.size() || !std::isfinite(v))
+  double v = 0.0;  // the workflows' number syntax (maic::parse_decimal)
+  if (!parse_decimal(cell, v))
     throw InputError(
         at, "field_map: column " + std::string(column) + ": '" + cell + "' is not a finite number");
   return v;
@@ -86,6 +86,8 @@ dem::FieldMap read_field_map(const Params& p) {
   std::vector<std::array<double, 6>> rows;
   std::string line;
   for (int lineno = 1; std::getline(in, line); ++lineno) {
+    // A spreadsheet's UTF-8 byte order mark is not part of the first cell.
+    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     const std::string t = trim(line);
     if (t.empty() || t.front() == '#') continue;
     const Location at{file, lineno, 1};

@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "maic/errors.hpp"
+#include "maic/units.hpp"
 #include "plugin/csv_cells.hpp"
 #include "plugin/parse.hpp"
 
@@ -54,6 +55,8 @@ std::vector<Placed> read_particles_csv(const std::string& file,
   std::vector<Placed> out;
   while (std::getline(in, line)) {
     ++lineno;
+    // A spreadsheet's UTF-8 byte order mark is not part of the first cell.
+    if (lineno == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     const std::string t = trim(line);
     if (t.empty() || t.front() == '#') continue;
     const std::vector<std::string> cells = csv_cells(t);
@@ -100,10 +103,8 @@ std::vector<Placed> read_particles_csv(const std::string& file,
       for (int d = 0; d < 3; ++d) {
         const std::size_t k = col.at(kGroups[g].second[d]);
         const std::string& cell = cells[k];
-        char* end = nullptr;
-        errno = 0;
-        const double x = std::strtod(cell.c_str(), &end);
-        if (cell.empty() || *end != '\0' || errno == ERANGE || !std::isfinite(x))
+        double x = 0.0;  // the workflows' number syntax: no hex, inf, nan or cut at a NUL
+        if (!parse_decimal(cell, x))
           throw InputError(Location{file, lineno, static_cast<int>(k) + 1},
                            label + ", column " + kGroups[g].second[d] + ": '" + cell +
                                "' is not a finite number (SI units)");

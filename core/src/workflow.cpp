@@ -11,6 +11,7 @@
 #include <unordered_set>
 
 #include "maic/suggest.hpp"
+#include "maic/units.hpp"
 
 namespace fs = std::filesystem;
 
@@ -35,10 +36,8 @@ static Value plain_scalar(const std::string& s, Location where) {
   auto [pi, ei] = std::from_chars(ibegin, s.data() + s.size(), i);
   if (ei == std::errc() && pi == s.data() + s.size()) return Value(i, where);
   double d = 0;
-  const char* begin = s.data() + (s[0] == '+' ? 1 : 0);
-  auto [pd, ed] = std::from_chars(begin, s.data() + s.size(), d);
-  if (ed == std::errc() && pd == s.data() + s.size()) return Value(d, where);
-  return Value(s, where);
+  if (parse_decimal(s, d)) return Value(d, where);  // the one number syntax (maic/units.hpp)
+  return Value(s, where);  // "1e400" stays text: a parameter then reports it out of range
 }
 
 // Limits on what a parsed document may expand to. An alias is a reference, so a few bytes can

@@ -53,7 +53,8 @@ std::optional<std::size_t> child_index(const Value& v, const std::string& seg) {
     if (const Value* name = list[i].is_map() ? list[i].find("name") : nullptr;
         name && name->is_string() && name->as_string() == seg)
       return i;
-  if (!seg.empty() && std::all_of(seg.begin(), seg.end(), ::isdigit) &&
+  // An index (at most 9 digits: a longer one names no list item and would overflow stoul).
+  if (!seg.empty() && seg.size() <= 9 && std::all_of(seg.begin(), seg.end(), ::isdigit) &&
       std::stoul(seg) < list.size())
     return std::stoul(seg);
   return std::nullopt;

@@ -31,8 +31,8 @@ sample:
     coverage.dose: {uniform: [0.8, 1.2]}
     # The sticking law's calibration (docs/sticking.md): ln(prefactor) with its standard error,
     # the exponent with its standard error (cut at 2 sd).
-    sticking.prefactor: {lognormal: {median: 0.965699, gsd: 1.2239}}
-    sticking.exponent: {normal: {mean: -0.945649, sd: 0.573657, truncate: [-2.092963, 0.201665]}}
+    sticking.prefactor: {lognormal: {median: 0.960398, gsd: 1.2101}}
+    sticking.exponent: {normal: {mean: -0.897149, sd: 0.364583, truncate: [-1.626315, -0.167983]}}
 particles:
   host: {material: pmma, radius: 100 um}
   guest: {material: alumina, radius: 100 nm}

@@ -3,8 +3,8 @@ name: md-size-ladder
 doc: >
   The MD size ladder that calibrates and tests the continuum sticking law (docs/sticking.md,
   issue 13 part 2): the head-on critical sticking velocity of two equal LJ argon nanoparticles
-  at 8 sizes, 13 to 4400 molecules (D = 3.83 to 20.9 sigma, 1.32 to 7.18 nm; D = 2 R_max +
-  sigma), each at two lattice orientations, next to Thornton & Ning's V_s for spheres of the LJ
+  at 9 sizes, 13 to 26000 molecules (D = 3.83 to 36.9 sigma, 1.32 to 12.7 nm, 9.6x; D = 2 R_max
+  + sigma), each at two lattice orientations, next to Thornton & Ning's V_s for spheres of the LJ
   crystal's own E*, density and interface work of adhesion (the v_law column, libs/contact
   sticking.hpp). The event is head-on stick/bounce: full-strength LJ spheres do not bounce
   head-on (they stick until they fragment; Nietiadi & Urbassek, Sci. Rep. 12 (2022) 10486), so
@@ -19,7 +19,8 @@ doc: >
   v_high_law); undecided runs are no bracket end. impact.sticking_law (node fit) fits the
   prefactor and exponent on the sizes of at least 100 molecules and applies them to the
   200 nm alumina guest on PMMA.
-  Long: about 45 minutes at 1 thread. Run: bench/md/sticking_ladder.sh build/maic OUT
+  Long: about 45 minutes at 1 thread for the node ladder, and about 2 h 20 min of 2 cores for
+  ladder_large (26000 molecules; measured 2026-12-20). Run: bench/md/sticking_ladder.sh build/maic OUT
   (ctest label long), or maic run workflows/md_size_ladder.yaml -o OUT -j 1 -t 1.
 seed: 1
 nodes:
@@ -43,9 +44,9 @@ nodes:
       molecules: [13, 40, 135, 250, 430, 800, 1400, 4400]
       angle: [0.3, 0.7]    # two lattice orientations per size (rad; particle 2 at -angle)
   ladder_large:
-    # The decade's end: 26000 molecules (D = 38.4 sigma, 10.0x the 13-molecule particle). Same
+    # The decade's end: 26000 molecules (D = 36.9 sigma, 9.6x the 13-molecule particle). Same
     # settings as the ladder but bisected to 20 %: one collision run costs ~20 CPU-minutes
-    # (docs/sticking.md), so this node is about 3 CPU-hours. A separate node so that the ladder's
+    # (docs/sticking.md): this node took 9 runs, about 2 h 20 min of 2 cores. A separate node so that the ladder's
     # 16 cached instances stay reusable; io.concat joins the two tables for the fit.
     plugin: md.critical_velocity
     params:

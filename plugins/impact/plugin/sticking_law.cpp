@@ -179,13 +179,13 @@ namespace {
 
 // --- the calibration this component ships (docs/sticking.md "The ladder") -----------------------
 // FITTED, not theory: workflows/md_size_ladder.yaml's fit node (LJ argon, epsilon_12 = 0.1,
-// cold, head-on, 2 lattice orientations at each of 6 sizes of 135-4400 molecules, D = 2.44-7.18
-// nm; s = 207-610), weighted least squares of ln(v_md/v_law) on ln s, errors scaled by
-// sqrt(chi2/dof) only above 1 (chi2/dof = 0.40). 95 % intervals (Student t, dof 4): prefactor
-// 0.552-1.690, exponent -2.534 to 0.643 (the law's -5/6 inside).
-constexpr double kAlpha = 0.965699, kLnAlphaSe = 0.202038, kBeta = -0.945649, kBetaSe = 0.573657;
-constexpr double kSref = 334.438, kSmin = 207.398, kSmax = 609.744;
-constexpr int kDof = 4;
+// cold, head-on, 2 lattice orientations at each of 7 sizes of 135-26000 molecules, D = 2.44-12.7
+// nm; s = 207-1077), weighted least squares of ln(v_md/v_law) on ln s, errors scaled by
+// sqrt(chi2/dof) only above 1 (chi2/dof = 0.31). 95 % intervals (Student t, dof 5): prefactor
+// 0.588-1.567, exponent -1.833 to 0.039 (the law's -5/6 inside). Run of 2026-12-20.
+constexpr double kAlpha = 0.960398, kLnAlphaSe = 0.190743, kBeta = -0.897149, kBetaSe = 0.364583;
+constexpr double kSref = 395.165, kSmin = 207.398, kSmax = 1077.49;
+constexpr int kDof = 5;
 // Johnson, Contact Mechanics (1985) sec. 6.2: first yield of a Hertz contact at a peak pressure
 // p0 = 1.60 Y (nu = 0.3; 1.61 at nu = 0.25, 1.58 at nu = 0.5 would need the body's nu, which the
 // factor's spread does not justify).

@@ -81,7 +81,17 @@ Component component(std::string name, std::string doc, char version) {
   return c;
 }
 
+void check_where(const Params& p) {
+  const Value& w = p.value("where");
+  if (!w.is_map())  // anything else would silently mean "every row"
+    throw InputError(w.where(), "where: a mapping {column: value, ...}, got " + w.brief());
+  for (const auto& [col, v] : w.as_map())
+    if (v.is_map() || v.is_list() || v.is_null())
+      throw InputError(v.where(), "where." + col + ": a number or a text, got " + v.brief());
+}
+
 void check_inputs(const Params& p) {
+  check_where(p);
   const Value& v = p.value("inputs");
   if (!v.is_list() || v.as_list().empty())
     throw InputError(v.where(), "inputs: the sampled parameters' names, in the sample's order");

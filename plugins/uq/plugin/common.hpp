@@ -19,7 +19,9 @@ std::vector<std::string> input_columns(const RunContext& ctx, const Table& t, bo
 Table selected_rows(const RunContext& ctx);
 // The `where` parameter's declaration, shared by the components.
 ParamSpec where_param();
-// validate: `inputs` is a non-empty list of names.
+// validate: `where` is a mapping of column names to numbers or texts.
+void check_where(const Params& p);
+// validate: `where`, and `inputs` is a non-empty list of names.
 void check_inputs(const Params& p);
 
 // A component of this library with its name, one-line doc and version (one digit: a new one

@@ -127,6 +127,7 @@ Component statistics() {
                                "The values analysed (and their group), in the "
                                "input's row order")};
   c.run = run_statistics;
+  c.validate = check_where;
   return c;
 }
 

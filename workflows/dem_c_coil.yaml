@@ -13,8 +13,12 @@ doc: >
   horizontal over the coil with the contact values of docs/reproduction.md (e = 0.8, mu = 0.5
   everywhere); vertical_fitted, the magnets' restitution and the walls' restitution and friction
   FITTED to the vertical bottle's speeds (10 trial runs, docs/reproduction.md "Over the C-coil"),
-  and horizontal_fitted, the same values on the horizontal bottle: the prediction.
-  About 3 minutes on 2 cores. Run: maic run workflows/dem_c_coil.yaml -o out
+  and horizontal_fitted, the same values on the horizontal bottle: the prediction. The *_measured
+  nodes repeat vertical/horizontal and the fitted pair with the magnets' moment the thesis reports
+  as measured, 0.52 emu (sec. 4.3.5; its DEM used 0.26). The nodes over the coil write 500 frames
+  per second (the video's rate) for scripts/dem_video_speeds.py, which measures the speeds as the
+  video did (chords over 2-4 frames, magnets at the camera's wall).
+  About 5 minutes on 2 cores. Run: maic run workflows/dem_c_coil.yaml -o out -j 2 -t 2
 seed: 1
 nodes:
   vertical_uniform:
@@ -42,6 +46,7 @@ nodes:
       contact_model: walton_braun
       wall_stiffness: 1000 N/m
       field_mode: loops
+      trajectory_every: 2 ms   # the video's 500 frames per second
       loops: &coil_vertical [{centre: [1.25 cm, 1.25 cm, -1 cm], axis: [0, 0, 1], radius: 2.5 cm}]
       field_strength: 35 mT
       field_point: &floor_vertical [1.25 cm, 1.25 cm, 0 cm]
@@ -58,6 +63,7 @@ nodes:
       contact_model: walton_braun
       wall_stiffness: 1000 N/m
       field_mode: loops
+      trajectory_every: 2 ms   # the video's 500 frames per second
       loops: &coil_horizontal [{centre: [3 cm, 1.25 cm, -1 cm], axis: [0, 0, 1], radius: 2.5 cm}]
       field_strength: 35 mT
       field_point: &floor_horizontal [3 cm, 1.25 cm, 0 cm]
@@ -79,6 +85,7 @@ nodes:
       wall_restitution: 0.95
       wall_friction: 1.0
       field_mode: loops
+      trajectory_every: 2 ms   # the video's 500 frames per second
       loops: *coil_vertical
       field_strength: 35 mT
       field_point: *floor_vertical
@@ -98,6 +105,86 @@ nodes:
       wall_restitution: 0.95
       wall_friction: 1.0
       field_mode: loops
+      trajectory_every: 2 ms   # the video's 500 frames per second
+      loops: *coil_horizontal
+      field_strength: 35 mT
+      field_point: *floor_horizontal
+      frequency: 60 Hz
+      settle: 0 s
+      duration: 1 s
+      time_step: 5 us
+      sample_every: 10 ms
+  # The measured moment (thesis sec. 4.3.5: "0.52 emu (as measured in experiments)"), a priori
+  # contacts as vertical/horizontal
+  vertical_measured:
+    plugin: dem.device
+    params:
+      box: *vertical
+      species: &magnets_measured
+        - {name: magnet, count: 50, radius: 1.18 mm, density: 4.7 g/cm^3,
+           dipole_moment: 0.52 emu, restitution: 0.8, friction: 0.5, stiffness: 1000 N/m}
+      contact_model: walton_braun
+      wall_stiffness: 1000 N/m
+      field_mode: loops
+      trajectory_every: 2 ms
+      loops: *coil_vertical
+      field_strength: 35 mT
+      field_point: *floor_vertical
+      frequency: 60 Hz
+      settle: 0 s
+      duration: 1 s
+      time_step: 5 us
+      sample_every: 10 ms
+  horizontal_measured:
+    plugin: dem.device
+    params:
+      box: *horizontal
+      species: *magnets_measured
+      contact_model: walton_braun
+      wall_stiffness: 1000 N/m
+      field_mode: loops
+      trajectory_every: 2 ms
+      loops: *coil_horizontal
+      field_strength: 35 mT
+      field_point: *floor_horizontal
+      frequency: 60 Hz
+      settle: 0 s
+      duration: 1 s
+      time_step: 5 us
+      sample_every: 10 ms
+  # The measured moment with the contacts FITTED above (on the vertical bottle at 0.26 emu)
+  vertical_measured_fitted:
+    plugin: dem.device
+    params:
+      box: *vertical
+      species: &magnets_measured_fitted
+        - {name: magnet, count: 50, radius: 1.18 mm, density: 4.7 g/cm^3,
+           dipole_moment: 0.52 emu, restitution: 0.95, friction: 0.5, stiffness: 1000 N/m}
+      contact_model: walton_braun
+      wall_stiffness: 1000 N/m
+      wall_restitution: 0.95
+      wall_friction: 1.0
+      field_mode: loops
+      trajectory_every: 2 ms
+      loops: *coil_vertical
+      field_strength: 35 mT
+      field_point: *floor_vertical
+      frequency: 60 Hz
+      settle: 0 s
+      duration: 1 s
+      time_step: 5 us
+      sample_every: 10 ms
+  horizontal_measured_fitted:
+    plugin: dem.device
+    params:
+      box: *horizontal
+      species: *magnets_measured_fitted
+      contact_model: walton_braun
+      wall_stiffness: 1000 N/m
+      wall_restitution: 0.95
+      wall_friction: 1.0
+      field_mode: loops
+      trajectory_every: 2 ms
       loops: *coil_horizontal
       field_strength: 35 mT
       field_point: *floor_horizontal

@@ -26,3 +26,8 @@ foreach(dir contact io template impact md dem coating uq workflows report)
     add_subdirectory(${dir})
   endif()
 endforeach()
+
+# Every shell script parses, including the ones only benchmarks and people run.
+add_test(NAME repo.shell_syntax
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_shell_syntax.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(repo.shell_syntax PROPERTIES LABELS core TIMEOUT 60)

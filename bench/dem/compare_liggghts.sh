@@ -16,8 +16,9 @@
 # SETTLED=file reuses a settled bed (data.small_settled of an earlier run) instead of settling.
 set -euo pipefail
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
-ANCH=${ANCHORS:?set ANCHORS to the folder of the peers' decks and figures (the anchors; see docs/performance.md)}
-BUILD=${BUILD:-$SRC/build}
+ANCH=${ANCHORS:?set ANCHORS to the folder of the decks and figures of the peer codes (the anchors; see docs/performance.md)}
+# an absolute path: the script works in a scratch folder
+BUILD=$(cd "${BUILD:-$SRC/build}" && pwd)
 SETTLE=${SETTLE:-1000000}
 NTIME=${NTIME:-20000}
 NDENSE=${NDENSE:-2000}

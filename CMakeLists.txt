@@ -22,6 +22,24 @@ set(MAIC_INSTALL_REPORT_DIR ${CMAKE_INSTALL_DATADIR}/maic/report)  # `maic repor
 
 add_compile_options(-Wall -Wextra)
 
+# Issue 16: a build under AddressSanitizer and UndefinedBehaviorSanitizer (scripts/test_sanitizers.sh
+# runs the core's tests in it), and libFuzzer targets (tests/fuzz/, clang only). Either
+# instruments everything the build compiles; the Debian libraries (yaml-cpp, HDF5) are not.
+option(MAIC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(MAIC_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+if(MAIC_SANITIZE OR MAIC_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(MAIC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "MAIC_FUZZ needs clang (CXX=clang++-14; apt-get install clang-14 "
+                        "libfuzzer-14-dev)")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)  # coverage feedback in the code under test
+endif()
+
 find_package(yaml-cpp REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
@@ -55,6 +73,9 @@ if(MAIC_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+endif()
+if(MAIC_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()
 if(MAIC_BUILD_BENCH)
   add_subdirectory(bench)

@@ -11,6 +11,7 @@ add_library(maic_core SHARED
   src/hash.cpp
   src/suggest.cpp
   src/hdf5_store.cpp
+  src/seal.cpp
   src/registry.cpp
   src/workflow.cpp
   src/resolve.cpp

@@ -21,6 +21,7 @@
 #include "registry.hpp"
 #include "report_command.hpp"
 #include "resolve.hpp"
+#include "seal.hpp"
 #include "show_command.hpp"
 #ifdef MAIC_WITH_MPI
 #include "mpi_pool.hpp"
@@ -133,10 +134,9 @@ int cmd_plugins(const Common& common, const std::string& show) {
   for (const auto& p : registry.problems()) fmt::print(stderr, "warning: {}\n", p);
   if (show.empty()) {
     if (registry.components().empty()) {
-      fmt::print(stderr, "no plugins found; searched: {}\n",
-                 fmt::join(registry.search_path() |
-                               std::views::transform([](const fs::path& p) { return p.string(); }),
-                           ":"));
+      std::vector<std::string> searched;
+      for (const fs::path& p : registry.search_path()) searched.push_back(p.string());
+      fmt::print(stderr, "no plugins found; searched: {}\n", fmt::join(searched, ":"));
       return 1;
     }
     for (const auto& [name, ref] : registry.components())
@@ -293,6 +293,11 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
   show_sub->add_option("what", show_opts.what, "NODE or NODE.PORT (default: list every port)");
   show_sub->add_option("-n,--rows", show_opts.rows, "Table rows to print (default 20)");
 
+  std::string seal_dir;
+  auto* seal_sub = app.add_subcommand(
+      "seal", "Rewrite the checksum of DIR/results.h5 after changing it on purpose (with h5py)");
+  seal_sub->add_option("dir", seal_dir, "Output directory of `maic run`")->required();
+
   ReportOptions report_opts;
   auto* report = app.add_subcommand(
       "report", "Plot DIR/results.h5 into PNGs and an HTML page (default DIR/report/index.html)");
@@ -317,6 +322,17 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
       return cmd_report(report_opts, cancel);
     }
     if (show_sub->parsed()) return cmd_show(show_opts);
+    if (seal_sub->parsed()) {
+      const fs::path results = fs::path(seal_dir) / "results.h5";
+      try {
+        h5::reseal_file(results);
+      } catch (const Error& e) {  // a file it cannot seal is bad input, as in `maic show`
+        fmt::print(stderr, "error: {}\n", e.what());
+        return 2;
+      }
+      fmt::print("{}: checksum rewritten\n", results.string());
+      return 0;
+    }
 
     std::unique_ptr<Registry> registry;
     Plan plan;

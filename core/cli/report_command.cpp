@@ -14,6 +14,9 @@
 #include <set>
 #include <thread>
 
+#include "maic/errors.hpp"
+#include "seal.hpp"
+
 extern char** environ;
 
 namespace fs = std::filesystem;
@@ -222,6 +225,12 @@ int cmd_report(const ReportOptions& opts, const std::atomic<bool>& cancel) {
   if (!fs::is_regular_file(dir / "results.h5", ec)) {
     fmt::print(stderr, "error: '{}' not found: write it with `maic run FILE -o {}`\n",
                (dir / "results.h5").string(), opts.dir);
+    return 2;
+  }
+  try {  // a damaged file is refused here, before h5py parses it
+    h5::verify_sealed(dir / "results.h5");
+  } catch (const Error& e) {
+    fmt::print(stderr, "error: {}\n", e.what());
     return 2;
   }
 

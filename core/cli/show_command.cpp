@@ -1,7 +1,6 @@
 #include "show_command.hpp"
 
 #include <fmt/format.h>
-#include <hdf5.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -58,27 +57,6 @@ void print_datum(const std::string& name, const Datum& d, std::size_t max_rows) 
     print_table(name, std::get<Table>(d), max_rows);
 }
 
-// The node groups under /nodes, in the file's (alphabetical) order.
-std::vector<std::string> node_names(const fs::path& results) {
-  std::vector<std::string> out;
-  const hid_t f = H5Fopen(results.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (f < 0) throw Error("cannot open '" + results.string() + "'");
-  const hid_t g = H5Gopen2(f, "/nodes", H5P_DEFAULT);
-  if (g >= 0) {
-    H5G_info_t info;
-    if (H5Gget_info(g, &info) >= 0)
-      for (hsize_t i = 0; i < info.nlinks; ++i) {
-        char name[1024];
-        if (H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, name, sizeof name,
-                               H5P_DEFAULT) > 0)
-          out.emplace_back(name);
-      }
-    H5Gclose(g);
-  }
-  H5Fclose(f);
-  return out;
-}
-
 }  // namespace
 
 int cmd_show(const ShowOptions& opts) {
@@ -90,8 +68,8 @@ int cmd_show(const ShowOptions& opts) {
   }
   try {
     if (opts.what.empty()) {
-      for (const auto& node : node_names(results)) {
-        for (const auto& [port, d] : h5::read_node(results, node)) {
+      for (const auto& [node, outputs] : h5::read_nodes(results)) {
+        for (const auto& [port, d] : outputs) {
           if (std::holds_alternative<Scalar>(d))
             print_datum(node + "." + port, d, 0);
           else

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -39,17 +41,9 @@ std::optional<h5::DatumMap> Cache::load(const std::string& key) const {
   if (!enabled()) return std::nullopt;
   fs::path p = entry_path(key);
   std::error_code ec;
-  if (!fs::exists(p, ec)) {
-    // Entries of maic before the binary format (HDF5, no checksum) are still read.
-    fs::path legacy = p;
-    legacy.replace_extension(".h5");
-    if (!fs::exists(legacy, ec)) return std::nullopt;
-    try {
-      return h5::read_entry(legacy, key);
-    } catch (const std::exception&) {
-      return std::nullopt;
-    }
-  }
+  // Entries of maic before the binary format (HDF5, no checksum) are misses: damaged, they
+  // could crash HDF5, and recomputing them is safe.
+  if (!fs::exists(p, ec)) return std::nullopt;
   std::ifstream in(p, std::ios::binary);
   std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::size_t head = kEntryMagic.size() + 2 * 33;  // magic, key and checksum lines
@@ -67,8 +61,8 @@ std::optional<h5::DatumMap> Cache::load(const std::string& key) const {
   }
 }
 
-bool Cache::store(const std::string& key, const h5::DatumMap& outputs) const {
-  if (!enabled()) return false;
+std::string Cache::store(const std::string& key, const h5::DatumMap& outputs) const {
+  if (!enabled()) return "the cache is off";
   try {
     const fs::path p = entry_path(key);
     fs::create_directories(p.parent_path());
@@ -84,15 +78,17 @@ bool Cache::store(const std::string& key, const h5::DatumMap& outputs) const {
       out << kEntryMagic << key << '\n' << checksum << '\n' << w.data();
       out.close();
       if (!out) {
+        const int err = errno;  // what the failed write or close left
         std::error_code ec;
         fs::remove(tmp, ec);
-        return false;
+        return fmt::format("cannot write '{}': {}", tmp.string(),
+                           err ? std::strerror(err) : "write failed");
       }
     }
     fs::rename(tmp, p);
-    return true;
-  } catch (const std::exception&) {
-    return false;
+    return {};
+  } catch (const std::exception& e) {
+    return e.what();
   }
 }
 

@@ -24,8 +24,9 @@ class Cache {
   bool enabled() const { return !dir_.empty(); }
   // The stored outputs, or nothing (absent, unreadable or stale entries are misses).
   std::optional<h5::DatumMap> load(const std::string& key) const;
-  // Best effort: a cache that cannot be written costs a rerun, not the result.
-  bool store(const std::string& key, const h5::DatumMap& outputs) const;
+  // Best effort: a cache that cannot be written costs a rerun, not the result. Returns the
+  // reason it could not be written (a full disk, a permission), empty when it was.
+  std::string store(const std::string& key, const h5::DatumMap& outputs) const;
   std::filesystem::path entry_path(const std::string& key) const;
 
  private:

@@ -63,7 +63,8 @@ void Writer::datums(const h5::DatumMap& m) {
 }
 
 void Reader::take(void* p, std::size_t n) {
-  if (at_ + n > data_.size()) throw Error("truncated data");
+  if (n == 0) return;  // an empty column's data() may be null: memcpy(nullptr, ., 0) is UB
+  if (n > data_.size() - at_) throw Error("truncated data");
   std::memcpy(p, data_.data() + at_, n);
   at_ += n;
 }

@@ -326,7 +326,11 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
           if (cacheable) {  // the warnings of the run travel with the entry
             h5::DatumMap entry = outputs;
             if (!warnings.empty()) entry[kWarningsEntry] = Table().add("warning", warnings);
-            cache.store(key, entry);
+            if (std::string why = cache.store(key, entry); !why.empty()) {
+              warnings.push_back("its outputs were not stored in the cache (" + why +
+                                 "); a rerun computes them again");
+              progress.warn(label, warnings.back());
+            }
           }
         }
       }

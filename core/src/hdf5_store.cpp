@@ -3,9 +3,15 @@
 // names joined by "\n" (an empty string for a zero-column table), because HDF5 lists links by
 // name, not by creation order. Every string is variable-length UTF-8, so h5py reads it as str.
 #include "hdf5_store.hpp"
+#include "seal.hpp"
 
+#include <fcntl.h>
+#include <fmt/format.h>
 #include <hdf5.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
 
 #include <algorithm>
 #include <mutex>
@@ -306,21 +312,57 @@ void write_node_record(Writer& w, hid_t parent, const NodeRecord& n) {
   }
 }
 
-// Writes `file` + ".tmp-<pid>" and renames it into place, so readers never see a partial file.
+// Writes `bytes` to `path`, or throws with the system's reason (ENOSPC, EFBIG, EIO, ...).
+void write_file_bytes(const fs::path& path, const std::string& bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) throw Error("cannot create '" + path.string() + "': " + std::strerror(errno));
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : EIO;
+      ::close(fd);
+      throw Error(fmt::format("cannot write '{}' ({} of {} bytes written): {}", path.string(), done,
+                              bytes.size(), std::strerror(err)));
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  if (::close(fd) != 0)
+    throw Error("cannot close '" + path.string() + "': " + std::strerror(errno));
+}
+
+// Builds the file in memory (HDF5's core driver, no backing store), then writes its bytes to
+// `file` + ".tmp-<pid>" and renames that into place, so readers never see a partial file. HDF5
+// itself never touches the disk: a full disk fails the plain write below with its errno, where
+// a failed flush inside HDF5 left a file open that crashed HDF5's exit handler (issue 16 item
+// 6). A sealed file has a user block with its checksum (seal.hpp).
 template <class Body>
-void write_atomically(const fs::path& file, const char* what, Body&& body) {
+void write_atomically(const fs::path& file, const char* what, bool sealed, Body&& body) {
   fs::path tmp = file;
   tmp += ".tmp-" + std::to_string(::getpid());
   try {
+    std::string image;
     {
       Writer w;
       Plist fcpl(H5Pcreate(H5P_FILE_CREATE), "cannot create property list");
       ok(H5Pset_obj_track_times(fcpl, false), "cannot disable time tracking");  // root group
-      File f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT),
+      if (sealed) ok(H5Pset_userblock(fcpl, kSealBlock), "cannot reserve the user block");
+      Plist fapl(H5Pcreate(H5P_FILE_ACCESS), "cannot create property list");
+      ok(H5Pset_fapl_core(fapl, std::size_t{1} << 20, false), "cannot select the core driver");
+      File f(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, fcpl, fapl),
              ("cannot create '" + tmp.string() + "'").c_str());
       body(w, static_cast<hid_t>(f));
+      ok(H5Fflush(f, H5F_SCOPE_GLOBAL), "cannot flush");
+      const ssize_t size = H5Fget_file_image(f, nullptr, 0);
+      if (size < 0) fail("cannot take the file's image");
+      image.resize(static_cast<std::size_t>(size));
+      if (H5Fget_file_image(f, image.data(), image.size()) != size)
+        fail("cannot take the file's image");
       if (f.close() < 0) fail("cannot close '" + tmp.string() + "'");
     }
+    if (sealed) seal_image(image);
+    write_file_bytes(tmp, image);
     fs::rename(tmp, file);
   } catch (const std::exception& e) {
     std::error_code ignored;
@@ -456,12 +498,20 @@ File open_read(const fs::path& file) {
   return File(H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), "cannot open file");
 }
 
+// A results file is checked against its checksum before HDF5 parses it (seal.hpp).
+File open_results(const fs::path& file) {
+  std::error_code ec;
+  if (!fs::exists(file, ec)) throw Error("no such file");
+  verify_sealed(file);
+  return open_read(file);
+}
+
 }  // namespace
 
 void write_results(const fs::path& file, const std::map<std::string, DatumMap>& outputs,
                    const RunRecord& run) {
   Session session;
-  write_atomically(file, "results file", [&](Writer& w, hid_t f) {
+  write_atomically(file, "results file", true, [&](Writer& w, hid_t f) {
     Group nodes = w.group(f, "nodes");
     for (const auto& [node, datums] : outputs) {
       Group g = w.group(nodes, checked_name(node, "node"));
@@ -489,7 +539,7 @@ void write_results(const fs::path& file, const std::map<std::string, DatumMap>& 
 
 void write_entry(const fs::path& file, const DatumMap& outputs, const std::string& key) {
   Session session;
-  write_atomically(file, "cache entry", [&](Writer& w, hid_t f) {
+  write_atomically(file, "cache entry", false, [&](Writer& w, hid_t f) {
     w.attr(f, "key", key, true);
     for (const auto& [port, datum] : outputs) write_datum(w, f, port, datum);
   });
@@ -507,10 +557,36 @@ DatumMap read_entry(const fs::path& file, const std::string& key) {
   }
 }
 
+std::map<std::string, DatumMap> read_nodes(const fs::path& results) {
+  Session session;
+  try {
+    File f = open_results(results);
+    Group g(H5Gopen2(f, "/nodes", H5P_DEFAULT), "no group '/nodes'");
+    H5G_info_t info;
+    if (H5Gget_info(g, &info) < 0) fail("cannot list", g);
+    std::map<std::string, DatumMap> out;
+    for (hsize_t i = 0; i < info.nlinks; ++i) {
+      auto name_at = [&](char* buf, std::size_t size) {
+        return H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, buf, size, H5P_DEFAULT);
+      };
+      ssize_t len = name_at(nullptr, 0);
+      if (len < 0) fail("cannot list", g);
+      std::string name(len + 1, '\0');
+      if (name_at(name.data(), name.size()) < 0) fail("cannot list", g);
+      name.resize(len);
+      Group node(H5Gopen2(g, name.c_str(), H5P_DEFAULT), "cannot open", g, name);
+      out.emplace(name, read_children(node));
+    }
+    return out;
+  } catch (const std::exception& e) {
+    throw Error("cannot read '" + results.string() + "': " + e.what());
+  }
+}
+
 DatumMap read_node(const fs::path& results, const std::string& node) {
   Session session;
   try {
-    File f = open_read(results);
+    File f = open_results(results);
     std::string path = "/nodes/" + checked_name(node, "node");
     Group g(H5Gopen2(f, path.c_str(), H5P_DEFAULT), ("no group '" + path + "'").c_str());
     return read_children(g);

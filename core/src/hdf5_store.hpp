@@ -82,7 +82,10 @@ void write_entry(const std::filesystem::path& file, const DatumMap& outputs,
 // Throws maic::Error when the file is missing, unreadable or its key differs.
 DatumMap read_entry(const std::filesystem::path& file, const std::string& key);
 
-// Reads every datum under /nodes/<node> of a results file (for tests and `maic report`).
+// Reads every datum under /nodes/<node> of a results file (for tests and `maic show`). The
+// file is checked against its checksum first (seal.hpp): a damaged file is a maic::Error.
 DatumMap read_node(const std::filesystem::path& results, const std::string& node);
+// Every node's data, node name -> port -> datum, the file checked once.
+std::map<std::string, DatumMap> read_nodes(const std::filesystem::path& results);
 
 }  // namespace maic::h5

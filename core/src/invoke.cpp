@@ -27,10 +27,12 @@ std::map<std::string, Datum> invoke(const Component& component, const Value::Map
           fmt::format("{}: input '{}': {}", component.name, port.name, fmt::join(why, "; ")));
     wired[port.name] = &it->second;
   }
-  for (const auto& [name, _] : inputs)
+  for (const auto& entry : inputs) {
+    const std::string& name = entry.first;
     if (std::none_of(component.inputs.begin(), component.inputs.end(),
                      [&](const auto& p) { return p.name == name; }))
       throw Error(fmt::format("{} has no input port '{}'", component.name, name));
+  }
   InstanceContext ctx(component, resolved, std::move(wired), options.seed, options.threads,
                       options.workflow_dir, options.output_dir, component.name, nullptr, nullptr);
   return ctx.run();

@@ -290,8 +290,9 @@ static void expand_sweep(PlanNode& node, const Component& c, Diagnostics& diag) 
                                                c.name, did_you_mean(k, names)));
       continue;
     }
+    const std::string& name = k;  // a lambda cannot capture a structured binding in clang 14
     if (std::any_of(node.decl.params.begin(), node.decl.params.end(),
-                    [&](const auto& kv) { return kv.first == k; }))
+                    [&](const auto& kv) { return kv.first == name; }))
       diag.error(list.key_where(), fmt::format("'{}' is given in both params and sweep", k));
     std::vector<Value> axis;
     for (const auto& v : list.as_list()) {

@@ -92,11 +92,21 @@ struct Factor {
   int exp10 = 0;
   std::array<int, 7> dim{};
 
-  void multiply(const Factor& o, int power) {
+  // False when an exponent would leave +-99 (the largest one a unit may be written with, so
+  // that every dimension's SI unit parses again; found by fuzz_csv: "cPa63s" gave s^-125) or
+  // the power of ten +-9999 (nested powers overflowed int before).
+  [[nodiscard]] bool multiply(const Factor& o, int power) {
     for (int i = 0; i < std::abs(power); ++i)
       mantissa = power > 0 ? mantissa * o.mantissa : mantissa / o.mantissa;
-    exp10 += o.exp10 * power;
-    for (std::size_t i = 0; i < 7; ++i) dim[i] += o.dim[i] * power;
+    const long long e = exp10 + static_cast<long long>(o.exp10) * power;
+    if (e < -9999 || e > 9999) return false;
+    exp10 = static_cast<int>(e);
+    for (std::size_t i = 0; i < 7; ++i) {
+      const long long d = dim[i] + static_cast<long long>(o.dim[i]) * power;
+      if (d < -99 || d > 99) return false;
+      dim[i] = static_cast<int>(d);
+    }
+    return true;
   }
 };
 
@@ -187,7 +197,7 @@ class Parser {
     Factor f = group();
     while (at('/')) {
       ++pos_;
-      f.multiply(group(), -1);
+      if (!f.multiply(group(), -1)) fail("exponent out of range (at most 99)", context_);
     }
     return f;
   }
@@ -202,7 +212,7 @@ class Parser {
       } else if (pos_ == s_.size() || at('/') || at(')')) {
         return f;
       }
-      f.multiply(factor(), 1);
+      if (!f.multiply(factor(), 1)) fail("exponent out of range (at most 99)", context_);
     }
   }
 
@@ -234,7 +244,7 @@ class Parser {
            context_);
     }
     Factor powered;
-    powered.multiply(f, exponent());
+    if (!powered.multiply(f, exponent())) fail("exponent out of range (at most 99)", context_);
     return powered;
   }
 
@@ -284,7 +294,7 @@ Quantity finish(const Factor& f, long double number, std::string_view context) {
   q.value = scale(number * f.mantissa, f.exp10);
   if (!std::isfinite(q.value)) fail("value out of range", context);
   for (std::size_t i = 0; i < 7; ++i) {
-    if (f.dim[i] < -127 || f.dim[i] > 127) fail("exponent out of range", context);
+    if (f.dim[i] < -99 || f.dim[i] > 99) fail("exponent out of range (at most 99)", context);
     q.dimension.exponents[i] = static_cast<std::int8_t>(f.dim[i]);
   }
   return q;

@@ -7,4 +7,6 @@ endif()
 # the trajectory writer (plugin/trajectory.cpp) uses HDF5 directly, under the core's HDF5 lock
 if(TARGET maic_plugin_dem)
   target_link_libraries(maic_plugin_dem PRIVATE HDF5::HDF5)
+  # the checkpoint's checksum (plugin/run_state.cpp)
+  target_link_libraries(maic_plugin_dem PRIVATE PkgConfig::XXHASH)
 endif()

@@ -120,9 +120,18 @@ class Reader {
       return f;
     }
     const std::size_t start = pos_;
-    while (pos_ < s_.size() && s_[pos_] != ',' && !at_eol(pos_)) ++pos_;
+    while (pos_ < s_.size() && s_[pos_] != ',' && !at_eol(pos_)) {
+      if (s_[pos_] == '\r') throw lone_carriage_return();
+      ++pos_;
+    }
     f.text.assign(s_.substr(start, pos_ - start));
     return f;
+  }
+
+  // A CR that does not end a line (CRLF) has no meaning in a CSV file and would not survive a
+  // write and read back (CRLF inside quotes reads as LF; found by fuzz_csv).
+  InputError lone_carriage_return() const {
+    return InputError(here(), "a carriage return (\\r) that is not part of a CRLF line break");
   }
 
   void quoted(Field& f) {
@@ -136,6 +145,9 @@ class Reader {
         ++pos_;
       } else if (c == '\r' && pos_ < s_.size() && s_[pos_] == '\n') {
         continue;  // a CRLF inside quotes is the same line break as an LF
+      } else if (c == '\r') {
+        --pos_;
+        throw lone_carriage_return();
       } else if (c == '\n') {
         new_line();
       }
@@ -193,6 +205,12 @@ struct ColumnBuilder {
 ColumnBuilder parse_header_cell(const Field& f, const std::string& label, std::size_t index) {
   const Location at{label, f.line, f.column};
   const std::string_view cell = trim(f.text);
+  // Only the file's first bytes may be a BOM (skipped by the Reader); one after a comment line
+  // would become an invisible part of a name (found by fuzz_csv)
+  if (cell.find("\xEF\xBB\xBF") != std::string_view::npos)
+    throw InputError(at, "header cell " + quoted_name(cell) +
+                             " holds a byte order mark (U+FEFF, invisible); only the file's "
+                             "first bytes may be one");
   ColumnBuilder c;
   std::string_view unit;
   if (cell.ends_with(']')) {
@@ -211,6 +229,16 @@ ColumnBuilder parse_header_cell(const Field& f, const std::string& label, std::s
   }
   if (c.name.empty())
     throw InputError(at, "column " + std::to_string(index + 1) + " of the header has no name");
+  // A column becomes a dataset of results.h5 (core/src/hdf5_store.cpp): a name it cannot hold
+  // would fail the write after the whole run (issue 16 item 5; control characters found by
+  // fuzz_csv also broke the write-and-read-back round trip)
+  const bool control = std::any_of(c.name.begin(), c.name.end(), [](char ch) {
+    return static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f;
+  });
+  if (control || c.name == "." || c.name.find('/') != std::string::npos)
+    throw InputError(at, "column name " + quoted_name(c.name) +
+                             " cannot be stored in results.h5: no '/', no control characters "
+                             "(tab, newline, ...) and not '.' alone");
   if (c.has_unit) {
     try {
       const Quantity q = parse_unit(unit);
@@ -281,7 +309,9 @@ void put_field(std::string& out, std::string_view s) {
 
 std::string header_cell(const Column& c) {
   if (c.type() == ColumnType::String) return c.name();
-  if (c.unit() == "1" && !c.name().ends_with(']')) return c.name();
+  // A bracket anywhere in the name needs the unit written, or the name would read as one
+  // ("d[um]# note" with unit 1; found by fuzz_csv).
+  if (c.unit() == "1" && c.name().find_first_of("[]") == std::string::npos) return c.name();
   return c.name() + "[" + c.unit() + "]";
 }
 

@@ -538,3 +538,47 @@ TEST(Run, GraphPrintsDot) {
 }
 
 }  // namespace maic::test
+
+namespace maic::test {
+
+// Issue 16 item 6: on a full disk a failed HDF5 close printed an error and maic then died in
+// HDF5's exit handler (SIGSEGV, exit 139), also when only a cache entry failed. The disk is
+// filled here by a file-size limit (ulimit -f, with SIGXFSZ ignored: writes fail with EFBIG as
+// they would with ENOSPC). Now: exit 1 with the system's reason, no results.h5 and no
+// temporary left, a cache entry that did not fit is a counted warning, the entries that did
+// fit are kept and reused by the next run.
+TEST(Run, AFullDiskIsAnErrorNotACrashAndKeepsWhatFits) {
+  ScratchDir d;
+  auto wf = d.write("wf.yaml", R"(maic: 1
+nodes:
+  small: {plugin: testkit.source, params: {rows: 3}}
+  big: {plugin: testkit.source, params: {rows: 200000}}
+)");
+  const fs::path out = d.path() / "out";
+  const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f 200; exec " + std::string(MAIC_EXE) +
+                          " run " + wf.string() + " -o " + out.string() + " -j 1 " + plugins_arg() +
+                          "\" 2>&1";
+  Result r;
+  FILE* p = popen(cmd.c_str(), "r");
+  ASSERT_NE(p, nullptr);
+  std::array<char, 4096> buf{};
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
+  const int st = pclose(p);
+  ASSERT_TRUE(WIFEXITED(st)) << "maic died from a signal\n" << r.out;
+  EXPECT_EQ(WEXITSTATUS(st), 1) << r.out;
+  EXPECT_NE(r.out.find("cannot write results file"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("File too large"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("[big] warning: its outputs were not stored in the cache"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(out / "results.h5"));
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_EQ(e.path().string().find(".tmp-"), std::string::npos) << e.path();
+  // with room again, the small node comes from the cache the full disk left
+  const auto again = maic("run " + wf.string() + " -o " + out.string() + " -j 1 " + plugins_arg());
+  ASSERT_EQ(again.status, 0) << again.out;
+  EXPECT_NE(again.out.find("[small] reused"), std::string::npos) << again.out;
+  EXPECT_TRUE(fs::exists(out / "results.h5"));
+}
+
+}  // namespace maic::test

@@ -417,3 +417,19 @@ TEST(UnitsDimension, SiUnitRoundTripsRandom) {
 }
 
 }  // namespace
+
+// Found by tests/fuzz/fuzz_csv: "cPa63s" parsed to kg^63 m^-63 s^-125, whose SI unit (written by
+// io.write_csv) did not parse again (exponents are at most 99); nested powers overflowed int.
+// Every dimension a unit parses to is now one whose SI unit parses back to it.
+TEST(UnitsSpec, ExponentsStayWithinWhatCanBeWrittenBack) {
+  for (const char* bad :
+       {"cPa63s", "m^50 m^50", "((((m^99)^99)^99)^99)^99", "(m^99)^99", "1/(s^60 s^60)"}) {
+    EXPECT_THROW(maic::parse_unit(bad), maic::UnitError) << bad;
+  }
+  for (const char* good : {"Pa^33", "m^99", "s^-99", "kg m^2 s^-3 A^-1", "(m/s)^2", "mT", "emu"}) {
+    const maic::Quantity q = maic::parse_unit(good);
+    const maic::Quantity back = maic::parse_unit(q.dimension.si_unit());
+    EXPECT_EQ(back.dimension, q.dimension) << good << " -> " << q.dimension.si_unit();
+    EXPECT_EQ(back.value, 1.0) << good;
+  }
+}

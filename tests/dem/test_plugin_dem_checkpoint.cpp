@@ -9,6 +9,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "dem_plugin_support.hpp"
@@ -107,6 +108,34 @@ TEST(DemDeviceCheckpoint, RestartFromTheLastCheckpointGivesTheUninterruptedTable
   } catch (const maic::InputError& e) {
     EXPECT_TRUE(contains(e.message, "is not a dem.device checkpoint")) << e.message;
   }
+  // Issue 16 item 8: a checkpoint with flipped bytes was accepted and the restart differed. A
+  // flip anywhere (the key, the run state, the engine's arrays, the checksum) or a cut is now
+  // an error at restart_from; a format-3 file of an older maic is named as such.
+  std::ifstream in(ckpt, std::ios::binary);
+  const std::string good((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(good.size(), 1000u);
+  const fs::path bad = dir.path() / "bad.checkpoint";
+  auto expect_refused = [&](const std::string& bytes, const char* why, const std::string& what) {
+    std::ofstream(bad, std::ios::binary | std::ios::trunc) << bytes;
+    param(restart, "restart_from") = Value(bad.string());
+    try {
+      run(restart, dir.path());
+      ADD_FAILURE() << what << ": accepted";
+    } catch (const maic::InputError& e) {
+      EXPECT_TRUE(contains(e.message, why)) << what << ": " << e.message;
+    }
+  };
+  for (std::size_t i : {std::size_t{30}, std::size_t{45}, std::size_t{60}, good.size() / 3,
+                        good.size() / 2, good.size() - 1}) {
+    std::string flipped = good;
+    flipped[i] = static_cast<char>(flipped[i] ^ 0x08);
+    expect_refused(flipped, "is damaged", "flip at " + std::to_string(i));
+  }
+  expect_refused(good.substr(0, good.size() - 8), "is damaged", "cut");
+  expect_refused(good.substr(0, 40), "truncated", "header only");
+  std::string old = good;
+  old[27] = '3';
+  expect_refused(old, "older maic (format 3", "format 3");
 }
 
 // positions of frame k of the trajectory file, n x 3

@@ -117,6 +117,61 @@ TEST(Csv, DimensionlessColumnWhoseNameEndsInBracketKeepsItsName) {
   EXPECT_EQ(read_csv_text(write_csv_text(t), "t.csv"), t);
 }
 
+// Found by tests/fuzz/fuzz_csv: a header "d[um]# note[1]" reads as the dimensionless column
+// "d[um]# note"; it was written back without its "[1]" and could not be read again.
+TEST(Csv, DimensionlessColumnWithABracketInsideItsNameRoundTrips) {
+  const Table t = read_csv_text("d[um]# note[1],y\n2,3\n", "t.csv");
+  ASSERT_EQ(t.columns()[0].name(), "d[um]# note");
+  EXPECT_EQ(write_csv_text(t), "d[um]# note[1],y\n2,3\n");
+  EXPECT_EQ(read_csv_text(write_csv_text(t), "again.csv"), t);
+}
+
+// Found by tests/fuzz/fuzz_csv: a BOM after a comment line became an invisible first character
+// of the first column's name (and vanished when the file was written and read again).
+TEST(Csv, AByteOrderMarkAfterTheStartIsAnErrorAtItsCell) {
+  try {
+    read_csv_text("# note\n\xEF\xBB\xBFx,y\n1,2\n", "t.csv");
+    ADD_FAILURE() << "accepted";
+  } catch (const maic::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("t.csv:2:1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("byte order mark"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_csv_text("\xEF\xBB\xBFx,y\n1,2\n", "t.csv").columns()[0].name(), "x");
+}
+
+// A column name results.h5 cannot hold ('/' is HDF5's path separator; control characters,
+// e.g. in a quoted header cell spanning lines, found by fuzz_csv) is an error at its cell,
+// not a failed write after the whole run.
+TEST(Csv, ColumnNamesResultsFilesCannotHoldAreErrorsAtTheirCell) {
+  for (const char* text : {"x,v/v0\n1,2\n", "x,\"a\nb\"\n1,2\n", "x,\"a\x01b\"\n1,2\n",
+                           "x,.\n1,2\n", "x,\"t\tab[m]\"\n1,2\n"}) {
+    try {
+      read_csv_text(text, "t.csv");
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const maic::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("t.csv:1:3"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("cannot be stored in results.h5"), std::string::npos)
+          << e.what();
+    }
+  }
+}
+
+// Found by tests/fuzz/fuzz_csv: a lone CR in a text cell ("a\r\r\n" inside quotes read as
+// "a\r\n", which then read back as "a\n"). A CR that does not end a line is an error at it.
+TEST(Csv, ALoneCarriageReturnIsAnErrorAtItsPlace) {
+  for (const char* text : {"x,y\n1,\"a\r\r\nb\"\n", "x,y\n1,a\rb\n"}) {
+    try {
+      read_csv_text(text, "t.csv");
+      ADD_FAILURE() << "accepted";
+    } catch (const maic::InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("carriage return"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("t.csv:2:"), std::string::npos) << e.what();
+    }
+  }
+  const Table t = read_csv_text("x,y\r\n1,\"a\r\nb\"\r\n", "t.csv");  // CRLF files still read
+  EXPECT_EQ(t.str("y")[0], "a\nb");
+}
+
 TEST(Csv, ConvertsUnitsToSi) {
   const Table t =
       read_csv_text("force[mN],velocity[cm/s],d [ nm ],angle[deg]\n1.5,250,100,180\n", "t.csv");

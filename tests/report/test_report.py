@@ -216,7 +216,14 @@ def step_results(a):
     full = a.work / "full"
     full.mkdir()
     coating_results.write(small / "results.h5", full / "results.h5")
+    seal(a, full)
     print(f"wrote {small}/results.h5 and {full}/results.h5")
+
+
+def seal(a, d):
+    """A results file changed here with h5py gets its checksum rewritten (maic seal), as a user
+    who edits one on purpose would."""
+    run([a.maic, "seal", d], expect=0)
 
 
 def _value(cell):
@@ -503,7 +510,8 @@ def _check_without_coverage_column(a, full):
     if d.exists():
         shutil.rmtree(d)
     d.mkdir()
-    with h5py.File(full / "results.h5") as src, h5py.File(d / "results.h5", "w") as dst:
+    with h5py.File(full / "results.h5") as src, \
+            h5py.File(d / "results.h5", "w", userblock_size=512) as dst:
         for key in ("provenance", "nodes/bonds_shared", "nodes/log"):
             src.copy(src[key], dst, name=key)
         for port in ("bonds", "bond_summary"):
@@ -513,6 +521,7 @@ def _check_without_coverage_column(a, full):
             g.attrs.create("columns", "\n".join(n for n in names.split("\n") if n != "coverage"),
                            dtype=h5py.string_dtype())
             del g["coverage"]
+    seal(a, d)
     run([a.maic, "report", d], expect=0)
     root, kinds = check_page(d / "report")
     for kind in ("vdw_force", "deformation"):
@@ -547,6 +556,7 @@ def _errors(a, d):
     good = d / "good"
     good.mkdir()
     coating_results.write(a.work / "small" / "results.h5", good / "results.h5")
+    seal(a, good)
 
     p = run([a.maic, "report", good, "--python", d / "no-python"], expect=1)
     for word in ("cannot run", "python3-matplotlib", "python3-h5py", "apt-get install"):
@@ -576,11 +586,19 @@ def _errors(a, d):
     bad.mkdir()
     (bad / "results.h5").write_text("not hdf5\n")
     p = run([a.maic, "report", bad], expect=2)
-    check("not a readable HDF5 file" in p.stderr, p.stderr)
+    check("is not an HDF5 file maic can read" in p.stderr, p.stderr)
     other = d / "other"
     other.mkdir()
-    with h5py.File(other / "results.h5", "w") as f:
+    with h5py.File(other / "results.h5", "w") as f:  # no user block: no checksum
         f.create_dataset("x", data=[1.0])
+    p = run([a.maic, "report", other], expect=2)
+    check("has no maic checksum" in p.stderr, p.stderr)
+    p = run([a.maic, "seal", other], expect=2)
+    check("has no user block of 512 bytes" in p.stderr, p.stderr)
+    # HDF5 with a checksum but not a results file: the report's own check
+    with h5py.File(other / "results.h5", "w", userblock_size=512) as f:
+        f.create_dataset("x", data=[1.0])
+    seal(a, other)
     p = run([a.maic, "report", other], expect=2)
     check("not a maic results file" in p.stderr, p.stderr)
     for x in (bad, other):
@@ -596,6 +614,7 @@ def _errors(a, d):
         coating_results._table(g, "number_density", [
             ("time", [0.0, 1.0], "s"), ("species", ["host", "host"], "1"),
             ("cell", [0, 1], "1"), ("fraction", ["half", "half"], "1")])
+    seal(a, odd)
     p = run([a.maic, "report", odd], expect=0)
     check("warning: odd.number_density: cannot plot" in p.stderr, p.stderr)
     root, kinds = check_page(odd / "report")

@@ -1,9 +1,15 @@
-// Checkpoint files of dem.device (run_state.hpp): a header line, the parameter key, the plugin's
-// run state, the granular sums and the engine's own checkpoint (System::save), all binary
-// (engine/binary_io.hpp).
+// Checkpoint files of dem.device (run_state.hpp): a header line, the XXH3-128 of the body and
+// its length, then the body: the parameter key, the plugin's run state, the granular sums and
+// the engine's own checkpoint (System::save), all binary (engine/binary_io.hpp). The checksum
+// makes a damaged checkpoint an error instead of a restart from wrong data (issue 16 item 8: a
+// checkpoint with 8 flipped bytes was accepted and the restarted run differed).
 #include "plugin/run_state.hpp"
 
+#include <xxhash.h>
+
+#include <cstring>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,7 +21,18 @@ namespace maic::dem_plugin {
 namespace {
 
 namespace bin = dem::bin;
-constexpr char kMagic[] = "MAIC dem.device checkpoint 3\n";  // 2: granular dof; 3: mixing
+constexpr char kMagic[] = "MAIC dem.device checkpoint 4\n";  // 3: mixing; 4: checksum
+constexpr char kMagicStem[] = "MAIC dem.device checkpoint ";
+constexpr std::size_t kDigestBytes = 16 + 8;  // XXH3-128 (high, low) and the body's length
+
+std::string digest_of(const std::string& body) {
+  const XXH128_hash_t h = XXH3_128bits(body.data(), body.size());
+  std::ostringstream os(std::ios::binary);
+  bin::write_pod(os, static_cast<std::uint64_t>(h.high64));
+  bin::write_pod(os, static_cast<std::uint64_t>(h.low64));
+  bin::write_pod(os, static_cast<std::uint64_t>(body.size()));
+  return os.str();
+}
 
 void write_nested(std::ostream& os, const std::vector<std::vector<double>>& v) {
   bin::write_pod(os, static_cast<std::uint64_t>(v.size()));
@@ -60,15 +77,40 @@ void read_mixing(std::istream& is, MixingState& m) {
   }
 }
 
+// The body of a checkpoint file after its header, once its length and checksum match.
+std::string checked_body(const std::filesystem::path& file, const Location& where) {
+  std::ifstream in(file, std::ios::binary);
+  if (!in) throw InputError(where, "restart_from: cannot open " + file.string());
+  const std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (in.bad()) throw InputError(where, "restart_from: cannot read " + file.string());
+  const std::size_t head = sizeof kMagic - 1;
+  if (data.compare(0, head, kMagic) != 0) {
+    if (data.compare(0, sizeof kMagicStem - 1, kMagicStem) == 0)
+      throw InputError(where, "restart_from: " + file.string() +
+                                  " is a checkpoint of an older maic (format " +
+                                  data.substr(sizeof kMagicStem - 1, 1) +
+                                  "; this one reads format 4): rerun without restart_from");
+    throw InputError(where, "restart_from: " + file.string() +
+                                " is not a dem.device checkpoint (checkpoint_every writes them)");
+  }
+  if (data.size() < head + kDigestBytes)
+    throw InputError(where, "restart_from: " + file.string() + " is truncated");
+  std::string body = data.substr(head + kDigestBytes);
+  if (digest_of(body) != data.substr(head, kDigestBytes))
+    throw InputError(where, "restart_from: " + file.string() +
+                                " is damaged: its checksum or length does not match its "
+                                "contents (a truncated or altered file); restart from another "
+                                "checkpoint or rerun without restart_from");
+  return body;
+}
+
 }  // namespace
 
 void write_checkpoint(const std::filesystem::path& file, const std::string& key, const RunState& st,
                       const dem::GranularStateAverage& granular, const dem::System& sys) {
   const std::filesystem::path tmp = file.string() + ".tmp";
+  std::ostringstream os(std::ios::binary);
   {
-    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-    if (!os) throw Error("dem.device: cannot write the checkpoint " + tmp.string());
-    os.write(kMagic, sizeof kMagic - 1);
     bin::write_str(os, key);
     bin::write_pod(os, static_cast<std::int64_t>(st.step));
     bin::write_pod(os, static_cast<std::uint64_t>(st.samples.size()));
@@ -89,8 +131,17 @@ void write_checkpoint(const std::filesystem::path& file, const std::string& key,
     write_mixing(os, st.mixing);
     granular.save(os);
     sys.save(os);
-    os.flush();
-    if (!os) throw Error("dem.device: writing the checkpoint " + tmp.string() + " failed");
+  }
+  {
+    const std::string body = os.str();
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw Error("dem.device: cannot write the checkpoint " + tmp.string());
+    out.write(kMagic, sizeof kMagic - 1);
+    const std::string digest = digest_of(body);
+    out.write(digest.data(), static_cast<std::streamsize>(digest.size()));
+    out.write(body.data(), static_cast<std::streamsize>(body.size()));
+    out.flush();
+    if (!out) throw Error("dem.device: writing the checkpoint " + tmp.string() + " failed");
   }
   std::error_code ec;
   std::filesystem::rename(tmp, file, ec);
@@ -101,13 +152,7 @@ void write_checkpoint(const std::filesystem::path& file, const std::string& key,
 void read_checkpoint(const std::filesystem::path& file, const std::string& key,
                      const Location& where, RunState& st, dem::GranularStateAverage& granular,
                      dem::System& sys) {
-  std::ifstream is(file, std::ios::binary);
-  if (!is) throw InputError(where, "restart_from: cannot open " + file.string());
-  std::string magic(sizeof kMagic - 1, '\0');
-  is.read(magic.data(), static_cast<std::streamsize>(magic.size()));
-  if (!is || magic != kMagic)
-    throw InputError(where, "restart_from: " + file.string() +
-                                " is not a dem.device checkpoint (checkpoint_every writes them)");
+  std::istringstream is(checked_body(file, where), std::ios::binary);
   std::string k;
   try {
     bin::read_str(is, k);

@@ -7,7 +7,8 @@
 # unit test of the fix.
 # Usage: scripts/fuzz.sh BUILD SECONDS [target ...]
 #   BUILD: a build with -DMAIC_FUZZ=ON (scripts/test_sanitizers.sh makes build-san)
-#   CI runs 20 s a target; docs/reliability.md reports the hour-long runs (SECONDS=3600).
+#   CI runs 20 s a target; docs/reliability.md reports the hour-long runs
+#   (FUZZ_PARALLEL=1 scripts/fuzz.sh build-san 3600: the four at once).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD=${1:?usage: scripts/fuzz.sh BUILD SECONDS [target ...]}
@@ -46,35 +47,52 @@ if [ -f "$scratch/out/results.h5" ]; then
 fi
 printf '\000' >"$SEEDS/stored/empty"
 
-status=0
-for t in "${TARGETS[@]}"; do
-  bin=$BUILD/tests/fuzz/fuzz_$t
-  [ -x "$bin" ] || { echo "fuzz: $bin missing (configure with -DMAIC_FUZZ=ON)"; exit 2; }
-  corpus=$BUILD/fuzz-corpus/$t
-  artifacts=$BUILD/fuzz-artifacts/$t/
+# One target: its regression inputs, then SECONDS_EACH of fuzzing; returns 1 on a failure.
+fuzz_one() {
+  local t=$1
+  local bin=$BUILD/tests/fuzz/fuzz_$t
+  [ -x "$bin" ] || { echo "fuzz: $bin missing (configure with -DMAIC_FUZZ=ON)"; return 2; }
+  local corpus=$BUILD/fuzz-corpus/$t
+  local artifacts=$BUILD/fuzz-artifacts/$t/
   mkdir -p "$corpus" "$artifacts"
   # first the inputs that once failed (tests/fuzz/regressions/<target>/), each run once
-  reg=(tests/fuzz/regressions/$t/*)
+  local reg=(tests/fuzz/regressions/$t/*)
   if [ -e "${reg[0]}" ]; then
     if ! "$bin" "${reg[@]}" >"$BUILD/fuzz-$t-regressions.log" 2>&1; then
-      status=1
       echo "fuzz: $t: a regression input fails again:"
       tail -30 "$BUILD/fuzz-$t-regressions.log"
-      continue
+      return 1
     fi
     echo "fuzz: $t: ${#reg[@]} regression input(s) pass"
   fi
   echo "fuzz: $t for $SECONDS_EACH s (load $(cut -d' ' -f1-3 /proc/loadavg))"
+  local start=$SECONDS
   if "$bin" -max_total_time="$SECONDS_EACH" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
       -print_final_stats=1 -artifact_prefix="$artifacts" "$corpus" "$SEEDS/$t" \
       >"$BUILD/fuzz-$t.log" 2>&1; then
     grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$BUILD/fuzz-$t.log" |
       tr '\n' ' ' | sed "s/^/fuzz: $t: /"
-    echo " corpus $(find "$corpus" -type f | wc -l) inputs"
+    echo " corpus $(find "$corpus" -type f | wc -l) inputs, $((SECONDS - start)) s wall"
   else
-    status=1
     echo "fuzz: $t FAILED; the input is in $artifacts; the log's end:"
     tail -40 "$BUILD/fuzz-$t.log"
+    return 1
   fi
-done
+}
+
+# FUZZ_PARALLEL=1 runs the targets at the same time (the hour-long runs on a 2-core machine)
+status=0
+if [ "${FUZZ_PARALLEL:-0}" = 1 ]; then
+  pids=()
+  for t in "${TARGETS[@]}"; do
+    fuzz_one "$t" >"$BUILD/fuzz-$t.summary" 2>&1 &
+    pids+=($!)
+  done
+  for i in "${!pids[@]}"; do
+    wait "${pids[$i]}" || status=1
+    cat "$BUILD/fuzz-${TARGETS[$i]}.summary"
+  done
+else
+  for t in "${TARGETS[@]}"; do fuzz_one "$t" || status=1; done
+fi
 exit $status

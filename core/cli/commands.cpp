@@ -406,7 +406,7 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
     RunOutcome outcome = execute(plan, opts, progress, cancel);
     for (const auto& line : outcome.produced) fmt::print("  {}\n", line);
     if (!outcome.summary.empty()) fmt::print(stderr, "{}\n", outcome.summary);
-    fmt::print("results: {}\n", outcome.results.string());
+    if (!outcome.results.empty()) fmt::print("results: {}\n", outcome.results.string());
     return outcome.exit_code;
   } catch (const InputError& e) {
     fmt::print(stderr, "{}\n", e.formatted());

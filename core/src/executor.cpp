@@ -423,6 +423,10 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
         outcome.summary = "error: cannot start a worker thread (the system refused it)";
         return outcome;
       }
+      progress.line(
+          fmt::format("note: the system refused worker threads: {} node instances "
+                      "at a time instead of {} (the results are the same)",
+                      pool.size(), opts.jobs));
       break;
     }
   }

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <thread>
 
@@ -579,6 +580,61 @@ nodes:
   ASSERT_EQ(again.status, 0) << again.out;
   EXPECT_NE(again.out.find("[small] reused"), std::string::npos) << again.out;
   EXPECT_TRUE(fs::exists(out / "results.h5"));
+}
+
+}  // namespace maic::test
+
+namespace maic::test {
+
+// Issue 16 item 11: `-j 1000` under a memory cap ended in "terminate called" (exit 134). When
+// the system refuses a worker thread the run now goes on with the workers it has, says so, and
+// gives the same results; with none at all it fails with a message (exit 1). The refusal is made
+// real by RLIMIT_NPROC, which counts threads but does not bind root: the run is started as the
+// user nobody with `ulimit -u`.
+TEST(Run, RefusedWorkerThreadsDegradeOrFailCleanly) {
+  if (::geteuid() != 0 || std::system("id nobody > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "needs root and the user nobody to set a thread limit that binds";
+  ScratchDir d;
+  fs::permissions(d.path(), fs::perms::all);
+  auto wf = d.write("wf.yaml", R"(maic: 1
+nodes:
+  a: {plugin: testkit.slow, params: {steps: 5, pause: 20 ms}}
+  b: {plugin: testkit.slow, params: {steps: 5, pause: 20 ms}}
+  c: {plugin: testkit.slow, params: {steps: 5, pause: 20 ms}}
+)");
+  auto run_as_nobody = [&](int nproc, const std::string& out) {
+    const std::string cmd = "su nobody -s /bin/bash -c \"ulimit -u " + std::to_string(nproc) +
+                            "; exec " + std::string(MAIC_EXE) + " run " + wf.string() + " -o " +
+                            (d.path() / out).string() + " -j 8 " + plugins_arg() + "\" 2>&1";
+    Result r;
+    FILE* p = popen(cmd.c_str(), "r");
+    std::array<char, 4096> buf{};
+    while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
+    const int st = pclose(p);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+    return r;
+  };
+  // the main thread and one worker: the second worker is refused
+  const Result some = run_as_nobody(2, "some");
+  EXPECT_EQ(some.status, 0) << some.out;
+  EXPECT_NE(some.out.find("note: the system refused worker threads: 1 node instances at a time "
+                          "instead of 8"),
+            std::string::npos)
+      << some.out;
+  const Result all =
+      maic("run " + wf.string() + " -o " + (d.path() / "all").string() + " -j 8 " + plugins_arg());
+  ASSERT_EQ(all.status, 0) << all.out;
+  for (const char* node : {"a", "b", "c"})
+    EXPECT_EQ(h5::read_node(d.path() / "some" / "results.h5", node),
+              h5::read_node(d.path() / "all" / "results.h5", node))
+        << node;
+  // no worker at all
+  const Result none = run_as_nobody(1, "none");
+  EXPECT_EQ(none.status, 1) << none.out;
+  EXPECT_NE(none.out.find("error: cannot start a worker thread (the system refused it)"),
+            std::string::npos)
+      << none.out;
+  EXPECT_EQ(none.out.find("terminate called"), std::string::npos) << none.out;
 }
 
 }  // namespace maic::test

@@ -474,10 +474,11 @@ Datum read_datum(hid_t parent, const std::string& name) {
   return table;
 }
 
-DatumMap read_children(hid_t group) {
+// The names of a group's links, in HDF5's name order.
+std::vector<std::string> child_names(hid_t group) {
   H5G_info_t info;
   ok(H5Gget_info(group, &info), "cannot list", group);
-  DatumMap out;
+  std::vector<std::string> names;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
     auto name_at = [&](char* buf, std::size_t size) {
       return H5Lget_name_by_idx(group, ".", H5_INDEX_NAME, H5_ITER_INC, i, buf, size, H5P_DEFAULT);
@@ -487,8 +488,14 @@ DatumMap read_children(hid_t group) {
     std::string name(len + 1, '\0');
     if (name_at(name.data(), name.size()) < 0) fail("cannot list", group);
     name.resize(len);
-    out.emplace(name, read_datum(group, name));
+    names.push_back(std::move(name));
   }
+  return names;
+}
+
+DatumMap read_children(hid_t group) {
+  DatumMap out;
+  for (const std::string& name : child_names(group)) out.emplace(name, read_datum(group, name));
   return out;
 }
 
@@ -562,18 +569,8 @@ std::map<std::string, DatumMap> read_nodes(const fs::path& results) {
   try {
     File f = open_results(results);
     Group g(H5Gopen2(f, "/nodes", H5P_DEFAULT), "no group '/nodes'");
-    H5G_info_t info;
-    if (H5Gget_info(g, &info) < 0) fail("cannot list", g);
     std::map<std::string, DatumMap> out;
-    for (hsize_t i = 0; i < info.nlinks; ++i) {
-      auto name_at = [&](char* buf, std::size_t size) {
-        return H5Lget_name_by_idx(g, ".", H5_INDEX_NAME, H5_ITER_INC, i, buf, size, H5P_DEFAULT);
-      };
-      ssize_t len = name_at(nullptr, 0);
-      if (len < 0) fail("cannot list", g);
-      std::string name(len + 1, '\0');
-      if (name_at(name.data(), name.size()) < 0) fail("cannot list", g);
-      name.resize(len);
+    for (const std::string& name : child_names(g)) {
       Group node(H5Gopen2(g, name.c_str(), H5P_DEFAULT), "cannot open", g, name);
       out.emplace(name, read_children(node));
     }

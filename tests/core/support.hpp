@@ -25,9 +25,9 @@ inline std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-// Runs `maic <args>` with stderr merged into stdout; returns its exit status.
-inline Result maic(const std::string& args, const std::string& env = {}) {
-  std::string cmd = env + (env.empty() ? "" : " ") + std::string(MAIC_EXE) + " " + args + " 2>&1";
+// Runs a shell command with stderr merged into stdout; status -1 when it died from a signal.
+inline Result shell(const std::string& command) {
+  const std::string cmd = command + " 2>&1";
   Result r;
   FILE* p = popen(cmd.c_str(), "r");
   if (!p) return r;
@@ -36,6 +36,11 @@ inline Result maic(const std::string& args, const std::string& env = {}) {
   int st = pclose(p);
   r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
   return r;
+}
+
+// Runs `maic <args>` with stderr merged into stdout; returns its exit status.
+inline Result maic(const std::string& args, const std::string& env = {}) {
+  return shell(env + (env.empty() ? "" : " ") + std::string(MAIC_EXE) + " " + args);
 }
 
 inline std::string plugins_arg() {

@@ -558,15 +558,10 @@ nodes:
   const fs::path out = d.path() / "out";
   const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f 200; exec " + std::string(MAIC_EXE) +
                           " run " + wf.string() + " -o " + out.string() + " -j 1 " + plugins_arg() +
-                          "\" 2>&1";
-  Result r;
-  FILE* p = popen(cmd.c_str(), "r");
-  ASSERT_NE(p, nullptr);
-  std::array<char, 4096> buf{};
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
-  const int st = pclose(p);
-  ASSERT_TRUE(WIFEXITED(st)) << "maic died from a signal\n" << r.out;
-  EXPECT_EQ(WEXITSTATUS(st), 1) << r.out;
+                          "\"";
+  const Result r = shell(cmd);
+  ASSERT_NE(r.status, -1) << "maic died from a signal\n" << r.out;
+  EXPECT_EQ(r.status, 1) << r.out;
   EXPECT_NE(r.out.find("cannot write results file"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("File too large"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("[big] warning: its outputs were not stored in the cache"),
@@ -605,14 +600,8 @@ nodes:
   auto run_as_nobody = [&](int nproc, const std::string& out) {
     const std::string cmd = "su nobody -s /bin/bash -c \"ulimit -u " + std::to_string(nproc) +
                             "; exec " + std::string(MAIC_EXE) + " run " + wf.string() + " -o " +
-                            (d.path() / out).string() + " -j 8 " + plugins_arg() + "\" 2>&1";
-    Result r;
-    FILE* p = popen(cmd.c_str(), "r");
-    std::array<char, 4096> buf{};
-    while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) r.out.append(buf.data(), n);
-    const int st = pclose(p);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
-    return r;
+                            (d.path() / out).string() + " -j 8 " + plugins_arg() + "\"";
+    return shell(cmd);
   };
   // the main thread and one worker: the second worker is refused
   const Result some = run_as_nobody(2, "some");

@@ -2,8 +2,6 @@
 // only after its checksum matched, but decoded defensively) and a results file (seal.hpp, then
 // HDF5). Any bytes: data or a maic::Error. The first byte picks the reader so that one corpus
 // serves both.
-#include <unistd.h>
-
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -12,20 +10,7 @@
 #include "datum_bytes.hpp"
 #include "hdf5_store.hpp"
 #include "maic/errors.hpp"
-
-namespace {
-
-const std::filesystem::path& scratch() {
-  static const std::filesystem::path p = [] {
-    std::filesystem::path dir = std::filesystem::exists("/dev/shm")
-                                    ? std::filesystem::path("/dev/shm")
-                                    : std::filesystem::temp_directory_path();
-    return dir / ("maic-fuzz-results-" + std::to_string(::getpid()) + ".h5");
-  }();
-  return p;
-}
-
-}  // namespace
+#include "scratch_file.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size == 0) return 0;
@@ -35,11 +20,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       maic::bytes::Reader r(rest);
       r.datums();
     } else {
-      {
-        std::ofstream out(scratch(), std::ios::binary | std::ios::trunc);
-        out.write(rest.data(), static_cast<std::streamsize>(rest.size()));
-      }
-      maic::h5::read_nodes(scratch());
+      maic::h5::read_nodes(maic::fuzz::write_scratch("results.h5", rest.data(), rest.size()));
     }
   } catch (const maic::Error&) {
   }

@@ -21,7 +21,10 @@ foreach(step page errors render)
                        LABELS report ENVIRONMENT ${env} TIMEOUT 180)
 endforeach()
 add_test(NAME report.any_workflow COMMAND ${driver} any_workflow)
-set_tests_properties(report.any_workflow PROPERTIES LABELS report ENVIRONMENT ${env} TIMEOUT 180)
+# after report.results: that step empties the work folder any_workflow writes into (run side by
+# side, it deleted any_workflow's output now and then)
+set_tests_properties(report.any_workflow PROPERTIES FIXTURES_REQUIRED report_results
+                     LABELS report ENVIRONMENT ${env} TIMEOUT 180)
 # Installs the whole build into a scratch prefix, like install.out_of_tree: runs alone.
 add_test(NAME report.installed COMMAND ${driver} --build ${PROJECT_BINARY_DIR} installed)
 set_tests_properties(report.installed PROPERTIES FIXTURES_REQUIRED report_results

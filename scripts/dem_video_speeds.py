@@ -9,7 +9,7 @@ This script applies the video's measurement to the trajectory of each dem.device
 wrote one (trajectory_every: 2 ms, as in workflows/dem_c_coil.yaml), so the two can be compared
 like with like, and prints the experiment's means with their standard errors.
 
-Usage: scripts/dem_video_speeds.py OUT [--from 0.2] [--wall-gap 0.2e-3]
+Usage: scripts/dem_video_speeds.py OUT [--from 0.2] [--wall-gap 0.5e-3]
 OUT is the output folder of maic run; every OUT/<node>.trajectory.h5 is read.
 """
 import argparse

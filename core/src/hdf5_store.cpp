@@ -336,7 +336,9 @@ void write_file_bytes(const fs::path& path, const std::string& bytes) {
 // `file` + ".tmp-<pid>" and renames that into place, so readers never see a partial file. HDF5
 // itself never touches the disk: a full disk fails the plain write below with its errno, where
 // a failed flush inside HDF5 left a file open that crashed HDF5's exit handler (issue 16 item
-// 6). A sealed file has a user block with its checksum (seal.hpp).
+// 6). The price: while it is written the file is held in memory twice (HDF5's image and the
+// copy taken from it), e.g. 40 MB for a 20 MB results file. A sealed file has a user block with
+// its checksum (seal.hpp).
 template <class Body>
 void write_atomically(const fs::path& file, const char* what, bool sealed, Body&& body) {
   fs::path tmp = file;

@@ -18,7 +18,13 @@ doc: >
   as measured, 0.52 emu (sec. 4.3.5; its DEM used 0.26). The nodes over the coil write 500 frames
   per second (the video's rate) for scripts/dem_video_speeds.py, which measures the speeds as the
   video did (chords over 2-4 frames, magnets at the camera's wall).
-  About 5 minutes on 2 cores. Run: maic run workflows/dem_c_coil.yaml -o out -j 2 -t 2
+  The *_c_core nodes replace the flat coil by the two poles of a C-shaped core (an electromagnet
+  whose flux leaves one pole face and returns into the other, so the field above the gap arches
+  from vertical over a pole to horizontal over the gap): two loops of 1 cm radius, 3 cm apart
+  along x (the horizontal bottle lies along the pole line), 0.5 cm below the floor, in opposite phase, scaled to 35 mT at
+  the floor's centre; the measured moment and the fitted contacts (the geometry is our choice,
+  not a fit: docs/reproduction.md "Over the C-coil").
+  About 6 minutes on 2 cores. Run: maic run workflows/dem_c_coil.yaml -o out -j 2 -t 2
 seed: 1
 nodes:
   vertical_uniform:
@@ -186,6 +192,47 @@ nodes:
       field_mode: loops
       trajectory_every: 2 ms
       loops: *coil_horizontal
+      field_strength: 35 mT
+      field_point: *floor_horizontal
+      frequency: 60 Hz
+      settle: 0 s
+      duration: 1 s
+      time_step: 5 us
+      sample_every: 10 ms
+  # The C-core's two poles (opposite phase) under the bottle's floor, along its long axis
+  vertical_c_core:
+    plugin: dem.device
+    params:
+      box: *vertical
+      species: *magnets_measured_fitted
+      contact_model: walton_braun
+      wall_stiffness: 1000 N/m
+      wall_restitution: 0.95
+      wall_friction: 1.0
+      field_mode: loops
+      trajectory_every: 2 ms
+      loops: [{centre: [-0.25 cm, 1.25 cm, -0.5 cm], axis: [0, 0, 1], radius: 1 cm},
+              {centre: [2.75 cm, 1.25 cm, -0.5 cm], axis: [0, 0, 1], radius: 1 cm, phase: 180 deg}]
+      field_strength: 35 mT
+      field_point: *floor_vertical
+      frequency: 60 Hz
+      settle: 0 s
+      duration: 1 s
+      time_step: 5 us
+      sample_every: 10 ms
+  horizontal_c_core:
+    plugin: dem.device
+    params:
+      box: *horizontal
+      species: *magnets_measured_fitted
+      contact_model: walton_braun
+      wall_stiffness: 1000 N/m
+      wall_restitution: 0.95
+      wall_friction: 1.0
+      field_mode: loops
+      trajectory_every: 2 ms
+      loops: [{centre: [1.5 cm, 1.25 cm, -0.5 cm], axis: [0, 0, 1], radius: 1 cm},
+              {centre: [4.5 cm, 1.25 cm, -0.5 cm], axis: [0, 0, 1], radius: 1 cm, phase: 180 deg}]
       field_strength: 35 mT
       field_point: *floor_horizontal
       frequency: 60 Hz

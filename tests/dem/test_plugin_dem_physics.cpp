@@ -247,8 +247,8 @@ TEST(DemDevicePluginPhysics, MagnetFollowsASlowRotatingFieldAndSlipsBehindAFastO
 // instead of a current, in every mode; the `field` table has the amplitude at the centre and on
 // the mid-plane. For the infinite solenoid the current is B / (mu0 N); for the finite one the
 // table's centre value is the requested 35 mT and the field falls toward the coil's ends. A
-// current given too, field_strength without a field, and a loops mode without loops are errors
-// at the parameter.
+// current given too, field_strength without a field, a loops mode without loops and a
+// field_point on a loop's wire are errors at the parameter.
 TEST(DemDevicePluginPhysics, FieldStrengthSetsTheCurrentAndTheFieldTableShowsIt) {
   const Value::Map magnet{{"name", Value("magnet")},        {"count", Value(1)},
                           {"radius", Value(1.18e-3)},       {"density", Value(4700.0)},
@@ -310,6 +310,25 @@ TEST(DemDevicePluginPhysics, FieldStrengthSetsTheCurrentAndTheFieldTableShowsIt)
   EXPECT_NE(error(params("off")).find("field_strength: field_mode is off"), std::string::npos);
   EXPECT_NE(error(params("loops")).find("loops: field_mode loops needs at least one loop"),
             std::string::npos);
+  // a loop (axis x, 1 cm radius) whose wire passes 5 um into the box's floor, and one that only
+  // touches it from below (allowed); a field_point on a wire (the floor's centre)
+  auto loop_below = [&](double z) {
+    Value::Map p = params("loops");
+    const Value::List centre{Value(0.0125), Value(0.0125), Value(z)};
+    const Value::List axis{Value(1.0), Value(0.0), Value(0.0)};
+    param(p, "loops") = Value(Value::List{Value(
+        Value::Map{{"centre", Value(centre)}, {"axis", Value(axis)}, {"radius", Value("1 cm")}})});
+    return p;
+  };
+  const std::string through = error(loop_below(-0.01 + 5e-6));
+  EXPECT_NE(through.find("loops[0]: the loop's wire passes through the container"),
+            std::string::npos)
+      << through;
+  Value::Map touching = loop_below(-0.01);
+  EXPECT_EQ(error(touching), "no error");
+  param(touching, "field_point") = Value(Value::List{Value(0.0125), Value(0.0125), Value(0.0)});
+  const std::string on_wire = error(touching);
+  EXPECT_NE(on_wire.find("field_point: on the wire of loops[0]"), std::string::npos) << on_wire;
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Geometry>
+
 #include "engine/magnetics.hpp"
 #include "maic/errors.hpp"
 #include "plugin/parse.hpp"
@@ -26,6 +28,27 @@ Eigen::Vector3d unit_axis(const Value& v, const std::string& at) {
 Eigen::Vector3d point_or_centre(const Params& p, const char* name, const Eigen::Vector3d& box) {
   const Value& v = p.value(name);
   return v.is_null() ? Eigen::Vector3d(0.5 * box) : vector3_value(v, name, dim::length);
+}
+
+// The distance from x to loop l's wire, the circle of l.radius about l.centre in the plane
+// normal to l.axis [m]; the field diverges as it goes to zero.
+double wire_distance(const dem::CurrentLoop& l, const Eigen::Vector3d& x) {
+  const Eigen::Vector3d r = x - l.centre;
+  const double along = r.dot(l.axis);
+  return std::hypot(along, (r - along * l.axis).norm() - l.radius);
+}
+
+// Whether loop l's wire passes through the open box (0, box): a particle could then sit on it,
+// where force and torque are infinite. The circle is sampled every 0.1 degree, which misses at
+// most a dip of radius * 4e-7 into the box, far below any particle's radius.
+bool wire_in_box(const dem::CurrentLoop& l, const Eigen::Vector3d& box) {
+  Eigen::Vector3d u = l.axis.unitOrthogonal(), v = l.axis.cross(u);
+  for (int k = 0; k < 3600; ++k) {
+    const double phi = 2.0 * std::numbers::pi * k / 3600.0;
+    const Eigen::Vector3d x = l.centre + l.radius * (std::cos(phi) * u + std::sin(phi) * v);
+    if ((x.array() > 0.0).all() && (x.array() < box.array()).all()) return true;
+  }
+  return false;
 }
 
 std::vector<dem::CurrentLoop> parse_loops(const Value& tree, const Eigen::Vector3d& box) {
@@ -55,6 +78,10 @@ std::vector<dem::CurrentLoop> parse_loops(const Value& tree, const Eigen::Vector
     check(l.turns > 0 && std::isfinite(l.turns), item, at, "turns", "(0, inf)", l.turns);
     l.phase = si_field(item, at, "phase", dim::none, false, 0.0);
     check(std::isfinite(l.phase), item, at, "phase", "a finite angle [rad]", l.phase);
+    if (wire_in_box(l, box))
+      throw InputError(item.where(), at + ": the loop's wire passes through the container (box), "
+                                          "where a particle would meet an infinite field; move "
+                                          "the loop outside the box or around it");
     loops.push_back(l);
   }
   return loops;
@@ -166,7 +193,16 @@ dem::FieldParams field_params(const Params& p, const Eigen::Vector3d& box) {
                            " needs turns_per_metre > 0 (the current is derived from it)");
     dem::FieldParams unit = f;
     unit.current = 1.0;
-    const double per_amp = dem::ExternalField(unit).peak(point_or_centre(p, "field_point", box));
+    const Eigen::Vector3d at = point_or_centre(p, "field_point", box);
+    for (std::size_t k = 0; f.mode == dem::FieldMode::Loops && k < f.loops.size(); ++k)
+      if (wire_distance(f.loops[k], at) < 1e-6 * f.loops[k].radius)
+        throw InputError(p.value("field_point").where(),
+                         "field_point: on the wire of loops[" + std::to_string(k) +
+                             "], where the field is infinite; field_strength cannot be set there");
+    const double per_amp = dem::ExternalField(unit).peak(at);
+    if (!std::isfinite(per_amp))
+      throw InputError(p.value("field_point").where(),
+                       "field_point: the field is not finite there; field_strength cannot be set");
     if (!(per_amp > 0.0))
       throw InputError(p.value("field_point").where(),
                        "field_point: the field is zero there; field_strength cannot be set");

@@ -1,5 +1,5 @@
 # maic_physics_plugin(<name> [OPENMP] [ENGINE_LINK <libs>...])
-# The layout every physics plugin folder follows (ARCHITECTURE.md): engine/*.cpp become the
+# The layout every physics plugin folder follows (docs/architecture.md): engine/*.cpp become the
 # static library maic_<name>_engine (plain C++, no framework includes, testable alone), and,
 # once plugin.cpp exists, plugin.cpp + plugin/*.cpp become the module <name>.so on the core API.
 function(maic_physics_plugin name)

@@ -11,6 +11,7 @@ PACKAGES=(
   libgtest-dev googletest libbenchmark-dev libcli11-dev libfmt-dev libspdlog-dev libxxhash-dev
   libopenmpi-dev openmpi-bin  # mpirun -np N maic run (issue 7) and its tests
   python3 python3-numpy python3-matplotlib python3-h5py chromium  # maic report and its render test
+  graphviz  # dot: maic graph FILE | dot -Tpng > dag.png
 )
 
 missing=()

@@ -10,7 +10,7 @@ doc: >
   Run: maic run workflows/impact_chapter3.yaml -o out
   At 0.001 m/s every impact is below psi = 1.14e-3 m/s, so with the corrected formulas r_p and
   H_p are zero at every guest radius; the curves of Figs 3.6 and 3.7 come from the thesis's
-  squared negative root (ERRATA I16), which the `thesis` sweep reproduces (with warnings).
+  squared negative root (docs/errata.md I16), which the `thesis` sweep reproduces (with warnings).
 seed: 1
 nodes:
   # Section 3.2: alumina 100 nm on PMMA 100 um at 1 mm/s, yield 15 MPa (the softer, PMMA).

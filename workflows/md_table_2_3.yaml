@@ -4,7 +4,7 @@ doc: >
   Thesis chapter 2 with md.collision: Table 2.3's binding energies (epsilon, epsilon/5,
   epsilon/10, epsilon/100) swept at the base velocity, and the qualitative findings of sec. 2.1.2
   (head-on sticks at the base velocity; offset 0.75 D separates at 10x; offset 1.2 D passes at
-  10x). Base velocity: the thesis's 1.816e11 read as sigma/s = 62.5 m/s (ERRATA 5, I6). The
+  10x). Base velocity: the thesis's 1.816e11 read as sigma/s = 62.5 m/s (docs/errata.md 5, I6). The
   default size is 152 molecules per particle to keep the run affordable (minutes on 2 cores);
   the thesis's size is `molecules: 336` (the alternative in each node's comment).
   Run: maic run workflows/md_table_2_3.yaml -o out
@@ -35,7 +35,7 @@ nodes:
       offset: 0.75
       velocity: 625 m/s
   # Sec. 2.1.2.6: offset 1.2 D at 10x passes (with a 2.5 sigma cutoff, 1.2 D is at the edge of
-  # the interaction range: NOTES "MD").
+  # the interaction range: docs/modelling-notes.md "MD").
   offset_12_fast:
     plugin: md.collision
     params:

@@ -5,7 +5,7 @@ doc: >
   epsilon/10 and epsilon/100 (argon, Table 2.1; sigma and m fixed) for the six particle sizes of
   sec. 2.1 (152, 240, 312, 336, 532 and 1004 molecules per particle).
   base_velocity: the outcome of a head-on collision at the base velocity, the thesis's 1.816e11
-  read as sigma/s = 62.5 m/s (ERRATA 5, I6), for every size and epsilon; its adhesion table
+  read as sigma/s = 62.5 m/s (docs/errata.md 5, I6), for every size and epsilon; its adhesion table
   puts the final neck next to the JKR zero-load estimate of each size.
   v_crit: the critical velocity for the 336-molecule particles (the size of sec. 2.1.2) at the
   offset at which the thesis saw separation at 10x the base velocity, 0.75 D, for each epsilon,

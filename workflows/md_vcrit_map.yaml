@@ -6,7 +6,7 @@ doc: >
   behind the thesis's sec. 2.1.2 findings (offset collisions separate at high velocity, head-on
   ones stick) and the sticking criterion of the coating model. Each cell bisects on the impact
   velocity for 3 equilibration seeds to 5 % and reports the mean, the band of the seeds' final
-  brackets and the spread of their v_crit (NOTES "MD": v_crit is a band of about +-5 %, so one
+  brackets and the spread of their v_crit (docs/modelling-notes.md "MD": v_crit is a band of about +-5 %, so one
   seed is not enough). Offsets are fractions of D = 2 R_max + sigma; with the 2.5 sigma cutoff
   the particles stop interacting beyond about 1.07 D, so the thesis's 1.2 D is out of range
   here. Head-on (offset 0) collisions of these cold particles coalesce until they fragment, which

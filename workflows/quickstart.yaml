@@ -1,9 +1,10 @@
 maic: 1
 name: quickstart-collision-log
 doc: >
-  The default job until the physics plugins land: read a collision log written in mixed units
-  (as exported by another DEM code), check it against the shared `collisions` columns, and write
-  it back in SI. Run: maic run workflows/quickstart.yaml -o out
+  The smallest workflow, for a first run of the io plugin: read a collision log written in mixed
+  units (as exported by another DEM code), check it against the shared `collisions` columns, and
+  write it back in SI. The main job (the coating prediction) is workflows/maic_pmma_alumina.yaml.
+  Run: maic run workflows/quickstart.yaml -o out
 seed: 1
 nodes:
   log:

@@ -1,7 +1,7 @@
 maic: 1
 name: stiffness-study
 doc: >
-  Does the coating prediction depend on the DEM's spring stiffness (issue 8, ERRATA I40)? The
+  Does the coating prediction depend on the DEM's spring stiffness (issue 8, docs/errata.md I40)? The
   end-to-end chain of workflows/maic_pmma_alumina.yaml (16 magnets and 400 PMMA hosts in an
   eighth of the thesis's box, 50 ms of settling, 50 ms of field) with Hertz-Mindlin contacts at
   three stiffnesses spanning a factor of 100 (Young's moduli 5, 50 and 500 MPa for every species

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Our DEM engine (Hertz–Mindlin, LIGGGHTS damping form; bench/dem/dem_bench.cpp) vs LIGGGHTS 3.8
-# (Debian `liggghts`, deck anchors/dem/in.dem_liggghts) on contact-dominated, non-magnetic beds:
+# (Debian `liggghts`, deck bench/dem/decks/in.dem_liggghts) on contact-dominated, non-magnetic beds:
 #   small_settled: the 1050 spheres of the thesis mixture (50 x 2.36 mm at 4700 + 1000 x 200 um
 #                  at 1190 in 2.5 x 2.5 x 6 cm) settled at rest by our engine for SETTLE steps and
 #                  written to a data file, from which BOTH codes time NTIME steps;
@@ -16,7 +16,7 @@
 # SETTLED=file reuses a settled bed (data.small_settled of an earlier run) instead of settling.
 set -euo pipefail
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
-ANCH=${ANCHORS:?set ANCHORS to the folder of the decks and figures of the peer codes (the anchors; see docs/performance.md)}
+DECKS=$SRC/bench/dem/decks
 # an absolute path: the script works in a scratch folder
 BUILD=$(cd "${BUILD:-$SRC/build}" && pwd)
 SETTLE=${SETTLE:-1000000}
@@ -26,10 +26,10 @@ N50K=${N50K:-500}
 REPS=${REPS:-3}
 WORK=$(mktemp -d /tmp/dem-vs-liggghts.XXXXXX)
 cd "$WORK"
-cp "$ANCH/tools/gen_dem.py" "$ANCH/dem/in.dem_liggghts" .
-python3 gen_dem.py --out data.dem_small >/dev/null
-python3 gen_dem.py --out data.dem_dense --sc 25,25,32 --lz 0.012 >/dev/null
-python3 gen_dem.py --out data.dem_50k --sc 50,50,20 --lz 0.0045 >/dev/null
+cp "$DECKS/gen_packing.py" "$DECKS/in.dem_liggghts" .
+python3 gen_packing.py --out data.dem_small >/dev/null
+python3 gen_packing.py --out data.dem_dense --sc 25,25,32 --lz 0.012 >/dev/null
+python3 gen_packing.py --out data.dem_50k --sc 50,50,20 --lz 0.0045 >/dev/null
 # 'lost ignore': LIGGGHTS may lose a small sphere through a wall in the first settling steps
 sed -e 's/lost error/lost ignore/' in.dem_liggghts >in.bench
 

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Side-by-side: maic MD engine vs LAMMPS (Debian `lammps`, /usr/bin/lmp) on the anchor systems
-# (the anchors' md decks, DECKS; rc 2.5, skin 0.3, dt 0.005, NVE), 1 and 2 threads / MPI ranks.
-# Usage: bench/md/compare_lammps.sh [path/to/maic_bench_md]   (QUICK=1: 1/10 of the steps)
+# (decks in bench/md/decks; rc 2.5, skin 0.3, dt 0.005, NVE), 1 and 2 threads / MPI ranks.
+# Usage: bench/md/compare_lammps.sh [path/to/maic_bench_md] (default: build/bench/md/maic_bench_md)   (QUICK=1: 1/10 of the steps)
 # REPEAT=n (default 3): each case runs n times, maic and LAMMPS interleaved; medians are printed.
 set -euo pipefail
-BENCH=${1:-/tmp/md-build/bench/md/maic_bench_md}
-DECKS=${DECKS:?set DECKS to the folder of the anchor LAMMPS decks (see docs/performance.md)}
+SRC=$(cd "$(dirname "$0")/../.." && pwd)
+BENCH=${1:-$SRC/build/bench/md/maic_bench_md}
+DECKS=$SRC/bench/md/decks
 LMP=${LMP:-lmp}
 q() { if [[ "${QUICK:-0}" == 1 ]]; then echo $(( $1 / 10 )); else echo "$1"; fi; }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT

@@ -7,7 +7,7 @@ Reads the CSV files that the workflows' io.write_csv nodes wrote into OUTDIR (he
 name[unit], SI values), prints the tables that docs/reproduction.md quotes, and exits non-zero
 when a check fails. The checks are physics the runs could get wrong:
   vcrit_map       every cell bracketed by at least 2 of its 3 seeds; v_crit falls from offset
-                  0.5 D to 1.0 D (NOTES "MD": several-fold; the thesis: offset collisions separate
+                  0.5 D to 1.0 D (docs/modelling-notes.md "MD": several-fold; the thesis: offset collisions separate
                   more easily)
   table_2_3_full  head-on at the base velocity (62.5 m/s) sticks for epsilon at every size
                   (thesis sec. 2.1.1); v_crit(epsilon/k) sqrt(k) agrees with v_crit(epsilon)

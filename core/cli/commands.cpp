@@ -145,8 +145,8 @@ int cmd_plugins(const Common& common, const std::string& show) {
   }
   auto it = registry.components().find(show);
   if (it == registry.components().end()) {
-    fmt::print(stderr, "error: unknown plugin '{}'{}\n", show,
-               did_you_mean(show, registry.component_names()));
+    fmt::print(stderr, "error: unknown plugin '{}'{}{}\n", show,
+               did_you_mean(show, registry.component_names()), registry.search_hint());
     return 2;
   }
   const Component& c = *it->second.component;
@@ -290,8 +290,12 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
   auto* show_sub = app.add_subcommand(
       "show", "Print the outputs in DIR/results.h5: every port, a node's, or one NODE.PORT");
   show_sub->add_option("dir", show_opts.dir, "Output directory of `maic run`")->required();
-  show_sub->add_option("what", show_opts.what, "NODE or NODE.PORT (default: list every port)");
+  show_sub->add_option("what", show_opts.what,
+                       "NODE or NODE.PORT, one or more (default: list every port)");
   show_sub->add_option("-n,--rows", show_opts.rows, "Table rows to print (default 20)");
+  show_sub->add_flag("--csv", show_opts.csv,
+                     "Print as CSV: every row, full precision, a 'name[unit]' header and a "
+                     "'# NODE.PORT' line before each");
 
   std::string seal_dir;
   auto* seal_sub = app.add_subcommand(

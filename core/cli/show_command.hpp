@@ -3,13 +3,15 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace maic::cli {
 
 struct ShowOptions {
   std::string dir;
-  std::string what;  // "", "node" or "node.port"
+  std::vector<std::string> what;  // each "node" or "node.port"; none: list every port
   std::size_t rows = 20;
+  bool csv = false;  // tables as CSV, every row (header name[unit])
 };
 
 int cmd_show(const ShowOptions& opts);

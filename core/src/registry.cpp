@@ -263,6 +263,14 @@ const ComponentRef* Registry::find(const std::string& name) {
   return nullptr;
 }
 
+std::string Registry::search_hint() const {
+  std::string dirs;
+  for (const auto& d : dirs_) dirs += (dirs.empty() ? "" : ", ") + d.string();
+  return "; searched: " + (dirs.empty() ? std::string("no folder") : dirs) +
+         " (a plugin elsewhere: `--plugin-path DIR`, MAIC_PLUGIN_PATH or the workflow's "
+         "`plugin_path:`)";
+}
+
 std::vector<std::string> Registry::component_names() const {
   std::vector<std::string> out;
   for (const auto& [n, _] : components_) out.push_back(n);

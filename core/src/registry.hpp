@@ -47,6 +47,8 @@ class Registry {
   // Throws maic::Error with the reason if this exact file cannot be used as a plugin.
   const LoadedLibrary& load_file(const std::filesystem::path& file);
   const std::vector<std::filesystem::path>& search_path() const { return dirs_; }
+  // For an unknown plugin: the folders searched and how to add one.
+  std::string search_hint() const;
 
  private:
   bool try_load(const std::filesystem::path& file);

@@ -652,8 +652,9 @@ Plan build_plan(Workflow wf, Registry& registry, Diagnostics& diag) {
         for (const auto& p : registry.problems())
           if (p.find("/" + lib + ".so") != std::string::npos) extra += "; " + p;
         diag.error(decl.plugin_where,
-                   fmt::format("unknown plugin '{}'{}{}", decl.plugin,
-                               did_you_mean(decl.plugin, registry.component_names()), extra));
+                   fmt::format("unknown plugin '{}'{}{}{}", decl.plugin,
+                               did_you_mean(decl.plugin, registry.component_names()), extra,
+                               registry.search_hint()));
       }
     }
     plan.nodes.push_back(std::move(node));

@@ -1,7 +1,7 @@
 # Contact mechanics of two spheres (Hertz, DMT, JKR, Maugis–Dugdale, Maugis–Pollock) and their
 # elastic constants: pure functions, no framework. One place for these equations, linked by
 # every scale that needs them (impact's adhesion, md's neck estimate, coating's contact areas),
-# because plugins may not depend on each other (ARCHITECTURE.md).
+# because plugins may not depend on each other (docs/architecture.md).
 add_library(maic_contact STATIC src/elastic.cpp src/spheres.cpp src/hertz_impact.cpp
             src/finite_strain.cpp src/yield.cpp src/guest_layer.cpp src/sticking.cpp)
 add_library(maic::contact ALIAS maic_contact)

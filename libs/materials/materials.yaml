@@ -14,7 +14,7 @@ pmma:
   doc: >
     PMMA (polymethyl methacrylate), the host of the thesis (Table 3.1). Table 3.1 also gives a
     Knoop hardness of 21 (no unit; not used). The Table 3.1 values are questionable as material
-    data (ERRATA I27: real PMMA has nu 0.35-0.40 and a yield stress of 70-100 MPa) but are the
+    data (docs/errata.md I27: real PMMA has nu 0.35-0.40 and a yield stress of 70-100 MPa) but are the
     thesis's inputs, kept so that its numbers can be reproduced.
   density: 1190 kg/m^3
   youngs_modulus: 3300 MPa
@@ -26,19 +26,19 @@ pmma:
   sources:
     density: thesis Table 3.1
     youngs_modulus: thesis Table 3.1
-    poisson_ratio: thesis Table 3.1 (ERRATA I27 - real PMMA 0.35-0.40)
+    poisson_ratio: thesis Table 3.1 (docs/errata.md I27 - real PMMA 0.35-0.40)
     yield_stress: >-
       thesis Table 3.1 gives 5-15 MPa; the thesis uses 15 MPa in chapter 3 (sec. 3.2), taken here
     surface_energy_dispersive: thesis Table 3.1
     surface_energy_polar: thesis Table 3.1
     hamaker: >-
-      thesis sec. 4.4.1, A = 2.1e-21 J x 40.2 (the total surface energy in mJ/m^2); ERRATA I33 -
+      thesis sec. 4.4.1, A = 2.1e-21 J x 40.2 (the total surface energy in mJ/m^2); docs/errata.md I33 -
       from the dispersive part alone (35.9 mJ/m^2) it would be 7.539e-20 J
 
 alumina:
   doc: >
     Alumina (Al2O3), the guest of the thesis (Table 3.1). Table 3.1 also gives a Knoop hardness
-    of 2100 (no unit; not used). ERRATA I27: alumina is brittle; its "yield stress" of 70 MPa is
+    of 2100 (no unit; not used). docs/errata.md I27: alumina is brittle; its "yield stress" of 70 MPa is
     the thesis's input, not a physical yield stress (its compressive strength is several GPa).
   density: 3970 kg/m^3
   youngs_modulus: 345 GPa
@@ -51,7 +51,7 @@ alumina:
     density: thesis Table 3.1
     youngs_modulus: thesis Table 3.1
     poisson_ratio: thesis Table 3.1
-    yield_stress: thesis Table 3.1 (ERRATA I27)
+    yield_stress: thesis Table 3.1 (docs/errata.md I27)
     surface_energy_dispersive: thesis Table 3.1
     surface_energy_polar: thesis Table 3.1
     hamaker: thesis sec. 4.4.1 (a literature value there)
@@ -71,7 +71,7 @@ argon:
   sources:
     density: >-
       computed - m rho*/sigma^3 with the thesis's LJ argon m = 6.624e-26 kg, sigma = 3.44e-10 m
-      (sec. 2.2, Table 2.2; ERRATA I4 - Table 2.1's 3.44e-11 is a typo) and the reduced density
+      (sec. 2.2, Table 2.2; docs/errata.md I4 - Table 2.1's 3.44e-11 is a typo) and the reduced density
       1.075 of the FCC crystal with a 2.5 sigma cutoff: 6.624e-26 x 1.075 / (3.44e-10)^3 =
       1749.3 kg/m^3
     youngs_modulus: thesis sec. 2.2 (2.58e9 Pa)

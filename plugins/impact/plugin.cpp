@@ -47,8 +47,8 @@ std::vector<ParamSpec> pair_params() {
           .non_negative()
           .def(0.0),
       Param::choice("formulas", {"thesis", "corrected"},
-                    "Rogers-Reed equations: corrected (ERRATA column c) or the recipe that "
-                    "reproduces the thesis's printed numbers (ERRATA column b')")
+                    "Rogers-Reed equations: corrected (docs/errata.md column c) or the recipe that "
+                    "reproduces the thesis's printed numbers (docs/errata.md column b')")
           .def("corrected"),
       materials_file_param(),
   };
@@ -419,7 +419,7 @@ Component guest_host() {
                     "The load on the guest: hertz_impact (default) rebuilds each collision's peak "
                     "force from its impact speed, reduced mass and effective radius by Hertz "
                     "impact theory with the real moduli, independent of the DEM's spring "
-                    "stiffness (ERRATA I40); dem takes the DEM's max_normal_force, as the thesis")
+                    "stiffness (docs/errata.md I40); dem takes the DEM's max_normal_force, as the thesis")
           .def("hertz_impact"));
   c.params.push_back(Param::tree("species_materials",
                                  "Materials of the colliding species for force_from: "

@@ -47,7 +47,7 @@ std::vector<ParamSpec> common_params() {
       Param::real("epsilon", dim::energy, "LJ binding energy (thesis Table 2.1, argon)")
           .positive()
           .def("1.725e-21 J"),
-      Param::real("sigma", dim::length, "LJ length (Table 2.1 corrected, ERRATA I4)")
+      Param::real("sigma", dim::length, "LJ length (Table 2.1 corrected, docs/errata.md I4)")
           .positive()
           .def("3.44e-10 m"),
       Param::real("mass", dim::mass, "Mass of one molecule").positive().def("6.624e-26 kg"),
@@ -351,7 +351,7 @@ Component collision() {
   c.params.push_back(
       Param::real("velocity", dim::velocity,
                   "Relative impact speed along x, shared in the COM frame (default: the thesis's "
-                  "1.816e11 read as sigma/s, ERRATA 5)")
+                  "1.816e11 read as sigma/s, docs/errata.md 5)")
           .non_negative()
           .def("62.5 m/s"));
   c.params.push_back(

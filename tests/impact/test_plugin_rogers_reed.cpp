@@ -129,7 +129,7 @@ TEST(RogersReedPlugin, ThesisModeReproducesThePrintedSampleAndFlagsTheRest) {
             1e-12);
   EXPECT_EQ(t.meta.at("formulas"), "thesis");
   EXPECT_EQ(t.meta.at("not_reproducible"), "P1, U_M, U_S");
-  EXPECT_TRUE(contains(t.meta.at("notes"), "ERRATA I16")) << t.meta.at("notes");
+  EXPECT_TRUE(contains(t.meta.at("notes"), "docs/errata.md I16")) << t.meta.at("notes");
 }
 
 TEST(RogersReedPlugin, PlasticImpactFollowsTheEnergyBalance) {

@@ -4,7 +4,7 @@ Q, and a file the report did not see written by maic; and an impact.sticking_law
 (the sticking-ladder plot).
 
 The curves are Alonso's quality, Q(t) = 1 - exp(-2 P_t gamma_t t / N) (thesis sec. 4.4.2, with
-gamma_t a per-host rate, ERRATA I38), at the thesis's numbers as issue 6 quotes them:
+gamma_t a per-host rate, docs/errata.md I38), at the thesis's numbers as issue 6 quotes them:
 N_hex = (2 pi / sqrt 3)(D/d + 1)^2 = 3,634,858 and N = 2,839,733; N = N_hex / lambda^2 here;
 P_t = 0.15 (Rogers bonded fraction); gamma_t = 2 * 968 / 1000 / 0.1 s (968 host-host collisions
 of 1000 hosts in 0.1 s, each collision counted on both hosts). The coating time is sec. 4.4.1's

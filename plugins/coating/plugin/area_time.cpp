@@ -143,7 +143,7 @@ Component contact_area_time() {
       Param::choice("force_from", {"hertz_impact", "dem"},
                     "Peak force of each host-host collision in eq 4.42: hertz_impact (default) "
                     "rebuilds it from the impact speed, reduced mass and effective radius with "
-                    "the real host modulus, independent of the DEM's springs (ERRATA I40); dem "
+                    "the real host modulus, independent of the DEM's springs (docs/errata.md I40); dem "
                     "takes the DEM's max_normal_force, as the thesis")
           .def("hertz_impact"));
   c.inputs = {Port::table("collisions", schemas::collisions(),

@@ -23,7 +23,7 @@ std::vector<ParamSpec> host_material_params() {
           .positive()
           .binds("host.material.youngs_modulus"),
       Param::real("host_poisson_ratio", dim::none,
-                  "Poisson ratio of the host (PMMA, Table 3.1: 0.5; ERRATA I27: real PMMA "
+                  "Poisson ratio of the host (PMMA, Table 3.1: 0.5; docs/errata.md I27: real PMMA "
                   "0.35-0.40)")
           .above(-1)
           .at_most(0.5)
@@ -33,12 +33,12 @@ std::vector<ParamSpec> host_material_params() {
 
 const char* const kPatchCountReason =
     "a host-host patch lies on the surfaces of both hosts, so each collision presses guests "
-    "over 2 pi a^2 of host surface (ERRATA I39); 'once' is the thesis's count (97.5 s)";
+    "over 2 pi a^2 of host surface (docs/errata.md I39); 'once' is the thesis's count (97.5 s)";
 
 ParamSpec patch_count_param() {
   return Param::choice("patch_count", {"both", "once"},
                        "How many host surfaces one host-host patch covers: both (default: "
-                       "each patch lies on two hosts, ERRATA I39) or once (the thesis's count)")
+                       "each patch lies on two hosts, docs/errata.md I39) or once (the thesis's count)")
       .def("both");
 }
 

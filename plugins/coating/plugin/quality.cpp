@@ -146,7 +146,7 @@ void run(RunContext& ctx) {
       .add("Q_rnd", "1", Qr);
   quality.meta["inputs"] = describe(w, collisions.rows());
   quality.meta["gamma_t"] =
-      "2 n_hh / (hosts * window): collisions per host per second (ERRATA I38)";
+      "2 n_hh / (hosts * window): collisions per host per second (docs/errata.md I38)";
   quality.meta["sites"] = sites + " (N_hex " + num(hex) + ", N_rnd " + num(rnd) + ")";
 
   Table info;

@@ -102,7 +102,7 @@ RogersReedResult rogers_reed(const RogersReedInput& in) {
     r.Q_pe = std::sqrt(15.0 * r.Q_e * r.Q_p / 4.0);
     r.notes.push_back(
         "v < psi: elastic impact, but the thesis squares the negative root of the energy "
-        "quadratic; Q_p, Q_pe, r_p, H_p are unphysical (ERRATA I16) and violate the energy "
+        "quadratic; Q_p, Q_pe, r_p, H_p are unphysical (docs/errata.md I16) and violate the energy "
         "balance");
   } else if (!r.elastic) {
     // -2c/(b + sqrt(disc)) is the non-negative root without cancellation near v = psi.
@@ -133,13 +133,13 @@ RogersReedResult rogers_reed(const RogersReedInput& in) {
     r.not_reproducible = {"P1", "U_M", "U_S"};
     r.notes.push_back(
         "P1, U_M, U_S: the printed values (1.65e-8 N, 6.8625e-20/-26 J, 3.486e-18 J) follow from "
-        "no combination of the thesis's inputs; correct JKR values returned (ERRATA I21-I23)");
+        "no combination of the thesis's inputs; correct JKR values returned (docs/errata.md I21-I23)");
     r.notes.push_back(
         "k1, k2, K: the printed (1 - nu) values are in *_printed; the numbers the thesis derives "
-        "from them need the (1 - nu^2) K used here (ERRATA headline 1)");
+        "from them need the (1 - nu^2) K used here (docs/errata.md headline 1)");
     r.notes.push_back(
         "h_e: the printed 2.96e-12 m (section 3.2) is a slip for 2.936e-12 m, which the thesis's "
-        "own r_p requires (ERRATA I15)");
+        "own r_p requires (docs/errata.md I15)");
     r.notes.push_back("m rounded to 3 digits as the thesis does; P0 uses the exact m");
   }
   return r;

@@ -108,7 +108,7 @@ ImpactsTable impacts_table(const RogersReedInput& in, double coverage, const Imp
   if (!r.valid)
     out.warnings.push_back("H_p/R = " + num(r.H_p_over_R, 3) +
                            " >= 1: beyond small deformation, r_p^2 = 2 R H_p has no meaning "
-                           "(ERRATA I28)");
+                           "(docs/errata.md I28)");
   return out;
 }
 

@@ -5,7 +5,7 @@
 //   e(a) = 1/2 sum_{R != 0, |R| < rc} phi(|R|)        [epsilon]     (R over the FCC lattice)
 // over a (golden-section search). At the minimum de/da = 1/(2a) sum phi'(|R|) |R| = 0, i.e. zero
 // pressure at T = 0. For rc = 2.5 sigma this gives a ~ 1.55 sigma, reduced density 4/a^3 ~ 1.075
-// (NOTES "MD"), not the 2^(1/6) sqrt(2) sigma of nearest-neighbour-only LJ.
+// (docs/modelling-notes.md "MD"), not the 2^(1/6) sqrt(2) sigma of nearest-neighbour-only LJ.
 //
 // Sphere: the N lattice sites nearest to a tetrahedral interstitial site (a/4)(1,1,1) (the
 // centre used by the LAMMPS anchor deck). Distances are exact integers in (a/4)^2, so the
@@ -14,7 +14,7 @@
 // (mirror pairs: opposite angles, since the cubic lattice is symmetric under x -> -x).
 //
 // Particle diameter (used for offsets and placement): D = 2 R_max + sigma, where R_max is the
-// largest distance of a site from the centre of mass (NOTES "MD").
+// largest distance of a site from the centre of mass (docs/modelling-notes.md "MD").
 #pragma once
 
 #include <vector>

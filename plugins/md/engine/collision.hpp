@@ -47,7 +47,7 @@
 //    (the particles are still approaching, or at rest apart): the run says nothing about
 //    sticking (e.g. a start at rest beyond the cutoff, or an approach longer than the cap);
 //  * otherwise unclear: the run is extended by extension_steps, at most max_extensions times
-//    (a neck can break long after contact, NOTES "MD"), then reported as Undecided. A no_contact
+//    (a neck can break long after contact, docs/modelling-notes.md "MD"), then reported as Undecided. A no_contact
 //    run is extended in the same way.
 // Evaporated atoms are counted separately and never decide the outcome.
 //

@@ -4,7 +4,7 @@
 //   phi(r) = 4 [ (1/r)^12 - (1/r)^6 ] - phi(rc)   for r < rc, 0 beyond          [epsilon, r in
 //   sigma] force on i from j:  F_ij = 24 [ 2 (1/r)^12 - (1/r)^6 ] / r^2 * (r_i - r_j)
 //   [epsilon/sigma]
-// The shift changes energies only; the force is discontinuous at rc (NOTES: grazing collisions
+// The shift changes energies only; the force is discontinuous at rc (docs/modelling-notes.md: grazing collisions
 // probe the cutoff).
 //
 // Neighbour search: the thesis's "chaining mesh + linked list" (sec. 2.3; Hockney & Eastwood,

@@ -1,5 +1,5 @@
 // The `critical_velocity` schema: the impact speed above which two particles no longer stick.
-// Written by the MD plugin, read by the coating plugin.
+// Written by md.critical_velocity and impact.sticking_law, read by the impact and coating plugins.
 #pragma once
 
 #include "maic/table.hpp"

@@ -71,7 +71,7 @@ def main(argv):
     from maicreport.numbers import key_numbers
     from maicreport.page import write_page
     from maicreport.plots import plot_all
-    from maicreport.results import ReportError, load
+    from maicreport.results import ReportError, joined_label, load
 
     try:
         results = load(results_file)
@@ -84,6 +84,15 @@ def main(argv):
         for p in problems:
             print(f"warning: {p}", file=sys.stderr)
         keys = key_numbers(results)
+        # an answer computed over a sweep's joined instances says so wherever it is shown
+        for k in keys:
+            label = joined_label(results, k.source) if k.source else ""
+            if label:
+                k.note = label + (". " + k.note if k.note else "")
+        for f in figures:
+            label = joined_label(results, f.source)
+            if label:
+                f.caption = label + ". " + f.caption
         write_page(tmp / "index.html", results, keys, figures, plotted, problems, tmp)
         (tmp / MARKER).write_text("written by maic report\n")
         os.chmod(tmp, 0o755)

@@ -123,7 +123,7 @@ void print_port(const PortSpec& p) {
   }
   fmt::print("  {:<22} table{}{}  {}\n", p.name,
              p.schema.name.empty() ? "" : " <" + p.schema.name + ">",
-             p.optional ? " (optional)" : "", p.doc);
+             p.is_optional ? " (optional)" : "", p.doc);
   for (const auto& c : p.schema.columns)
     fmt::print("      {:<20} {:<8} [{}]  {}\n", c.name, column_type_name(c.type), c.unit, c.doc);
 }

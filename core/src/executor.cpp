@@ -471,6 +471,11 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
     for (const auto& spec : node.ref.component->params)
       if (spec.type == ParamType::Real) rec.param_units[spec.name] = spec.dimension.si_unit();
     if (node.foreach != kNoNode) rec.foreach = plan.nodes[node.foreach].name();
+    for (const PlanInput& in : node.inputs)
+      if (in.stride == 0 && plan.nodes[in.source].instances.size() > 1)
+        rec.joined.push_back(fmt::format("{} <- {}.{} ({} instances)", in.port,
+                                         plan.nodes[in.source].name(), in.source_port,
+                                         plan.nodes[in.source].instances.size()));
     for (std::size_t a = 0; a < node.sweep_names.size(); ++a) {
       Value::List values;
       for (const auto& point : node.sweep_point) values.push_back(point[a]);

@@ -64,11 +64,24 @@ std::string plan_to_dot(const Plan& plan) {
     if (n.swept()) label += fmt::format("\\nsweep x{}", n.instances.size());
     out += fmt::format("  \"{}\" [label=\"{}\"];\n", dot_escape(n.name()), label);
   }
+  // Three kinds of edge: instance to instance (foreach or a shared design: dashed), a swept
+  // source's instances joined into one table (bold red, with their count), and a plain one.
   for (const auto& n : plan.nodes)
-    for (const auto& in : n.inputs)
-      out += fmt::format("  \"{}\" -> \"{}\" [label=\"{} -> {}\"];\n",
-                         dot_escape(plan.nodes[in.source].name()), dot_escape(n.name()),
-                         in.source_port, in.port);
+    for (const auto& in : n.inputs) {
+      const PlanNode& src = plan.nodes[in.source];
+      std::string kind;
+      if (in.stride > 0)
+        kind = "\\n(per instance)\", style=dashed";
+      else if (src.instances.size() > 1)
+        kind = fmt::format(
+            "\\n(joins {} instances)\", style=bold, color=firebrick, "
+            "fontcolor=firebrick",
+            src.instances.size());
+      else
+        kind = "\"";
+      out += fmt::format("  \"{}\" -> \"{}\" [label=\"{} -> {}{}];\n", dot_escape(src.name()),
+                         dot_escape(n.name()), in.source_port, in.port, kind);
+    }
   return out + "}\n";
 }
 

@@ -280,6 +280,9 @@ void write_node_record(Writer& w, hid_t parent, const NodeRecord& n) {
   w.attr(g, "status", n.status);
   w.attr(g, "error", n.error);
   w.attr(g, "foreach", n.foreach);
+  std::string joined;
+  for (const auto& j : n.joined) joined += (joined.empty() ? "" : "; ") + j;
+  w.attr(g, "joined", joined);
   w.attr_num(g, "instances", std::int64_t{n.instances});
   w.attr_num(g, "distinct_instances", std::int64_t{n.distinct_instances});
   w.attr_num(g, "threads", std::int64_t{n.threads});

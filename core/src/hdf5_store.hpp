@@ -52,6 +52,10 @@ struct NodeRecord {
   // foreach is a parameter of the upstream component.
   std::map<std::string, std::string> sweep_units;
   std::string foreach;  // the node whose instances this one follows (empty: none)
+  // The inputs that took a swept node's instances joined into one table, each as
+  // "<port> <- <node>.<port> (<n> instances)"; written as the attribute `joined`, "; "-separated
+  // (empty: none), so that a reader can tell one answer over a sweep from one sweep point's.
+  std::vector<std::string> joined;
 };
 
 struct RunRecord {

@@ -17,7 +17,7 @@ std::map<std::string, Datum> invoke(const Component& component, const Value::Map
   for (const auto& port : component.inputs) {
     auto it = inputs.find(port.name);
     if (it == inputs.end()) {
-      if (!port.optional)
+      if (!port.is_optional)
         throw Error(fmt::format("{}: input '{}' is required", component.name, port.name));
       continue;
     }

@@ -578,11 +578,19 @@ static void wire_inputs(Plan& plan, std::size_t idx,
     node.inputs.push_back(
         PlanInput{in.port, src_it->second, in.source_port,
                   per_instance ? node.instances.size() / src.instances.size() : 0});
+    if (!per_instance && src.instances.size() > 1 && !want.joins_sweep)
+      diag.warning(in.where,
+                   fmt::format("'{}.{}' takes the {} instances of '{}' joined into one table (the "
+                               "rows of every sweep point, with the swept columns), and {} "
+                               "computes one answer from all of them; for one result per sweep "
+                               "point add 'foreach: {}' to node '{}'",
+                               node.name(), want.name, src.instances.size(), src.name(), c.name,
+                               src.name(), node.name()));
   }
   for (const auto& p : c.inputs) {
     bool wired = std::any_of(node.decl.inputs.begin(), node.decl.inputs.end(),
                              [&](const auto& in) { return in.port == p.name; });
-    if (!wired && !p.optional)
+    if (!wired && !p.is_optional)
       diag.error(node.decl.where,
                  fmt::format("required input '{}' of node '{}' ({}) is not wired: add "
                              "'inputs: {{{}: <node>.<port>}}' ({})",

@@ -130,7 +130,7 @@ Component write_csv() {
                      "it); refused otherwise")
           .def(false),
   };
-  c.inputs = {Port::any_table("table", "The table to write")};
+  c.inputs = {Port::any_table("table", "The table to write").joins()};
   c.outputs = {Port::scalar("rows", dim::none, "Number of rows written")};
   c.run = run_write;
   c.validate = check_write_path;
@@ -143,10 +143,12 @@ Component concat() {
   c.name = "io.concat";
   c.version = "1";
   c.doc = "Stacks the rows of two tables with the same columns (names, types, SI units) into one";
-  c.inputs = {Port::any_table("first", "The rows that come first; its column order is kept"),
-              Port::any_table("second",
-                              "The rows appended: the same column names, each with "
-                              "the first's type and unit")};
+  c.inputs = {
+      Port::any_table("first", "The rows that come first; its column order is kept").joins(),
+      Port::any_table("second",
+                      "The rows appended: the same column names, each with "
+                      "the first's type and unit")
+          .joins()};
   c.outputs = {
       Port::any_table("table",
                       "first's rows, then second's; metadata first's, a key whose values differ "

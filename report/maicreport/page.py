@@ -153,13 +153,15 @@ def _provenance(results):
                           number_cell(str(a.get("component_version", ""))),
                           number_cell(str(a.get("status", ""))),
                           number_cell(a.get("instances", 1)),
+                          number_cell(str(a.get("joined", "") or a.get("foreach", ""))),
                           number_cell(a.get("threads", 1)),
                           number_cell(a.get("wall_seconds", float("nan")), "s"),
                           number_cell(str(len(n.warnings))),
                           number_cell(str(a.get("error", "")))])
     out += ["<h3>Nodes</h3>",
-            _table(["node", "component", "version", "status", "instances", "threads", "wall",
-                    "warnings", "error"], node_rows)]
+            _table(["node", "component", "version", "status", "instances",
+                    "inputs joined (or foreach)", "threads", "wall", "warnings", "error"],
+                   node_rows)]
     for name, n in sorted(results.nodes.items()):
         a = n.attrs
         items = [f"<tr><th>library</th><td>{e(a.get('library_path', ''))} "

@@ -66,6 +66,17 @@ class NodeRecord:
         self.warnings = warnings
 
 
+def joined_label(results, source):
+    """For an output "node.port" whose node took a swept node's instances joined into one table
+    (provenance attribute `joined`, issue 17 part 6): a label saying that it is one answer over
+    every sweep point, not one point's; "" otherwise."""
+    node = results.nodes.get(source.split(".", 1)[0])
+    joined = node.attrs.get("joined", "") if node else ""
+    if not joined:
+        return ""
+    return f"Joined: one answer over all sweep points of its input ({joined})"
+
+
 class Results:
     def __init__(self, path):
         self.path = path

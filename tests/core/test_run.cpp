@@ -538,6 +538,42 @@ TEST(Run, GraphPrintsDot) {
   EXPECT_NE(r.out.find("\"total\" -> \"doubled\""), std::string::npos);
 }
 
+// Issue 17 part 6: a node without foreach that reads a swept node's output gets one table of
+// every sweep point's rows and computes one answer from them. validate warns at that input, the
+// graph draws the edge bold with the count, and a foreach edge dashed; with foreach no warning.
+TEST(Run, AJoinedSweepIsWarnedAndDrawnApart) {
+  ScratchDir d;
+  const std::string head = R"(maic: 1
+name: joins
+nodes:
+  src:
+    plugin: testkit.source
+    params: {rows: 4}
+    sweep: {scale: [1 mm, 2 mm, 3 mm]}
+  total:
+    plugin: testkit.sum
+)";
+  auto joined = d.write("joined.yaml", head + "    inputs: {samples: src.samples}\n");
+  Result v = maic("validate " + joined.string() + " " + plugins_arg());
+  ASSERT_EQ(v.status, 0) << v.out;
+  EXPECT_NE(v.out.find("joined.yaml:10:23: warning: 'total.samples' takes the 3 instances of "
+                       "'src' joined into one table"),
+            std::string::npos)
+      << v.out;
+  EXPECT_NE(v.out.find("add 'foreach: src' to node 'total'"), std::string::npos) << v.out;
+  Result g = maic("graph " + joined.string() + " " + plugins_arg());
+  EXPECT_NE(g.out.find("\"src\" -> \"total\" [label=\"samples -> samples\\n(joins 3 instances)\", "
+                       "style=bold"),
+            std::string::npos)
+      << g.out;
+  auto each = d.write("each.yaml", head + "    foreach: src\n    inputs: {samples: src.samples}\n");
+  v = maic("validate " + each.string() + " " + plugins_arg());
+  ASSERT_EQ(v.status, 0) << v.out;
+  EXPECT_EQ(v.out.find("warning"), std::string::npos) << v.out;
+  g = maic("graph " + each.string() + " " + plugins_arg());
+  EXPECT_NE(g.out.find("(per instance)\", style=dashed"), std::string::npos) << g.out;
+}
+
 }  // namespace maic::test
 
 namespace maic::test {

@@ -222,7 +222,7 @@ Library make_library() {
                 run_pair,
                 nullptr});
   PortSpec noop_in = Port::scalar("in", dim::none, "Previous count");
-  noop_in.optional = true;
+  noop_in.is_optional = true;
   lib.components.push_back(Component{"testkit.noop",
                                      "1",
                                      "Adds one to its optional input",
@@ -260,7 +260,7 @@ Library make_library() {
                 {Port::scalar("out", dim::none, "1")},
                 run_fail,
                 nullptr});
-  lib.components.back().inputs.back().optional = true;
+  lib.components.back().inputs.back().is_optional = true;
   lib.components.push_back(Component{"testkit.threads",
                                      "1",
                                      "Reports its thread budget",

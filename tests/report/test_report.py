@@ -663,6 +663,12 @@ def step_any_workflow(a):
         run([a.maic, "report", out], expect=0)
         root, kinds = check_page(out / "report")
         check(set(kinds) == want, f"{name}: plots {sorted(kinds)}, expected {sorted(want)}")
+        if "uq_small" in name:
+            # the statistics are one answer over the sampled node's joined instances: the page
+            # says so at their figures (issue 17 part 6)
+            page = (out / "report" / "index.html").read_text()
+            check("Joined: one answer over all sweep points of its input (table &lt;- " in page,
+                  f"{name}: no joined label on the page")
         print(f"ok: {name}: {sorted(kinds)}")
 
 

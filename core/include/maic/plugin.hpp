@@ -27,7 +27,22 @@ struct PortSpec {
   Schema schema;          // Table ports: required columns (an empty schema accepts any table)
   Dimension dimension{};  // Scalar ports
   std::string doc;
-  bool optional = false;  // inputs only: may be left unwired
+  bool is_optional = false;  // inputs only: may be left unwired
+  // Inputs only: the component is made to take a swept source's instances joined into one table
+  // (statistics over a sweep, a calibration across sizes, a file of every row). Any other input
+  // wired to a swept source without `foreach` gets a warning at validate: it computes one answer
+  // from the rows of every sweep point, which a reader may take for one point's.
+  bool joins_sweep = false;
+
+  // Fluent setters: Port::table(...).optional().joins()
+  PortSpec& optional() {
+    is_optional = true;
+    return *this;
+  }
+  PortSpec& joins() {
+    joins_sweep = true;
+    return *this;
+  }
 };
 
 namespace Port {

@@ -620,7 +620,8 @@ Component coverage() {
                          "impact.guest_host bonds"},
                   "impact.guest_host's bonds at every coverage level"),
       Port::table("critical_velocity", schemas::critical_velocity(),
-                  "The sticking criterion's v_crit rows (impact.sticking_law or md)"),
+                  "The sticking criterion's v_crit rows (impact.sticking_law or md)")
+          .joins(),  // a sweep over the geometries is the point
       Port::table("measured",
                   Schema{"measured",
                          {{"t", ColumnType::Float64, "s", "processing time"},
@@ -629,8 +630,8 @@ Component coverage() {
                          "a measured coverage curve"},
                   "Measured coverage to compare with (e.g. io.read_csv of an experiment)"),
   };
-  c.inputs[2].optional = true;
-  c.inputs[3].optional = true;
+  c.inputs[2].is_optional = true;
+  c.inputs[3].is_optional = true;
   c.outputs = {Port::any_table("coverage", "theta at each requested time with its 5-95 % band"),
                Port::any_table("headline",
                                "time to each target, to 90 % of the attainable coverage, and "

@@ -201,8 +201,8 @@ Component kinetic_time() {
                   "host-host count to check"),
       Port::table("granular_state", schemas::granular_state(),
                   "Slabs of the bed: number density, solid fraction, granular temperature")};
-  c.inputs[0].optional = true;
-  c.inputs[1].optional = true;
+  c.inputs[0].is_optional = true;
+  c.inputs[1].is_optional = true;
   c.outputs = {Port::scalar("coating_time", dim::time, "Kinetic-theory coating time"),
                Port::table("terms", terms_schema(), "The rate, the patch and the DEM check")};
   c.run = run;

@@ -237,10 +237,11 @@ Component alonso_quality() {
                          "impact.guest_host bonds"},
                   "impact.guest_host's bonds: normal_velocity and bonded_<theory> per collision"),
       Port::table("critical_velocity", schemas::critical_velocity(),
-                  "md.critical_velocity: v_crit of the sampled geometries"),
+                  "md.critical_velocity: v_crit of the sampled geometries")
+          .joins(),  // a sweep over the geometries is the point
   };
-  c.inputs[1].optional = true;
-  c.inputs[2].optional = true;
+  c.inputs[1].is_optional = true;
+  c.inputs[2].is_optional = true;
   c.outputs = {Port::table("quality", quality_schema(), "Q at each requested time"),
                Port::table("transfer", transfer_schema(), "How P_t and N were obtained")};
   c.validate = validate;

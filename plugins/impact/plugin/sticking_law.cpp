@@ -587,8 +587,7 @@ Component sticking_law() {
               Port::any_table("ladder_seeds",
                               "Optional: md.critical_velocity's seeds of the same sweep (the "
                               "seeds' spread weights the fit)")};
-  c.inputs[0].optional = true;
-  c.inputs[1].optional = true;
+  for (PortSpec& in : c.inputs) in.optional().joins();  // a ladder is a sweep joined
   c.outputs = {Port::table("critical_velocity", schemas::critical_velocity(),
                            "Quantiles 5/25/50/75/95 % of v_crit for the guest on the host; "
                            "meta: law, calibration, valid ranges"),

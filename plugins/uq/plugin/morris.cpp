@@ -67,8 +67,8 @@ Component morris() {
       Param::string("output", "The column of the model output to analyse"),
       Param::tree("inputs", "The sampled parameters' names, in the order of the sample's params"),
   };
-  c.inputs = {
-      Port::any_table("table", "The joined outputs of the sampled node, in instance order")};
+  c.inputs = {Port::any_table("table", "The joined outputs of the sampled node, in instance order")
+                  .joins()};
   c.outputs = {Port::any_table("measures", "Per input: mu*, mu, sigma")};
   c.run = run_morris;
   c.validate = check_inputs;

@@ -128,8 +128,8 @@ Component sobol() {
           .range(0.5, 0.999)
           .def(0.95),
   };
-  c.inputs = {
-      Port::any_table("table", "The joined outputs of the sampled node, in instance order")};
+  c.inputs = {Port::any_table("table", "The joined outputs of the sampled node, in instance order")
+                  .joins()};
   c.outputs = {Port::any_table("indices", "Per input: S1, ST and their intervals"),
                Port::any_table("convergence",
                                "The indices from the first N/4, N/2 and N base rows: whether "

@@ -119,7 +119,8 @@ Component statistics() {
           .range(0.5, 0.999)
           .def(0.95),
   };
-  c.inputs = {Port::any_table("table", "The joined outputs of a sampled node (any design)")};
+  c.inputs = {
+      Port::any_table("table", "The joined outputs of a sampled node (any design)").joins()};
   c.outputs = {Port::any_table("statistics",
                                "statistic (mean, sd, q05, q50, q95), value, low, "
                                "high in the output's unit; with group_by, per group"),

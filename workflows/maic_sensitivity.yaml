@@ -47,14 +47,12 @@ nodes:
       time_step: 0.5 us     # host-host t_c = 15.7 us: t_c/31 (as workflows/dem_mixture.yaml)
       stats_window: 50 ms
     # Coil current (B = mu0 N I0: 8.8, 17.6, 35.2 mT at 5600 turns/m), frequency, and the
-    # number of magnets (`counts` overrides the species list's count).
+    # number of magnets (a field inside the species list: `species.magnet.count`, a number
+    # column in every table downstream).
     sweep:
       current: [2.5 A, 5 A, 10 A]
       frequency: [30 Hz, 60 Hz, 120 Hz]
-      counts:
-        - {magnet: 8}
-        - {magnet: 16}
-        - {magnet: 32}
+      species.magnet.count: [8, 16, 32]
 
   # A 100 nm-radius alumina guest on each host-host collision of the device.
   adhesion:

@@ -11,6 +11,7 @@
 #include "maic/suggest.hpp"
 #include "maic/units.hpp"
 #include "sampling.hpp"
+#include "tree_path.hpp"
 
 namespace maic {
 
@@ -27,111 +28,13 @@ struct Dim {
   Location where;
 };
 
-std::vector<std::string> split(const std::string& key) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  for (;;) {
-    const std::size_t dot = key.find('.', start);
-    out.push_back(key.substr(start, dot - start));
-    if (dot == std::string::npos) return out;
-    start = dot + 1;
-  }
-}
-
-// The position of a structure's entry `seg`: a mapping's key, or the item of a list of mappings
-// whose `name` is seg (or its index).
-std::optional<std::size_t> child_index(const Value& v, const std::string& seg) {
-  if (v.is_map()) {
-    const auto& m = v.as_map();
-    for (std::size_t i = 0; i < m.size(); ++i)
-      if (m[i].first == seg) return i;
-    return std::nullopt;
-  }
-  if (!v.is_list()) return std::nullopt;
-  const auto& list = v.as_list();
-  for (std::size_t i = 0; i < list.size(); ++i)
-    if (const Value* name = list[i].is_map() ? list[i].find("name") : nullptr;
-        name && name->is_string() && name->as_string() == seg)
-      return i;
-  // An index (at most 9 digits: a longer one names no list item and would overflow stoul).
-  if (!seg.empty() && seg.size() <= 9 && std::all_of(seg.begin(), seg.end(), ::isdigit) &&
-      std::stoul(seg) < list.size())
-    return std::stoul(seg);
-  return std::nullopt;
-}
-
-const Value* child(const Value& v, const std::string& seg) {
-  const auto i = child_index(v, seg);
-  if (!i) return nullptr;
-  return v.is_map() ? &v.as_map()[*i].second : &v.as_list()[*i];
-}
-
-// `v` with the entry at path[i..] replaced by `leaf` (written where the old one was).
-Value replaced(const Value& v, const std::vector<std::string>& path, std::size_t i,
-               const Value& leaf) {
-  if (i == path.size())
-    return leaf.is_string() ? Value(leaf.as_string(), v.where()) : Value(leaf.as_real(), v.where());
-  const auto k = child_index(v, path[i]);
-  if (!k) return v;
-  Value out;
-  if (v.is_map()) {
-    Value::Map m = v.as_map();
-    m[*k].second = replaced(m[*k].second, path, i + 1, leaf);
-    out = Value(std::move(m), v.where());
-  } else {
-    Value::List l = v.as_list();
-    l[*k] = replaced(l[*k], path, i + 1, leaf);
-    out = Value(std::move(l), v.where());
-  }
-  out.set_key_where(v.key_where());
-  return out;
-}
-
-// A sampled field has no declaration: its dimension is that of the value written for it (the
-// design needs it written), its range non-negative when that value is (physical magnitudes; a
-// component checks its own ranges when it reads the value).
-const ParamSpec* infer_spec(Plan& plan, const std::string& key, const Value& written,
-                            Diagnostics& diag) {
-  Quantity q;
-  try {
-    if (written.is_number())
-      q = Quantity{written.as_real(), dim::none};
-    else if (written.is_string())
-      q = parse_quantity(written.as_string());
-    else
-      throw UnitError("not a number");
-  } catch (const std::exception&) {
-    diag.error(written.where(),
-               fmt::format("sample.params.{}: the design samples numbers and quantities; the "
-                           "value written here is {}",
-                           key, written.brief()));
-    return nullptr;
-  }
-  ParamSpec spec = Param::real(key, q.dimension, "a field the design samples");
-  if (q.value >= 0) spec.non_negative();
-  plan.design_specs->push_back(std::move(spec));
-  return &plan.design_specs->back();
-}
-
-// The written value of a node parameter's field at `path` (the node's params, else the
-// parameter's default).
-std::optional<Value> written_at(const PlanNode& node, const ParamSpec& spec,
-                                const std::vector<std::string>& path) {
-  const Value* at = spec.default_value ? &*spec.default_value : nullptr;
-  for (const auto& [k, given] : node.decl.params)
-    if (k == spec.name) at = &given;
-  for (const auto& seg : path)
-    if (!at || !(at = child(*at, seg))) return std::nullopt;
-  return *at;
-}
-
 class Lookup {
  public:
   Lookup(Plan& plan, const Definitions& defs, std::vector<Dim>& dims)
       : plan_(plan), defs_(defs), dims_(dims) {}
 
   const ParamSpec* operator()(const std::string& key, const Value& dist, Diagnostics& diag) {
-    const std::vector<std::string> seg = split(key);
+    const std::vector<std::string> seg = split_key(key);
     Dim d;
     d.where = dist.key_where();
     if (seg.size() < 2) return unknown(key, dist, diag, "");
@@ -151,7 +54,7 @@ class Lookup {
                         seg[0] == "materials" ? "material" : "particle", seg[1], seg[2]));
       d.kind = Dim::Definition;
       d.definition = key;
-      d.spec = infer_spec(plan_, key, *written, diag);
+      d.spec = infer_field_spec(plan_, key, *written, diag, "sample.params", false);
       return keep(d);
     }
     auto node = std::find_if(plan_.nodes.begin(), plan_.nodes.end(),
@@ -196,7 +99,7 @@ class Lookup {
                                  "design replaces a value written there, and takes its unit "
                                  "from it)",
                                  seg[0], fmt::join(d.path, "."), seg[1]));
-    d.spec = infer_spec(plan_, key, *written, diag);
+    d.spec = infer_field_spec(plan_, key, *written, diag, "sample.params", false);
     return keep(d);
   }
 
@@ -216,13 +119,6 @@ class Lookup {
   const Definitions& defs_;
   std::vector<Dim>& dims_;
 };
-
-// How a structure's field or a definition carries a drawn SI value: as the number for a
-// dimensionless one, as "<value> <SI unit>" otherwise (components parse quantities).
-Value as_written(const ParamSpec& spec, const Value& v) {
-  if (spec.dimension.dimensionless()) return Value(v.as_real());
-  return Value(fmt::format("{:.17g} {}", v.as_real(), spec.dimension.si_unit()));
-}
 
 // The parameters a node is given at design point p.
 Value::Map node_params_at(const PlanNode& node, std::size_t v, const std::vector<Dim>& dims,

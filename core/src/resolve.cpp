@@ -4,6 +4,7 @@
 
 #include "hash.hpp"
 #include "sampling.hpp"
+#include "tree_path.hpp"
 
 #include <fmt/format.h>
 
@@ -278,13 +279,43 @@ static void expand_sample(PlanNode& node, const Component& c, std::uint64_t work
   node.sweep_point = std::move(s.points);
 }
 
+// A sweep key into a structure parameter, `species.magnet.count`: the declaration inferred from
+// the value written there (tree_path.hpp), or null after an error.
+static const ParamSpec* field_sweep_spec(Plan& plan, const PlanNode& node, const Component& c,
+                                         const std::string& key, const Value& list,
+                                         Diagnostics& diag) {
+  const std::vector<std::string> seg = split_key(key);
+  const ParamSpec* tree = find_spec(c, seg[0]);
+  if (!tree || tree->type != ParamType::Tree) {
+    diag.error(list.key_where(),
+               fmt::format("cannot sweep '{}': a dotted key names a field inside a structure "
+                           "parameter of {}, and '{}' is {}",
+                           key, c.name, seg[0], tree ? "not one" : "not a parameter"));
+    return nullptr;
+  }
+  const std::vector<std::string> path(seg.begin() + 1, seg.end());
+  const auto written = written_at(node, *tree, path);
+  if (!written) {
+    diag.error(list.key_where(),
+               fmt::format("cannot sweep '{}': node '{}' gives no value at '{}' of its parameter "
+                           "'{}' (a sweep replaces a value written there, and takes its unit "
+                           "from it)",
+                           key, node.name(), fmt::join(path, "."), seg[0]));
+    return nullptr;
+  }
+  return infer_field_spec(plan, key, *written, diag, "sweep", true);
+}
+
 // Expands the sweep into instances: the cartesian product, first key outermost.
-static void expand_sweep(PlanNode& node, const Component& c, Diagnostics& diag) {
+static void expand_sweep(Plan& plan, PlanNode& node, const Component& c, Diagnostics& diag) {
   std::vector<std::vector<Value>> axes;
   std::vector<std::string> names;
   for (const auto& s : c.params) names.push_back(s.name);
   for (const auto& [k, list] : node.decl.sweep) {
-    const ParamSpec* spec = find_spec(c, k);
+    const bool field = k.find('.') != std::string::npos;
+    const ParamSpec* spec =
+        field ? field_sweep_spec(plan, node, c, k, list, diag) : find_spec(c, k);
+    if (field && !spec) continue;
     if (!spec) {
       diag.error(list.key_where(), fmt::format("cannot sweep unknown parameter '{}' of {}{}", k,
                                                c.name, did_you_mean(k, names)));
@@ -693,7 +724,7 @@ Plan build_plan(Workflow wf, Registry& registry, Diagnostics& diag) {
       for (const auto& b : spec.item_bindings)
         bound_fields.insert(b.path.substr(0, b.path.find('.')));
     }
-    expand_sweep(node, c, diag);
+    expand_sweep(plan, node, c, diag);
     if (!node.decl.sample.is_null()) expand_sample(node, c, plan.workflow.seed, diag);
     std::size_t count = node.sweep_point.empty() ? 1 : node.sweep_point.size();
     for (std::size_t i = 0; i < count; ++i) {
@@ -703,7 +734,21 @@ Plan build_plan(Workflow wf, Registry& registry, Diagnostics& diag) {
           node.instance_seed.push_back(node.sweep_point[i][a].as_int());
           continue;
         }
-        given.emplace_back(node.sweep_names[a], node.sweep_point[i][a]);
+        const std::string& key = node.sweep_names[a];
+        if (key.find('.') == std::string::npos) {
+          given.emplace_back(key, node.sweep_point[i][a]);
+          continue;
+        }
+        // a field inside a structure parameter: written into the node's value of it
+        const std::vector<std::string> seg = split_key(key);
+        const std::vector<std::string> path(seg.begin() + 1, seg.end());
+        auto it = std::find_if(given.begin(), given.end(),
+                               [&](const auto& kv) { return kv.first == seg[0]; });
+        if (it == given.end())  // a default structure: write it out to change one field
+          it = given.emplace(given.end(), seg[0],
+                             find_spec(c, seg[0])->default_value.value_or(Value()));
+        it->second =
+            replaced(it->second, path, 0, as_written(*node.sweep_specs[a], node.sweep_point[i][a]));
       }
       // Report parameter errors once, not once per sweep instance.
       Diagnostics local;

@@ -538,6 +538,50 @@ TEST(Run, GraphPrintsDot) {
   EXPECT_NE(r.out.find("\"total\" -> \"doubled\""), std::string::npos);
 }
 
+// Issue 17 part 6: a field inside a structure parameter is swept by its path, like a plain
+// parameter: `shapes.1.radius` (list item by index; `species.magnet.count` by name) with the
+// unit and type of the value written there, a number column in the joined table (not the
+// structure's text), the other items as written; a path to nothing or into a plain parameter is
+// an error at the key.
+TEST(Run, AFieldInsideAStructureIsSweptByItsPath) {
+  ScratchDir d;
+  auto wf = d.write("field.yaml", R"(maic: 1
+name: field-sweep
+nodes:
+  s:
+    plugin: testkit.shapes
+    params: {shapes: [{radius: 1 mm}, {radius: 2 mm}]}
+    sweep:
+      shapes.1.radius: [5 mm, 7 mm]
+)");
+  Result r =
+      maic("run " + wf.string() + " -o " + (d.path() / "out").string() + " " + plugins_arg());
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto outputs = h5::read_node(d.path() / "out" / "results.h5", "s");
+  const Table& t = std::get<Table>(outputs.at("radii"));
+  ASSERT_EQ(t.rows(), 4u);
+  EXPECT_EQ(t.f64("radius"), (std::vector<double>{0.001, 0.005, 0.001, 0.007}));
+  EXPECT_EQ(t.f64("shapes.1.radius"), (std::vector<double>{0.005, 0.005, 0.007, 0.007}));
+  EXPECT_EQ(t.column("shapes.1.radius").unit(), "m");
+  auto bad = d.write("bad.yaml", R"(maic: 1
+nodes:
+  s:
+    plugin: testkit.shapes
+    params: {shapes: [{radius: 1 mm}]}
+    sweep:
+      shapes.3.radius: [5 mm]
+      shape.0.radius: [5 mm]
+)");
+  r = maic("validate " + bad.string() + " " + plugins_arg());
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("bad.yaml:7:7: error: cannot sweep 'shapes.3.radius': node 's' gives no "
+                       "value at '3.radius' of its parameter 'shapes'"),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find("bad.yaml:8:7: error: cannot sweep 'shape.0.radius'"), std::string::npos)
+      << r.out;
+}
+
 // Issue 17 part 6: a node without foreach that reads a swept node's output gets one table of
 // every sweep point's rows and computes one answer from them. validate warns at that input, the
 // graph draws the edge bold with the count, and a foreach edge dashed; with foreach no warning.

@@ -237,8 +237,9 @@ std::vector<ParamSpec> device_param_specs() {
           .binds_items("name", {{"radius", "radius", dim::length},
                                 {"density", "material.density", dim::density}}),
       Param::tree("counts",
-                  "Counts that override the species list's, {name: count}, e.g. {magnet: 20}: "
-                  "a sweep of one species' count without repeating the list")
+                  "Counts that override the species list's, {name: count}, e.g. {magnet: 20}. "
+                  "To sweep one species' count, sweep species.<name>.count instead: a number "
+                  "column rather than this mapping's text")
           .def(Value(Value::Map{})),
       Param::real("box_scale", dim::none,
                   "Scale-up of the box (thesis sec. 4.3.3): its lengths times box_scale (x, y "

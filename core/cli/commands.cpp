@@ -128,6 +128,20 @@ void print_port(const PortSpec& p) {
     fmt::print("      {:<20} {:<8} [{}]  {}\n", c.name, column_type_name(c.type), c.unit, c.doc);
 }
 
+// Where a run keeps its cache unless --cache says: one folder for every output folder, so that
+// a new -o reuses what an earlier run finished (the entries are keyed by content, not by folder).
+// $MAIC_CACHE, else $XDG_CACHE_HOME/maic, else $HOME/.cache/maic; DIR/.cache without a home.
+fs::path default_cache_dir(const fs::path& out_dir) {
+  for (const char* var : {"MAIC_CACHE", "XDG_CACHE_HOME", "HOME"}) {
+    const char* v = std::getenv(var);
+    if (!v || !*v) continue;
+    const fs::path base(v);
+    if (std::string_view(var) == "MAIC_CACHE") return base;
+    return std::string_view(var) == "HOME" ? base / ".cache" / "maic" : base / "maic";
+  }
+  return out_dir / ".cache";
+}
+
 int cmd_plugins(const Common& common, const std::string& show) {
   Registry registry(Registry::compose_search_path(as_paths(common.plugin_path), {}));
   registry.load_all();
@@ -266,7 +280,9 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
                       "Cores shared among running instances (default: cores; under mpirun: "
                       "workers x OMP_NUM_THREADS)")
           ->check(CLI::Range(1, 4096));
-  run->add_option("--cache", cache_dir, "Cache directory (default: DIR/.cache)");
+  run->add_option("--cache", cache_dir,
+                  "Cache directory (default: $MAIC_CACHE, else $XDG_CACHE_HOME/maic, else "
+                  "~/.cache/maic: one cache for every output folder)");
   run->add_flag("--no-cache", no_cache, "Rerun every node and do not store outputs");
   run->add_flag("-q,--quiet", quiet, "Only warnings, errors and the final summary");
   add_plugin_path(run);
@@ -357,7 +373,7 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
     }
     RunOptions opts;
     opts.out_dir = out_dir;
-    opts.cache_dir = cache_dir;
+    opts.cache_dir = cache_dir.empty() ? default_cache_dir(out_dir) : fs::path(cache_dir);
     opts.use_cache = !no_cache;
     opts.jobs = jobs;
     opts.threads = threads;
@@ -388,9 +404,7 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
 #endif
     // An output or cache folder that cannot be written is found before anything runs, not
     // when the results are written (issue 16: the whole DAG ran, then nothing was kept).
-    for (const fs::path& dir :
-         {opts.out_dir,
-          opts.use_cache && !cache_dir.empty() ? fs::path(cache_dir) : opts.out_dir / ".cache"}) {
+    for (const fs::path& dir : {opts.out_dir, opts.cache_dir}) {
       if (const std::string why = writable_dir(dir); !why.empty()) {
         fmt::print(stderr, "error: {}; nothing was run\n", why);
         return 2;
@@ -411,6 +425,7 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
     for (const auto& line : outcome.produced) fmt::print("  {}\n", line);
     if (!outcome.summary.empty()) fmt::print(stderr, "{}\n", outcome.summary);
     if (!outcome.results.empty()) fmt::print("results: {}\n", outcome.results.string());
+    if (opts.use_cache && !quiet) fmt::print("cache: {}\n", opts.cache_dir.string());
     return outcome.exit_code;
   } catch (const InputError& e) {
     fmt::print(stderr, "{}\n", e.formatted());

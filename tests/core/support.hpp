@@ -6,6 +6,7 @@
 #include <sys/wait.h>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -47,7 +48,9 @@ inline std::string plugins_arg() {
   return std::string("--plugin-path ") + MAIC_TEST_PLUGIN_DIR;
 }
 
-// A fresh directory under the system temp dir, removed at the end of the test.
+// A fresh directory under the system temp dir, removed at the end of the test. While it exists,
+// `maic run` caches into <dir>/out/.cache (MAIC_CACHE): the tests' runs share no cache with each
+// other or with the user's (~/.cache/maic), so a test sees what its own runs left.
 class ScratchDir {
  public:
   ScratchDir() {
@@ -55,8 +58,10 @@ class ScratchDir {
     path_ = fs::temp_directory_path() /
             ("maic-test-" + std::to_string(rd()) + "-" + std::to_string(rd()));
     fs::create_directories(path_);
+    setenv("MAIC_CACHE", (path_ / "out" / ".cache").c_str(), 1);
   }
   ~ScratchDir() {
+    unsetenv("MAIC_CACHE");
     std::error_code ec;
     fs::remove_all(path_, ec);
   }

@@ -538,6 +538,34 @@ TEST(Run, GraphPrintsDot) {
   EXPECT_NE(r.out.find("\"total\" -> \"doubled\""), std::string::npos);
 }
 
+// Issue 17 part 7: the cache is one folder for every output folder by default ($MAIC_CACHE,
+// else $XDG_CACHE_HOME/maic, else ~/.cache/maic), so a second output folder reuses what the
+// first run finished; `maic run` says where it is; --cache moves it.
+TEST(Run, TheDefaultCacheIsSharedByEveryOutputFolder) {
+  ScratchDir d;
+  auto wf = d.write("chain.yaml", kChain);
+  const std::string home = "env -u MAIC_CACHE -u XDG_CACHE_HOME HOME=" + d.path().string();
+  auto run = [&](const std::string& out, const std::string& env) {
+    return maic("run " + wf.string() + " -o " + (d.path() / out).string() + " " + plugins_arg(),
+                env);
+  };
+  Result first = run("a", home);
+  ASSERT_EQ(first.status, 0) << first.out;
+  EXPECT_NE(first.out.find("cache: " + (d.path() / ".cache" / "maic").string()), std::string::npos)
+      << first.out;
+  EXPECT_TRUE(fs::is_directory(d.path() / ".cache" / "maic"));
+  EXPECT_FALSE(fs::exists(d.path() / "a" / ".cache"));
+  Result second = run("b", home);
+  ASSERT_EQ(second.status, 0) << second.out;
+  EXPECT_NE(second.out.find("[total] reused"), std::string::npos) << second.out;
+  // XDG_CACHE_HOME and MAIC_CACHE take precedence, in that order upwards
+  Result xdg = run("c", "env -u MAIC_CACHE XDG_CACHE_HOME=" + (d.path() / "xdg").string());
+  EXPECT_NE(xdg.out.find("cache: " + (d.path() / "xdg" / "maic").string()), std::string::npos)
+      << xdg.out;
+  Result own = run("e", "MAIC_CACHE=" + (d.path() / "mine").string());
+  EXPECT_NE(own.out.find("cache: " + (d.path() / "mine").string()), std::string::npos) << own.out;
+}
+
 // Issue 17 part 6: a field inside a structure parameter is swept by its path, like a plain
 // parameter: `shapes.1.radius` (list item by index; `species.magnet.count` by name) with the
 // unit and type of the value written there, a number column in the joined table (not the

@@ -98,9 +98,11 @@ struct MaicRun {
   std::string output;  // stdout and stderr
 };
 
-// Runs `maic ARGS` (a shell command line) in `dir`.
+// Runs `maic ARGS` (a shell command line) in `dir`, caching into dir/.cache unless the test set
+// MAIC_CACHE itself (not the user's ~/.cache/maic: a test sees only what its own runs left).
 inline MaicRun run_maic(const std::string& args, const fs::path& dir) {
-  const std::string cmd = "cd '" + dir.string() + "' && '" MAIC_EXE "' " + args + " 2>&1";
+  const std::string cmd = "cd '" + dir.string() + "' && MAIC_CACHE=\"${MAIC_CACHE:-" +
+                          (dir / ".cache").string() + "}\" '" MAIC_EXE "' " + args + " 2>&1";
   MaicRun r;
   FILE* pipe = popen(cmd.c_str(), "r");
   if (!pipe) return r;

@@ -5,6 +5,7 @@ the same results give the same page.
 """
 
 import html
+import re
 
 import numpy as np
 
@@ -171,7 +172,12 @@ def _provenance(results):
                   for p, v, u in n.params]
         items += [f"<tr><th>{e(p)} (swept)</th><td>{e(_value_text(v, u))}</td></tr>"
                   for p, v, u in n.sweep]
-        items += [f"<tr><th>warning</th><td>{e(w)}</td></tr>" for w in n.warnings]
+        if n.seeds:  # in instance order; unsigned, as the core draws them (results.unsigned64)
+            label = "seed" if len(n.seeds) == 1 else f"seeds ({len(n.seeds)} instances)"
+            items.append(f"<tr><th>{e(label)}</th>"
+                         f"<td>{e(', '.join(str(s) for s in n.seeds))}</td></tr>")
+        items += [f"<tr><th>warning</th><td>{e(w)}</td></tr>"
+                  for w in distinct_warnings(name, n.warnings)]
         out.append(f"<details><summary>{e(name)}: parameters, library, warnings</summary>"
                    f"<table>{''.join(items)}</table></details>")
     out.append("<h3>Workflow</h3>")
@@ -180,10 +186,30 @@ def _provenance(results):
     return "\n".join(out)
 
 
+def distinct_warnings(node, warnings):
+    """Each distinct warning of a node once, in the order first seen, with "(× N)" when it
+    occurred N > 1 times: a sweep's instances often give the same warning, which would otherwise
+    fill the page. The core prefixes a swept node's warnings with the instance ("node[3]: ");
+    a text that recurs is shown without it (the instances differ, the warning does not), one
+    that occurs once keeps it."""
+    prefix = re.compile(re.escape(node) + r"\[\d+\]: ")
+    seen = {}  # text without the prefix -> [first warning as written, count]; in first-seen order
+    for w in map(str, warnings):
+        m = prefix.match(w)
+        key = w[m.end():] if m else w
+        if key in seen:
+            seen[key][1] += 1
+        else:
+            seen[key] = [w, 1]
+    return [first if n == 1 else f"{key} (× {n})" for key, (first, n) in seen.items()]
+
+
 def _warnings(results):
     """Every node's warnings in one place: values outside the ranges their sources hold for
-    (validity ranges, small-strain limits), time steps near their bound, missing inputs."""
-    rows = [(name, w) for name, n in sorted(results.nodes.items()) for w in n.warnings]
+    (validity ranges, small-strain limits), time steps near their bound, missing inputs. Each
+    distinct one once per node, with its count."""
+    rows = [(name, w) for name, n in sorted(results.nodes.items())
+            for w in distinct_warnings(name, n.warnings)]
     if not rows:
         return "<p>No node gave a warning.</p>"
     items = "".join(f"<tr><th>{e(name)}</th><td>{e(w)}</td></tr>" for name, w in rows)

@@ -6,16 +6,18 @@ Recognised tables (first match wins):
                   theta_high                  node's headline attainable coverage as a line and
                                               its comparison's measured points with error bars
                                               (coating.coverage); log time axis beyond a
-                                              factor 20
+                                              factor 20, log theta axis beyond two decades
   comparison      t, measured, uncertainty,   measured against predicted coverage, when its node
                   theta, theta_low, theta_high  has no coverage table (else drawn in that plot)
   headline        quantity, coverage, t,      not drawn itself: the coverage plot's attainable
                   t_low, t_high               line (its last row, t = inf, holds the coverage band)
   transfer curve  coverage_in_gap, P_t        P_t (and P_t_disc_guests) against the coverage in
                                               the gap (coating.coverage)
-  quality         t, Q                        coating quality Q(t) (coating.alonso_quality)
-  collision log   pair, normal_velocity,      velocity and peak-force distributions per pair
-                  max_normal_force            (dem.device, io.read_csv with schema collisions)
+  quality         t, Q                        coating quality Q(t) (coating.alonso_quality);
+                                              log t and log Q axes beyond two decades
+  collision log   pair, normal_velocity,      velocity and peak-force distributions per pair,
+                  max_normal_force            each pair in its colour for the whole report
+                                              (dem.device, io.read_csv with schema collisions)
   bonds           max_normal_force, F_vdw_<t> contact radius / depth and vdW force per contact
                                               theory against the separation force
                                               (impact.guest_host); with a coverage column (the
@@ -32,6 +34,9 @@ Recognised tables (first match wins):
                                               (impact.sticking_law's ladder_fit)
                   diameter, v_crit, v_law     the same without the fit (md.critical_velocity
                   (>= 2 diameters)            joined over a sweep of molecules)
+  swept scalar    <port> and the swept        the scalar against the first swept parameter,
+                  columns only                one line per value of the second, one figure
+                                              per value of any further ones
 """
 
 import re
@@ -67,11 +72,16 @@ def _safe(name):
 
 
 class Canvas:
-    """Names and writes the PNG files of one report."""
+    """Names and writes the PNG files of one report, and holds what its figures share: the
+    colour of each collision pair (pair_colors)."""
 
-    def __init__(self, out_dir):
+    def __init__(self, out_dir, pair_colors=None):
         self.out_dir = out_dir
         self.figures = []
+        self.pair_colors = pair_colors or {}
+
+    def pair_color(self, pair):
+        return self.pair_colors.get(pair)
 
     def save(self, fig, table, kind, title, caption, index=None, also=()):
         name = f"{_safe(table.node)}.{_safe(table.port)}.{kind}"
@@ -84,10 +94,59 @@ class Canvas:
         self.figures.append(Figure(kind, table.source, name, title, caption, also))
 
 
+def pair_colors(results):
+    """One colour per collision pair (the text values of every `pair` column in the results,
+    sorted), for the whole report: a figure that lacks a pair (a sweep point without
+    magnet-wall collisions, another node's log) must not shift the others' colours, so a pair
+    is the same colour in every figure. The palette is matplotlib's default cycle; beyond its
+    length the colours repeat."""
+    names = set()
+    for t in results.tables:
+        if "pair" in t.columns and t.is_text("pair") and t.rows:
+            names.update(str(v) for v in np.unique(t.columns["pair"].astype(str)))
+    palette = plt.rcParams["axes.prop_cycle"].by_key()["color"]
+    return {name: palette[i % len(palette)] for i, name in enumerate(sorted(names))}
+
+
 def _log_x(ax):
     # No minor ticks: on histograms spanning many decades they cost most of the drawing time.
     ax.set_xscale("log")
     ax.xaxis.set_minor_locator(NullLocator())
+
+
+DECADES = 100.0  # max/min of an axis's positive values beyond which it is drawn logarithmic
+
+
+def _positive(arrays):
+    """The finite positive values of all arrays, as one float array."""
+    v = [np.asarray(a, dtype=float).ravel() for a in arrays]
+    v = np.concatenate(v) if v else np.array([])
+    return v[np.isfinite(v) & (v > 0)]
+
+
+def _spans_decades(arrays):
+    """Whether the finite positive values of the arrays span more than two decades."""
+    pos = _positive(arrays)
+    return bool(pos.size) and pos.max() / pos.min() > DECADES
+
+
+def _fraction_axis(ax, arrays, what, linear_top):
+    """The y axis of a fraction that grows with time (Q, theta). The rule: logarithmic when the
+    positive plotted values span more than two decades (max/min > 100), where a linear axis
+    would squeeze everything but the last decade of the rise into the bottom pixels; linear
+    from 0 to linear_top otherwise, where it reads directly as a fraction. Returns the
+    caption's sentence on it ("" when linear)."""
+    if not _spans_decades(arrays):
+        ax.set_ylim(0, linear_top)
+        return ""
+    pos = _positive(arrays)
+    values = np.concatenate([np.asarray(a, dtype=float).ravel() for a in arrays])
+    hidden = int(np.sum(np.isfinite(values) & (values <= 0)))
+    ax.set_yscale("log")
+    ax.set_ylim(pos.min() / 1.5, min(1.05, 1.5 * pos.max()))
+    return (f" Logarithmic {what} axis: the plotted values span more than two decades "
+            f"({fmt(pos.min())} to {fmt(pos.max())})"
+            + (f"; {hidden} value(s) ≤ 0 lie below the axis." if hidden else "."))
 
 
 def _label(text, unit):
@@ -112,9 +171,9 @@ def _log_bins(arrays, per_decade=10, max_bins=60):
     return np.logspace(np.log10(lo), np.log10(hi), n + 1)
 
 
-def _step_hist(ax, values, bins, label):
+def _step_hist(ax, values, bins, label, color=None):
     """A step histogram of the positive values; zeros and non-finite ones are counted in the
-    label, since a log axis cannot show them."""
+    label, since a log axis cannot show them. color None: the axes' next colour."""
     values = np.asarray(values, dtype=float)
     finite = np.isfinite(values)
     zeros = int(np.sum(finite & (values <= 0)))
@@ -124,9 +183,9 @@ def _step_hist(ax, values, bins, label):
     text = f"{label} (n = {len(values)}{', ' + ', '.join(extra) if extra else ''})"
     pos = values[finite & (values > 0)]
     if bins is not None and pos.size:
-        ax.hist(pos, bins=bins, histtype="step", linewidth=1.5, label=text)
+        ax.hist(pos, bins=bins, histtype="step", linewidth=1.5, label=text, color=color)
     else:
-        ax.plot([], [], label=text)
+        ax.plot([], [], label=text, color=color)
 
 
 def _groups(table, by=(), x=None):
@@ -229,13 +288,14 @@ def plot_coverage(canvas, t, results):
     head = _sibling(results, base, is_headline)
     cs = curves(base, distinguish=False)  # one curve per sweep point
     # Times of seconds to hours: a log axis when they span more than a factor 20 (1 min to 1 h
-    # reads better on it: the rise is early).
+    # reads better on it: the rise is early), so always beyond two decades.
     times = [base.columns["t"].astype(float)] + ([cmp.columns["t"].astype(float)] if cmp else [])
     times = np.concatenate(times)
     pos = times[np.isfinite(times) & (times > 0)]
     log = bool(pos.size) and pos.max() / pos.min() > 20
     fig, ax = plt.subplots(figsize=(8, 4.8))
     tops, notes, dropped, banded = [], [], 0, False
+    drawn = []  # every value drawn against the y axis, for its choice (_fraction_axis)
     for k, c in enumerate(cs[:MAX_SERIES]):
         color = f"C{k}"
         name = f" ({c.label})" if c.label else ""
@@ -261,7 +321,9 @@ def plot_coverage(canvas, t, results):
                             color=color, alpha=0.22, linewidth=0,
                             label=f"5–95 % band{name}")
             tops.append(np.nanmax(hi[band]))
+            drawn += [lo[band], hi[band]]
         ax.plot(x, y, "o-", color=color, markersize=3.5, label=f"theta{name}")
+        drawn.append(y)
         tops.append(np.nanmax(y) if y.size else 0.0)
         if head is not None:
             r = attainable_row(head, rows_at(head, c.key))
@@ -273,6 +335,7 @@ def plot_coverage(canvas, t, results):
                 ax.axhline(a, color=color, linestyle="--", linewidth=1.1,
                            label=f"attainable {fmt(a)}{band_text}{name}")
                 tops.append(a)
+                drawn.append([a])
                 notes.append(f"attainable{name} {fmt(a)}{band_text}")
         if cmp is not None:
             r = rows_at(cmp, c.key) if cov is not None else c.rows
@@ -284,12 +347,13 @@ def plot_coverage(canvas, t, results):
                             else color, markersize=5, markerfacecolor="white", capsize=3,
                             label=f"measured ± uncertainty{name}", zorder=3)
                 tops.append(np.nanmax(my[ok] + mu[ok]) if ok.any() else 0.0)
+                drawn.append(my[ok])
     if log:
         _log_x(ax)
     ax.set_xlabel(_label("processing time t", base.unit("t")))
     ax.set_ylabel("theta (projected coverage of the hosts)")
     top = max([v for v in tops if np.isfinite(v)] + [0.0])
-    ax.set_ylim(0, min(1.02, max(0.05, 1.12 * top)))
+    log_theta = _fraction_axis(ax, drawn, "theta", min(1.02, max(0.05, 1.12 * top)))
     ax.legend(fontsize=8, loc="best")
 
     src = base.source
@@ -325,7 +389,7 @@ def plot_coverage(canvas, t, results):
     if log:
         caption += " Logarithmic time axis" + (f" ({dropped} point(s) at t ≤ 0 left out)."
                                                if dropped else ".")
-    caption += _left_out(MAX_SERIES, len(cs), "curves")
+    caption += log_theta + _left_out(MAX_SERIES, len(cs), "curves")
     fitted = _fitted(cmp, cov)
     title = "Coverage theta(t)" + (" — FITTED" if fitted and fitted != "nothing fitted" else "")
     canvas.save(fig, base, "coverage", title, caption, also=also)
@@ -383,24 +447,30 @@ def plot_quality(canvas, t, results):
     cs = curves(t, x="t")
     bounds = [n for n in t.names if n.startswith("Q_") and not t.is_text(n)]
     fig, ax = plt.subplots(figsize=(8, 4.5))
+    drawn = []  # the Q values drawn, for the choice of the y axis
     for k, c in enumerate(cs[:MAX_SERIES]):
         x = t.columns["t"][c.rows]
         ax.plot(x, t.columns["Q"][c.rows], "o-" if len(c.rows) < 30 else "-", color=f"C{k}",
                 markersize=3, label=c.label or "Q")
+        drawn.append(t.columns["Q"][c.rows])
         for b, style in zip(bounds, ("--", ":", "-.")):
             ax.plot(x, t.columns[b][c.rows], style, color=f"C{k}", linewidth=0.9,
                     label=f"{c.label}: {b}" if c.label else b)
-    x = t.columns["t"].astype(float)
-    pos = x[x > 0]
-    if pos.size and pos.max() / pos.min() > 100:
-        ax.set_xscale("log")  # requested times often run from seconds to hours
+            drawn.append(t.columns[b][c.rows])
+    # Requested times often run from seconds to hours: a log time axis beyond two decades (the
+    # same rule as the y axis, _fraction_axis); t = 0 is then not shown.
+    log_t = _spans_decades([t.columns["t"]])
+    if log_t:
+        ax.set_xscale("log")
     ax.set_xlabel(_label("t", t.unit("t")))
     ax.set_ylabel("Q (coated fraction of the host surface)")
-    ax.set_ylim(0, 1.02)
+    log_q = _fraction_axis(ax, drawn, "Q", 1.02)
     ax.legend(fontsize=8)
     caption = (f"Q against time from {t.source} ({t.rows} rows, {len(cs)} curve(s))"
                + (f"; thin lines: {', '.join(bounds)}" if bounds else "") + "."
-               + _left_out(MAX_SERIES, len(cs), "curves"))
+               + (" Logarithmic time axis (the times span more than two decades)." if log_t
+                  else "")
+               + log_q + _left_out(MAX_SERIES, len(cs), "curves"))
     canvas.save(fig, t, "quality", "Coating quality Q(t)", caption)
 
 
@@ -422,7 +492,9 @@ def plot_collisions(canvas, t, results):
             data = [sub.columns[column][c.rows] for c in cs[:MAX_SERIES]]
             bins = _log_bins(data)
             for c, d in zip(cs, data):
-                _step_hist(ax, d, bins, c.label.replace("pair = ", "") or "all")
+                pair = dict(c.key).get("pair")
+                _step_hist(ax, d, bins, c.label.replace("pair = ", "") or "all",
+                           color=canvas.pair_color(pair))
             _log_x(ax)
             ax.set_xlabel(_label(what, sub.unit(column)))
             ax.set_ylabel("collisions per bin")
@@ -954,6 +1026,98 @@ def plot_sticking_ladder(canvas, t, results):
                 f"({int(ok.sum())} of {t.rows} sizes bracketed).")
 
 
+# --- a swept scalar against its swept parameters --------------------------------------------
+
+
+def _distinct(values):
+    """The distinct values in the order first seen (text sweeps such as patch_count: [once,
+    both] keep the workflow's order)."""
+    return list(dict.fromkeys(v.item() if isinstance(v, np.generic) else v for v in values))
+
+
+def _varying_sweep(t):
+    """The swept columns that take more than one value, in the table's column order: the order
+    the workflow names them in (the provenance lists them alphabetically)."""
+    return [c for c in t.names if c in t.sweep and len(_distinct(t.columns[c])) > 1]
+
+
+def is_swept_scalar(t):
+    """A swept node's scalar output, stored as a table: the port's values, one per sweep point,
+    beside the swept parameters' columns and nothing else."""
+    return (bool(t.sweep) and _numeric(t, t.port) and set(t.names) == {t.port, *t.sweep}
+            and bool(_varying_sweep(t)))
+
+
+def plot_swept_scalar(canvas, t, results):
+    """The scalar against the first swept parameter, one line per value of the second. Further
+    swept parameters are held: one figure per combination of their values (pooled, a line would
+    pass through several values at one x)."""
+    port = t.port
+    swept = _varying_sweep(t)
+    x_name, series, held = swept[0], swept[1:2], swept[2:]
+    text_x = t.is_text(x_name)
+    # x positions: the values themselves, or for text values their places in the sweep's order
+    x_values = _distinct(t.columns[x_name]) if text_x else sorted(_distinct(t.columns[x_name]))
+    series_values = _distinct(t.columns[series[0]]) if series else []
+    single = [f"{c} = {fmt(t.columns[c][0], t.unit(c))}" for c in t.names
+              if c in t.sweep and c not in swept]  # swept with one value: the same everywhere
+    groups = curves(_Subset(t, np.arange(t.rows)), by=held, distinguish=False)
+    for i, g in enumerate(groups[:MAX_FIGURES]):
+        sub = _Subset(t, g.rows)
+        cs = curves(sub, by=series, distinguish=False)
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        ys, left_out = [], 0
+        for c in cs[:MAX_SERIES]:
+            xs = sub.columns[x_name][c.rows]
+            xs = (np.array([x_values.index(v) for v in xs], dtype=float) if text_x
+                  else xs.astype(float))
+            y = sub.columns[port][c.rows].astype(float)
+            ok = np.isfinite(xs) & np.isfinite(y)
+            left_out += int(np.sum(~ok))
+            order = np.argsort(xs[ok], kind="stable")
+            # a series value keeps its colour in every figure of the table
+            k = series_values.index(dict(c.key)[series[0]]) if series else 0
+            # text values are not ordered: points, not a line between them
+            ax.plot(xs[ok][order], y[ok][order], "o" if text_x else "o-", color=f"C{k % 10}",
+                    markersize=5 if text_x else 4, label=c.label or None)
+            ys.append(y[ok])
+        if text_x:
+            ax.set_xticks(range(len(x_values)))
+            ax.set_xticklabels([str(v) for v in x_values])
+            ax.set_xlim(-0.5, len(x_values) - 0.5)
+        # log axes beyond two decades (as the Q(t) plots), and only when every value is
+        # positive: a value <= 0 would silently vanish from a log axis
+        log_x = not text_x and min(x_values) > 0 and _spans_decades([x_values])
+        log_y = all(np.all(y > 0) for y in ys) and _spans_decades(ys)
+        if log_x:
+            ax.set_xscale("log")
+        if log_y:
+            ax.set_yscale("log")
+        ax.set_xlabel(_label(x_name, t.unit(x_name)))
+        ax.set_ylabel(_label(port, t.unit(port)))
+        if series:
+            ax.legend(fontsize=8)
+        title = f"{port} against {x_name}" + (f" — {g.label}" if g.label else "")
+        caption = (f"{t.source}: {port} at each sweep point ({sub.rows} of {t.rows}) against "
+                   f"{x_name}" + (f", one {'colour' if text_x else 'line'} per value of "
+                                  f"{series[0]}" if series else "") + ".")
+        if held:
+            caption += (f" {', '.join(held)} held: one figure per value"
+                        + (" combination" if len(held) > 1 else "") + f", this one {g.label}.")
+        if single:
+            caption += f" At every point {', '.join(single)}."
+        if log_x or log_y:
+            axes = " and ".join(a for a, yes in ((x_name, log_x), (port, log_y)) if yes)
+            caption += (f" Logarithmic {axes} ax{'e' if log_x and log_y else 'i'}s (more than "
+                        "two decades).")
+        if left_out:
+            caption += f" {left_out} point(s) with a non-finite value left out."
+        caption += _left_out(MAX_SERIES, len(cs), f"values of {series[0]}" if series else "")
+        caption += _left_out(MAX_FIGURES, len(groups), "held values") if i == 0 else ""
+        canvas.save(fig, t, "swept_scalar", title, caption,
+                    index=i if len(groups) > 1 else None)
+
+
 PLOTTERS = [
     (is_coverage, plot_coverage),
     (is_comparison, plot_coverage),  # only when its node has no coverage table
@@ -974,12 +1138,13 @@ PLOTTERS = [
     (is_md_history, plot_md_history),
     (is_ladder_fit, plot_ladder_fit),
     (is_sticking_ladder, plot_sticking_ladder),
+    (is_swept_scalar, plot_swept_scalar),
 ]
 
 
 def plot_all(results, out_dir):
     """Draws every recognised table; returns the figures, the sources plotted and the problems."""
-    canvas = Canvas(out_dir)
+    canvas = Canvas(out_dir, pair_colors(results))
     plotted, problems = set(), []
     # In the order of PLOTTERS (the product's answer, Q(t), first), each table once. A table
     # that cannot be drawn is reported on the page; it does not cost the others their plots.

@@ -6,7 +6,8 @@ one 1-d dataset per column with a `unit` attribute, and `meta:<key>` string attr
 scalar (a 0-d float64 dataset with kind="scalar" and `unit`). /provenance holds the run's
 attributes, the verbatim workflow and one record per node under /provenance/nodes/<node>, whose
 `sweep` group names the swept parameters (their values are columns of the node's tables, named
-after the parameter, or `sweep.<name>` when the component has a column of that name already).
+after the parameter, or `sweep.<name>` when the component has a column of that name already),
+and `seeds` each instance's 64-bit unsigned seed.
 """
 
 import h5py
@@ -58,12 +59,19 @@ class Scalar:
 
 
 class NodeRecord:
-    def __init__(self, name, attrs, params, sweep, warnings):
+    def __init__(self, name, attrs, params, sweep, warnings, seeds=()):
         self.name = name
         self.attrs = attrs  # component, component_version, status, error, wall_seconds, ...
         self.params = params  # [(name, value, unit or None)] of instance 0
         self.sweep = sweep  # [(name, [values], unit or None)]
         self.warnings = warnings
+        self.seeds = list(seeds)  # one per instance, as Python ints in [0, 2**64)
+
+
+def unsigned64(value):
+    """A 64-bit seed as the unsigned integer it is. The core writes seeds as uint64, but a
+    reader (or an older file) that takes them as int64 sees those at or above 2**63 negative."""
+    return int(value) % 2**64
 
 
 def joined_label(results, source):
@@ -144,7 +152,8 @@ def _read_node_record(group, name):
         unit = _text(ds.attrs["unit"]) if "unit" in ds.attrs else None
         sweep.append((key, list(_read_dataset(ds)), unit))
     warnings = list(_read_dataset(group["warnings"])) if "warnings" in group else []
-    return NodeRecord(name, _attrs(group), params, sweep, warnings)
+    seeds = [unsigned64(s) for s in np.ravel(group["seeds"][()])] if "seeds" in group else []
+    return NodeRecord(name, _attrs(group), params, sweep, warnings, seeds)
 
 
 def load(path):
@@ -159,6 +168,8 @@ def load(path):
         res = Results(path)
         prov = f["provenance"]
         res.run = _attrs(prov)
+        if isinstance(res.run.get("seed"), int):  # the workflow's seed, uint64 like the others
+            res.run["seed"] = unsigned64(res.run["seed"])
         if "workflow" in prov:
             res.workflow = _text(_read_dataset(prov["workflow"]))
         for name, group in prov.get("nodes", {}).items():

@@ -7,10 +7,16 @@
                 page states, every expected plot, the key numbers equal to the file's (the
                 coverage headline first, the Q levels against Alonso's exact inverse), the
                 coverage plot with the measured points, the bonds of one coverage level, the
-                provenance, byte-identical reruns; a bonds table without a coverage column
+                provenance (unsigned seeds, each distinct warning once with its count),
+                byte-identical reruns; a bonds table without a coverage column; a copy with
+                another collision log, signed seeds and repeated warnings: each pair one colour
+                in every figure, log Q and theta axes exactly when they span two decades, the
+                swept scalar against its parameter
   errors        missing DIR or results.h5, no usable Python, a module missing, a file that is not
                 a results file, a run that failed: clear errors, no partial reports
-  any_workflow  the reports of workflows/quickstart.yaml and workflows/impact_chapter3.yaml
+  any_workflow  the reports of workflows/quickstart.yaml and workflows/impact_chapter3.yaml,
+                tests/report/uq_small.yaml and tests/report/sweep_small.yaml (swept scalars
+                against their swept parameters, the values drawn equal to the file's)
   render        headless Chromium screenshots: the plots appear on the rendered page
   installed     `cmake --install` into a scratch prefix; the installed maic writes the report
 
@@ -35,7 +41,7 @@ import coating_results  # noqa: E402
 
 FULL_KINDS = {"coverage", "transfer_curve", "quality", "collision_velocity", "collision_force",
               "deformation", "vdw_force", "number_density", "mean_speeds", "speed_distributions",
-              "md_relative_velocity", "sticking_ladder"}
+              "md_relative_velocity", "sticking_ladder", "swept_scalar"}
 
 
 class Failure(Exception):
@@ -251,9 +257,10 @@ def step_page(a):
                 check(f"{node}.{port}" in text, f"{node}.{port} is not on the page")
         run_attrs = {k: (v.decode() if isinstance(v, bytes) else v)
                      for k, v in f["provenance"].attrs.items()}
-        node_warnings = [w for n in f["provenance/nodes"]
-                         if "warnings" in f["provenance/nodes"][n]
-                         for w in f["provenance/nodes"][n]["warnings"].asstr()[()]]
+        node_warnings = {n: list(f["provenance/nodes"][n]["warnings"].asstr()[()])
+                         for n in f["provenance/nodes"] if "warnings" in f["provenance/nodes"][n]}
+        node_seeds = {n: [int(s) for s in f["provenance/nodes"][n]["seeds"][()]]
+                      for n in f["provenance/nodes"] if "seeds" in f["provenance/nodes"][n]}
         workflow = f["provenance/workflow"].asstr()[()]
         vcrit = float(f["nodes/sticking/critical_velocity/v_crit"][0])
         summary = f["nodes/bonds/bond_summary"]
@@ -283,9 +290,16 @@ def step_page(a):
             shared["coverage"][()], shared["theory"].asstr()[()], shared["fraction_bonded"][()])}
     # Every node warning (validity ranges and the like) is in the Warnings section; this run has
     # some (the guest against the MD particles, contact radii beyond small strain).
-    check(node_warnings, "the report test's run gave no warning to show")
-    for w in node_warnings:
-        check(" ".join(w.split()) in text, f"warning not on the page: {w}")
+    check(any(node_warnings.values()), "the report test's run gave no warning to show")
+    shown = page_warnings(root)
+    for node, ws in node_warnings.items():
+        check(shown.get(node, []) == distinct_warnings(node, ws),
+              f"{node}: warnings on the page {shown.get(node)} != the file's, each distinct one "
+              f"once: {distinct_warnings(node, ws)}")
+    # the swept nodes' instances repeat a warning (the cache is off): shown once, counted
+    check(any("(× 2)" in w for ws in shown.values() for w in ws),
+          f"no repeated warning shown with its count: {shown}")
+    _check_seeds(root, node_seeds)
     for key in ("workflow_name", "git_commit", "start_time", "command_line"):
         check(str(run_attrs[key]) in text, f"provenance {key} '{run_attrs[key]}' not on the page")
     pres = [n for n in root.walk() if n.tag == "pre"]
@@ -375,6 +389,7 @@ def step_page(a):
         check(len(figs) == 2, f"expected one {kind} figure per vdw_separation, got {len(figs)}")
 
     _check_without_coverage_column(a, full)
+    _check_extras(a, full)
 
     # A rerun replaces its own report, with the same bytes: same results, same page.
     out2 = a.work / "page-first"
@@ -534,6 +549,239 @@ def _check_without_coverage_column(a, full):
     shutil.rmtree(d)
 
 
+# --- provenance, colours, axes: a copy of WORK/full with more in it ---------------------------
+
+
+def distinct_warnings(node, warnings):
+    """A node's warnings as the page should list them: each text once, in the order first seen;
+    one that recurs without its instance prefix ("node[3]: ") and with "(× N)"."""
+    prefix = f"{node}["
+    counts, first = {}, {}
+    for w in warnings:
+        key = w
+        if w.startswith(prefix) and "]: " in w and w[len(prefix):w.index("]: ")].isdigit():
+            key = w[w.index("]: ") + 3:]
+        counts[key] = counts.get(key, 0) + 1
+        first.setdefault(key, w)
+    return [first[k] if n == 1 else f"{k} (× {n})" for k, n in counts.items()]
+
+
+def page_warnings(root):
+    """{node: [warning texts]} of the page's Warnings section, in the page's order."""
+    section = next(n for n in root.walk() if n.attrs.get("id") == "warnings")
+    out = {}
+    for tr in (n for n in section.walk() if n.tag == "tr"):
+        cells = [c for c in tr.children if isinstance(c, Node)]
+        out.setdefault(cells[0].text(), []).append(" ".join(cells[1].text().split()))
+    return out
+
+
+def _check_seeds(root, node_seeds):
+    """Each node's seeds in its provenance details, unsigned 64-bit, in instance order."""
+    for node, seeds in node_seeds.items():
+        details = next((n for n in root.walk() if n.tag == "details"
+                        and n.children and isinstance(n.children[0], Node)
+                        and n.children[0].text().startswith(f"{node}: ")), None)
+        check(details is not None, f"no provenance details of node {node}")
+        rows = {r[0].text(): r[1].text() for r in rows_of(details) if len(r) == 2}
+        label = "seed" if len(seeds) == 1 else f"seeds ({len(seeds)} instances)"
+        check(rows.get(label) == ", ".join(str(s) for s in seeds),
+              f"{node}: seeds shown as '{rows.get(label)}', the file has {seeds}")
+        check(all(0 <= s < 2**64 for s in seeds), f"{node}: seeds {seeds} out of uint64")
+
+
+def drawn_figures(a, results_file):
+    """What the report's own code draws, figure by figure: {file: [axes]}, each axes a dict of
+    its x and y scales, x tick labels, legend (label -> colour) and lines (label, colour, x, y),
+    read just before the figure is saved. The page holds pixels only; this checks scales,
+    colours and plotted values exactly."""
+    sys.path.insert(0, str(a.source / "report"))
+    from matplotlib.colors import to_hex
+    from matplotlib.patches import Patch
+    from maicreport import plots
+    from maicreport.results import load
+
+    drawn, save = {}, plots.Canvas.save
+
+    def recording_save(canvas, fig, table, kind, title, caption, index=None, also=()):
+        axes = []
+        for ax in fig.axes:
+            legend = {}
+            for h, label in zip(*ax.get_legend_handles_labels()):
+                if isinstance(h, Patch):  # a step histogram
+                    legend[label] = to_hex(h.get_edgecolor())
+                elif hasattr(h, "get_color"):
+                    legend[label] = to_hex(h.get_color())
+            lines = [(ln.get_label(), to_hex(ln.get_color()),
+                      np.asarray(ln.get_xdata(), dtype=float),
+                      np.asarray(ln.get_ydata(), dtype=float)) for ln in ax.get_lines()]
+            axes.append({"xscale": ax.get_xscale(), "yscale": ax.get_yscale(),
+                         "xticks": [t.get_text() for t in ax.get_xticklabels()],
+                         "legend": legend, "lines": lines})
+        save(canvas, fig, table, kind, title, caption, index, also)
+        drawn[canvas.figures[-1].file] = axes
+
+    plots.Canvas.save = recording_save
+    try:
+        with tempfile.TemporaryDirectory() as tmp:
+            plots.plot_all(load(results_file), Path(tmp))
+    finally:
+        plots.Canvas.save = save
+    return drawn
+
+
+# A second collision log, without host-host and with a pair WORK/full has not: in a figure's
+# own order its pairs would take the first colours, which are host-host's and host-wall's.
+EXTRA_PAIRS = ["host-wall", "magnet-host", "magnet-wall", "magnet-host", "host-wall", "host-wall"]
+# Its warnings, as a sweep's instances give them: each distinct one once, with its count.
+EXTRA_WARNINGS = ["b", "synthetic_log[0]: a", "b", "synthetic_log[1]: a", "synthetic_log[2]: c",
+                  "b"]
+EXTRA_SHOWN = ["b (× 3)", "a (× 2)", "synthetic_log[2]: c"]
+# Seeds at or above 2**63, stored as int64 (negative) as a signed writer would.
+BIG_SEEDS = [2**64 - 1, 2**63 + 12345]
+RUN_SEED = 2**64 - 3
+
+
+def signed(seeds):
+    """uint64 values as the int64 a signed writer stores (negative at and above 2**63)."""
+    return np.array(seeds, dtype=np.uint64).view(np.int64)
+
+
+def _extras_file(a, full):
+    """A copy of WORK/full's collision log, quality, coverage and swept scalar nodes, with a
+    second collision log (EXTRA_PAIRS, EXTRA_WARNINGS) and signed seeds (BIG_SEEDS on node
+    quality, RUN_SEED as the run's)."""
+    d = a.work / "extras"
+    if d.exists():
+        shutil.rmtree(d)
+    d.mkdir()
+    with h5py.File(full / "results.h5") as src, \
+            h5py.File(d / "results.h5", "w", userblock_size=512) as dst:
+        # (not the coverage nodes' transfer curves, nor quality_constant: time)
+        for key in ("provenance", "nodes/log/table", "nodes/quality/quality",
+                    "nodes/synthetic_quality/quality", "nodes/area_counts/coating_time"):
+            src.copy(src[key], dst, name=key)
+        for node in ("coverage", "coverage_plain"):
+            for port in ("coverage", "comparison", "headline"):
+                src.copy(src[f"nodes/{node}/{port}"], dst, name=f"nodes/{node}/{port}")
+        n = len(EXTRA_PAIRS)
+        coating_results._table(dst["nodes"].create_group("synthetic_log"), "table", [
+            ("pair", EXTRA_PAIRS, "1"), ("normal_velocity", list(np.geomspace(0.01, 1, n)), "m/s"),
+            ("max_normal_force", list(np.geomspace(1e-5, 1e-2, n)), "N")])
+        prov = dst["provenance"]
+        coating_results._record(prov["nodes"], "synthetic_log", "io.read_csv")
+        g = prov["nodes/synthetic_log"]
+        del g["warnings"]
+        g.create_dataset("warnings", data=np.array(EXTRA_WARNINGS, dtype=object),
+                         dtype=h5py.string_dtype())
+        g = prov["nodes/quality"]
+        del g["seeds"]
+        g.create_dataset("seeds", data=signed(BIG_SEEDS))
+        prov.attrs["seed"] = signed([RUN_SEED])[0]
+    seal(a, d)
+    return d
+
+
+def _check_extras(a, full):
+    d = _extras_file(a, full)
+    run([a.maic, "report", d], expect=0)
+    root, kinds = check_page(d / "report")
+    text = " ".join(root.text().split())
+
+    # Seeds: unsigned, however the file stores them.
+    _check_seeds(root, {"quality": BIG_SEEDS})
+    run_rows = {r[0].text(): r[1].text() for r in rows_of(tables_after_headings(root)["Run"])}
+    check(run_rows.get("seed") == str(RUN_SEED) and f"seed {RUN_SEED}" in text,
+          f"the run's seed is shown as {run_rows.get('seed')}, not {RUN_SEED}")
+    # Warnings: each once, counted, in the order first seen.
+    got = page_warnings(root).get("synthetic_log")
+    check(got == EXTRA_SHOWN, f"synthetic_log's warnings shown as {got}, expected {EXTRA_SHOWN}")
+
+    drawn = drawn_figures(a, d / "results.h5")
+    captions = {f.attrs["id"] + ".png": _caption(f) for fs in kinds.values() for f in fs}
+    check(set(captions) == set(drawn), f"figures drawn {sorted(drawn)} != on the page "
+          f"{sorted(captions)}")
+    with h5py.File(d / "results.h5") as f:
+        pairs = sorted(set(f["nodes/log/table/pair"].asstr()[()]) | set(EXTRA_PAIRS))
+        _check_pair_colours(drawn, pairs)
+        _check_fraction_axes(f, drawn, captions)
+        _check_swept_patch_count(f, drawn)
+    shutil.rmtree(d)
+
+
+def _check_pair_colours(drawn, pairs):
+    """Every collision figure draws each pair in the colour of its place among all the file's
+    pairs, sorted (matplotlib's default cycle): the same pair, the same colour everywhere."""
+    from matplotlib import rcParams
+    from matplotlib.colors import to_hex
+
+    palette = [to_hex(c) for c in rcParams["axes.prop_cycle"].by_key()["color"]]
+    want = {p: palette[i % len(palette)] for i, p in enumerate(pairs)}
+    seen = {}
+    for file, axes in drawn.items():
+        if ".collision_" not in file:
+            continue
+        for label, colour in axes[0]["legend"].items():
+            pair = label.split(" (n = ")[0]
+            check(colour == want[pair], f"{file}: {pair} drawn in {colour}, expected "
+                  f"{want[pair]} (its place among {pairs})")
+            seen.setdefault(pair, set()).add(file.split(".collision_")[0])
+    check(seen.get("host-wall") == {"log.table", "synthetic_log.table"}
+          and "magnet-wall" in seen and "host-host" in seen,
+          f"the pairs of both collision logs were not all drawn: {seen}")
+
+
+def _span(values):
+    v = np.concatenate([np.ravel(np.asarray(x, dtype=float)) for x in values])
+    v = v[np.isfinite(v) & (v > 0)]
+    return v.max() / v.min() if v.size else 1.0
+
+
+def _check_fraction_axes(f, drawn, captions):
+    """Q(t) and theta(t) on a log y axis exactly when the values drawn span more than two
+    decades (max/min > 100), their times on a log axis when those do; the caption says so.
+    WORK/full has both cases for each."""
+    outcomes = set()
+    for node in ("quality", "synthetic_quality"):
+        q = f[f"nodes/{node}/quality"]
+        values = [q[c][()] for c in q if c == "Q" or c.startswith("Q_")]
+        log_q, log_t = _span(values) > 100, _span([q["t"][()]]) > 100
+        axes = drawn[f"{node}.quality.quality.png"][0]
+        cap = captions[f"{node}.quality.quality.png"]
+        check((axes["yscale"] == "log") == log_q and ("Logarithmic Q axis" in cap) == log_q,
+              f"{node}: Q spans {_span(values):.3g}x but the Q axis is {axes['yscale']}: {cap}")
+        check((axes["xscale"] == "log") == log_t and ("Logarithmic time axis" in cap) == log_t,
+              f"{node}: t spans {_span([q['t'][()]]):.3g}x, the t axis is {axes['xscale']}")
+        outcomes.add(("Q", log_q))
+    for node in ("coverage", "coverage_plain"):
+        g = f[f"nodes/{node}"]
+        values = [g["coverage"][c][()] for c in ("theta", "theta_low", "theta_high")]
+        values += [g["comparison"][c][()] for c in ("theta", "theta_low", "theta_high",
+                                                     "measured")]
+        values.append(g["headline/coverage"][-1:])  # the attainable coverage, a line
+        log_theta = _span(values) > 100
+        axes = drawn[f"{node}.coverage.coverage.png"][0]
+        cap = captions[f"{node}.coverage.coverage.png"]
+        check((axes["yscale"] == "log") == log_theta
+              and ("Logarithmic theta axis" in cap) == log_theta,
+              f"{node}: theta spans {_span(values):.3g}x, the axis is {axes['yscale']}: {cap}")
+        outcomes.add(("theta", log_theta))
+    check(len(outcomes) == 4, f"not both axes for Q and theta among the cases: {outcomes}")
+
+
+def _check_swept_patch_count(f, drawn):
+    """A swept scalar with a text parameter: its values at their places on a category axis."""
+    t = f["nodes/area_counts/coating_time"]
+    file = "area_counts.coating_time.swept_scalar.png"
+    check(file in drawn, f"no {file}: the swept scalar is not drawn against its parameter")
+    axes = drawn[file][0]
+    names = list(t["patch_count"].asstr()[()])
+    check(axes["xticks"] == names, f"patch_count axis {axes['xticks']} != the sweep {names}")
+    (_, _, x, y), = axes["lines"]
+    want = sorted(zip(range(len(names)), t["coating_time"][()]))
+    check(list(zip(x, y)) == want, f"swept coating time drawn {list(zip(x, y))} != file {want}")
+
+
 def step_errors(a):
     a.work.mkdir(parents=True, exist_ok=True)
     scratch = Path(tempfile.mkdtemp(prefix="errors-", dir=a.work))
@@ -653,6 +901,9 @@ def step_any_workflow(a):
     # and CDF, and the band of a grouped output.
     cases["../tests/report/uq_small.yaml"] = {"sobol_indices", "sobol_convergence",
                                               "statistics_values", "statistics_band"}
+    # Swept scalars against their swept parameters (and the sample collision log they read).
+    cases["../tests/report/sweep_small.yaml"] = {"swept_scalar", "collision_velocity",
+                                                 "collision_force"}
     for name, want in cases.items():
         out = a.work / ("wf-" + Path(name).stem)
         if out.exists():
@@ -669,7 +920,68 @@ def step_any_workflow(a):
             page = (out / "report" / "index.html").read_text()
             check("Joined: one answer over all sweep points of its input (table &lt;- " in page,
                   f"{name}: no joined label on the page")
+        if "sweep_small" in name:
+            _check_swept_scalars(a, out, kinds["swept_scalar"])
         print(f"ok: {name}: {sorted(kinds)}")
+
+
+def _check_swept_scalars(a, out, figures):
+    """sweep_small.yaml's swept coating times: area's against host_count (its first swept
+    parameter), one line per host_radius, one figure per window, log axes (both span more than
+    two decades); counts's against patch_count (text: a category axis), one colour per
+    host_count, window (one value) named. The points drawn are the file's, each series value in
+    one colour in every figure."""
+    by_source = {}
+    for fig in figures:
+        by_source.setdefault(fig.attrs["data-source"], []).append(fig)
+    check(sorted(by_source) == ["area.coating_time", "counts.coating_time"],
+          f"swept scalar figures of {sorted(by_source)}")
+    drawn = drawn_figures(a, out / "results.h5")
+    with h5py.File(out / "results.h5") as f:
+        area = {c: f[f"nodes/area/coating_time/{c}"][()]
+                for c in ("coating_time", "host_count", "host_radius", "window")}
+        counts = {c: f[f"nodes/counts/coating_time/{c}"][()]
+                  for c in ("coating_time", "host_count", "window")}
+        counts["patch_count"] = list(f["nodes/counts/coating_time/patch_count"].asstr()[()])
+
+    windows = list(dict.fromkeys(area["window"]))
+    figs = by_source["area.coating_time"]
+    check(len(figs) == len(windows), f"{len(figs)} figures of area, one per window {windows}")
+    colours = {}
+    for fig, w in zip(figs, windows):
+        title = next(n for n in fig.walk() if n.tag == "img").attrs["alt"]
+        cap = _caption(fig)
+        check(title == f"coating_time against host_count — window = {fmt4(w)} s", title)
+        for part in ("against host_count, one line per value of host_radius",
+                     f"window held: one figure per value, this one window = {fmt4(w)} s",
+                     "Logarithmic host_count and coating_time axes"):
+            check(part in cap, f"'{part}' not in: {cap}")
+        axes = drawn[fig.attrs["id"] + ".png"][0]
+        check(axes["xscale"] == "log" and axes["yscale"] == "log", f"{title}: linear axes")
+        lines = axes["lines"]
+        check(len(lines) == len(set(area["host_radius"])), f"{title}: {len(lines)} lines")
+        for label, colour, x, y in lines:
+            r = float(label.split("=")[1].split()[0])
+            m = (area["window"] == w) & np.isclose(area["host_radius"], r, rtol=1e-3)
+            order = np.argsort(area["host_count"][m])
+            check(list(x) == list(area["host_count"][m][order].astype(float))
+                  and list(y) == list(area["coating_time"][m][order]),
+                  f"{title}, {label}: drawn {list(zip(x, y))}, the file's differ")
+            check(colours.setdefault(label, colour) == colour, f"{label}: colours differ")
+
+    fig, = by_source["counts.coating_time"]
+    cap = _caption(fig)
+    for part in ("against patch_count, one colour per value of host_count",
+                 f"At every point window = {fmt4(counts['window'][0])} s"):
+        check(part in cap, f"'{part}' not in: {cap}")
+    axes = drawn[fig.attrs["id"] + ".png"][0]
+    names = list(dict.fromkeys(counts["patch_count"]))
+    check(axes["xticks"] == names, f"patch_count axis {axes['xticks']} != the sweep's {names}")
+    for label, _, x, y in axes["lines"]:
+        n = int(label.split("=")[1])
+        want = sorted((names.index(p), v) for p, h, v in zip(
+            counts["patch_count"], counts["host_count"], counts["coating_time"]) if h == n)
+        check(sorted(zip(x, y)) == want, f"counts, {label}: drawn {list(zip(x, y))} != {want}")
 
 
 def _chromium():

@@ -17,6 +17,7 @@ add_library(maic_core SHARED
   src/resolve.cpp
   src/sampling.cpp
   src/design.cpp
+  src/join_sweep.cpp
   src/tree_path.cpp
   src/graph.cpp
   src/datum_bytes.cpp

@@ -43,11 +43,11 @@ SpeedSnapshot speed_snapshot(const dem::System& sys, double t) {
 // Every output time counts from the field's switch-on (t_on = the settling time); the box and
 // the particle counts after any scale-up.
 void stamp(Table& t, const dem::System& sys, double t_on) {
-  t.meta["time"] = "after the field is switched on; settle = " + fmt(t_on) +
+  t.meta["time"] = "after the field is switched on; settle = " + format_g(t_on) +
                    " s before (field off, negative times)";
   const auto& p = sys.params();
   const Eigen::Vector3d L = p.box_hi - p.box_lo;
-  t.meta["box"] = fmt(L.x()) + " x " + fmt(L.y()) + " x " + fmt(L.z()) + " m";
+  t.meta["box"] = format_g(L.x()) + " x " + format_g(L.y()) + " x " + format_g(L.z()) + " m";
   std::vector<int> n(p.species.size(), 0);
   for (int i = 0; i < sys.size(); ++i) ++n[sys.species_of(i)];
   std::string c;
@@ -123,7 +123,7 @@ void run_device(RunContext& ctx) {
   if (!restart.empty()) {
     read_checkpoint(resolve_path(ctx.workflow_dir(), restart), key,
                     ctx.params().value("restart_from").where(), st, granular, *sys);
-    ctx.warn("restarted from " + restart + " at t = " + fmt(sys->time() - t_on) +
+    ctx.warn("restarted from " + restart + " at t = " + format_g(sys->time() - t_on) +
              " s after switch-on (step " + std::to_string(st.step) + " of " +
              std::to_string(total) + ")");
   }
@@ -154,7 +154,7 @@ void run_device(RunContext& ctx) {
     } catch (const std::runtime_error& err) {
       std::string msg = err.what();
       if (!std::isnan(ckpt_time))
-        msg += "; the last checkpoint, " + ckpt_file.string() + " (t = " + fmt(ckpt_time) +
+        msg += "; the last checkpoint, " + ckpt_file.string() + " (t = " + format_g(ckpt_time) +
                " s after switch-on), is intact: restart_from resumes from it";
       throw Error(msg);
     }
@@ -178,7 +178,7 @@ void run_device(RunContext& ctx) {
       ckpt_time = sys->time() - t_on;
     }
     ctx.progress(static_cast<double>(step) / total,
-                 "t = " + fmt(sys->time() - t_on) + " s after switch-on, " +
+                 "t = " + format_g(sys->time() - t_on) + " s after switch-on, " +
                      std::to_string(sys->collisions().size()) + " collisions");
   }
   const auto& samples = st.samples;
@@ -220,7 +220,8 @@ void run_device(RunContext& ctx) {
 Component device() {
   Component c;
   c.name = "dem.device";
-  c.version = "3";  // 2: unbiased granular temperature (n - 1); 3: force-time durations, walls
+  c.version = "4";  // 2: unbiased granular temperature (n - 1); 3: force-time durations, walls;
+                    // 4: host_radius, window_duration in meta at full precision with units
                     // under stiffness_scale
   c.doc =
       "DEM of the MAIC device (thesis sec. 4.3, 4.4): spheres of several species inserted at "

@@ -16,6 +16,7 @@
 #include "engine/vdw.hpp"
 #include "maic/plugin.hpp"
 #include "maic/schemas/collisions.hpp"
+#include "maic/schemas/meta.hpp"
 #include "plugin/force_reconstruction.hpp"
 #include "plugin/guest_host.hpp"
 #include "plugin/impacts.hpp"
@@ -136,9 +137,9 @@ void validate_rogers_reed(const Params& p) {
   const double pull_off = impact::jkr_pull_off(
       in.work_of_adhesion, impact::effective_radius(in.guest_radius, in.host_radius));
   if (*in.load < -pull_off)
-    throw InputError(p.value("load").where(), "load: " + num(*in.load) +
+    throw InputError(p.value("load").where(), "load: " + format_g(*in.load) +
                                                   " N is below the JKR pull-off; allowed range [" +
-                                                  num(-pull_off) + ", inf) N (-1.5 pi w R_C)");
+                                                  format_g(-pull_off) + ", inf) N (-1.5 pi w R_C)");
 }
 
 void run_rogers_reed(RunContext& ctx) {
@@ -148,11 +149,11 @@ void run_rogers_reed(RunContext& ctx) {
                             in.load ? "given" : "the guest's weight m g"};
   ImpactsTable out = impacts_table(in, ctx.real("coverage"), labels);
   out.table.meta["yield_pressure"] =
-      num(in.yield_stress, 10) + " Pa: Rogers-Reed's y, " +
+      format_g(in.yield_stress, 10) + " Pa: Rogers-Reed's y, " +
       (formulas(ctx.params()) == Formulas::thesis
            ? std::string("the yield stress itself (thesis mode)")
            : "the peak Hertz pressure at first yield, " +
-                 num(in.yield_stress / pair.yield_stress, 4) +
+                 format_g(in.yield_stress / pair.yield_stress, 4) +
                  " Y for the yielding body's Poisson ratio (Johnson 1985 sec. 6.2)");
   for (const auto& w : out.warnings) ctx.warn(w);
   ctx.set_output("impacts", std::move(out.table));
@@ -237,7 +238,7 @@ std::vector<double> coverage_levels(const Value& v) {
                                          "the host surface)");
     if (!out.empty() && !(x > out.back()))
       throw InputError(item.where(), "coverage: the levels must be strictly ascending (" +
-                                         item.brief() + " after " + num(out.back()) + ")");
+                                         item.brief() + " after " + format_g(out.back()) + ")");
     out.push_back(x);
   }
   return out;
@@ -253,7 +254,7 @@ Value default_coverage_levels() {
 
 std::vector<std::string> num_list(const std::vector<double>& x) {
   std::vector<std::string> out;
-  for (double v : x) out.push_back(num(v));
+  for (double v : x) out.push_back(format_g(v));
   return out;
 }
 
@@ -261,7 +262,7 @@ std::vector<std::string> num_list(const std::vector<double>& x) {
 // check in the coating models (Component::advise).
 std::map<std::string, Table> declare_guest_host(const Params& p) {
   Table t;
-  t.meta["guest_radius"] = num(p.real("guest_radius"), 10);
+  t.meta[schemas::meta::kGuestRadius] = format_exact(p.real("guest_radius"));
   return {{"bonds", std::move(t)}};
 }
 
@@ -274,7 +275,7 @@ void validate_guest_host(const Params& p) {
 // host_radius: the parameter when given, else the collisions table's meta `host_radius` (SI or
 // with a unit), else the parameter's default.
 double host_radius(const RunContext& ctx, const Table& collisions, std::string& source) {
-  auto it = collisions.meta.find("host_radius");
+  auto it = collisions.meta.find(schemas::meta::kHostRadius);
   if (ctx.params().given("host_radius") || it == collisions.meta.end()) {
     source = ctx.params().given("host_radius") ? "given" : "default";
     return ctx.real("host_radius");
@@ -339,12 +340,12 @@ void run_guest_host(RunContext& ctx) {
   share.host_radius = in.host_radius;
   share.guest_radius = in.guest_radius;
   if (!(in.guest_radius < in.host_radius))
-    throw InputError(ctx.value("guest_radius").where(), "guest_radius: " + num(in.guest_radius) +
-                                                            " m is not smaller than the host "
-                                                            "radius " +
-                                                            num(in.host_radius) + " m (" +
-                                                            host_source + "); allowed range (0, " +
-                                                            num(in.host_radius) + ") m");
+    throw InputError(ctx.value("guest_radius").where(),
+                     "guest_radius: " + format_g(in.guest_radius) +
+                         " m is not smaller than the host "
+                         "radius " +
+                         format_g(in.host_radius) + " m (" + host_source + "); allowed range (0, " +
+                         format_g(in.host_radius) + ") m");
   const std::vector<GuestRow> guests =
       share_loads(collisions, selected.rows, *selected.force, share);
   auto tables = guest_host_tables(in, selected, guests, [&](double f) {
@@ -373,8 +374,8 @@ void run_guest_host(RunContext& ctx) {
         "and effective_radius by Hertz impact theory with the real moduli (Johnson 1985, eqs "
         "11.22-11.24); dem_force is the DEM's";
     meta["hertz_impact_moduli"] = rebuilt.moduli;
-    meta["mean_dem_force"] = num(rebuilt.mean_dem, 10);
-    meta["mean_rebuilt_force"] = num(rebuilt.mean_rebuilt, 10);
+    meta["mean_dem_force"] = format_g(rebuilt.mean_dem, 10);
+    meta["mean_rebuilt_force"] = format_g(rebuilt.mean_rebuilt, 10);
   }
   for (const char* k : {"contact_model", "time_step"})
     if (auto it = collisions.meta.find(k); it != collisions.meta.end())
@@ -388,7 +389,8 @@ void run_guest_host(RunContext& ctx) {
 Component guest_host() {
   Component c;
   c.name = "impact.guest_host";
-  c.version = "3";  // 3: load sharing, finite strain, auto, Y vs yield pressure vs hardness
+  c.version = "4";  // 3: load sharing, finite strain, auto, Y vs yield pressure vs hardness;
+                    // 4: radii and densities in meta at full precision
   c.doc =
       "A guest riding on the host in each collision (thesis sec. 4.4.1): Rogers-Reed r_p, H_p from "
       "normal_velocity; Hertz, DMT, JKR, Maugis-Dugdale, Maugis-Pollock radii with "
@@ -415,11 +417,12 @@ Component guest_host() {
   c.params.push_back(
       Param::integer("bins_per_decade", "Histogram bins per decade").range(1, 100).def(10));
   c.params.push_back(
-      Param::choice("force_from", {"hertz_impact", "dem"},
-                    "The load on the guest: hertz_impact (default) rebuilds each collision's peak "
-                    "force from its impact speed, reduced mass and effective radius by Hertz "
-                    "impact theory with the real moduli, independent of the DEM's spring "
-                    "stiffness (docs/errata.md I40); dem takes the DEM's max_normal_force, as the thesis")
+      Param::choice(
+          "force_from", {"hertz_impact", "dem"},
+          "The load on the guest: hertz_impact (default) rebuilds each collision's peak "
+          "force from its impact speed, reduced mass and effective radius by Hertz "
+          "impact theory with the real moduli, independent of the DEM's spring "
+          "stiffness (docs/errata.md I40); dem takes the DEM's max_normal_force, as the thesis")
           .def("hertz_impact"));
   c.params.push_back(Param::tree("species_materials",
                                  "Materials of the colliding species for force_from: "

@@ -17,6 +17,7 @@
 #include "engine/relax.hpp"
 #include "maic/contact/elastic.hpp"
 #include "maic/contact/sticking.hpp"
+#include "maic/format.hpp"
 #include "maic/plugin.hpp"
 #include "maic/schemas/critical_velocity.hpp"
 #include "maic/validity.hpp"
@@ -32,13 +33,6 @@ using md_plugin::outcome_table;
 using md_plugin::runs_table;
 
 constexpr std::uint64_t kSecondParticle = 0x9E3779B97F4A7C15ull;
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(4);
-  s << x;
-  return s.str();
-}
 
 // --- shared parameters ------------------------------------------------------------------------
 
@@ -202,23 +196,25 @@ void check_reach(const Params& p) {
   const double b = p.real("offset") * d;
   if (b - s1.r_max - s2.r_max > lj.rc)
     throw InputError(p.value("offset").where(),
-                     "offset: " + num(p.real("offset")) + " D (b = " + num(b) +
-                         " sigma) keeps every pair of molecules beyond the cutoff (" + num(lj.rc) +
+                     "offset: " + format_short(p.real("offset")) + " D (b = " + format_short(b) +
+                         " sigma) keeps every pair of molecules beyond the cutoff (" +
+                         format_short(lj.rc) +
                          " sigma): the particles cannot interact; allowed up to " +
-                         num((s1.r_max + s2.r_max + lj.rc) / d) + " D");
+                         format_short((s1.r_max + s2.r_max + lj.rc) / d) + " D");
 }
 
 void set_meta(Table& t, const Params& p, const md::Units& u, const md::MDParams& m) {
-  t.meta["units"] = "SI; engine in reduced LJ units: sigma = " + num(u.sigma) +
-                    " m, epsilon = " + num(u.epsilon) + " J, m = " + num(u.mass) +
-                    " kg, tau = sigma sqrt(m/epsilon) = " + num(u.time()) +
-                    " s, velocity unit sqrt(epsilon/m) = " + num(u.velocity()) + " m/s";
-  t.meta["cutoff"] = num(m.cutoff) + " sigma = " + num(m.cutoff * u.sigma) + " m (shifted)";
-  t.meta["dt"] = num(m.dt) + " tau = " + num(m.dt * u.time()) + " s";
-  t.meta["target_ke"] = num(p.real("target_ke")) + " epsilon per molecule";
+  t.meta["units"] = "SI; engine in reduced LJ units: sigma = " + format_short(u.sigma) +
+                    " m, epsilon = " + format_short(u.epsilon) + " J, m = " + format_short(u.mass) +
+                    " kg, tau = sigma sqrt(m/epsilon) = " + format_short(u.time()) +
+                    " s, velocity unit sqrt(epsilon/m) = " + format_short(u.velocity()) + " m/s";
+  t.meta["cutoff"] =
+      format_short(m.cutoff) + " sigma = " + format_short(m.cutoff * u.sigma) + " m (shifted)";
+  t.meta["dt"] = format_short(m.dt) + " tau = " + format_short(m.dt * u.time()) + " s";
+  t.meta["target_ke"] = format_short(p.real("target_ke")) + " epsilon per molecule";
   t.meta["diameter_definition"] = "D = 2 R_max + sigma, R_max of the FCC lattice sites";
   if (p.has("epsilon_12"))
-    t.meta["epsilon_12"] = num(m.epsilon_12) +
+    t.meta["epsilon_12"] = format_short(m.epsilon_12) +
                            " epsilon between molecules of different particles (epsilon within "
                            "each particle)";
 }
@@ -300,7 +296,7 @@ void run_collision(RunContext& ctx) {
   set_meta(out, p, u, m);
   out.meta["seed"] = std::to_string(ctx.seed());
   out.meta["gap_between"] = atoms ? "atoms" : "spheres";
-  out.meta["sphere_gap"] = num(pl.gap) + " sigma (between the D/2 spheres along x)";
+  out.meta["sphere_gap"] = format_short(pl.gap) + " sigma (between the D/2 spheres along x)";
   {
     std::ostringstream s;  // full precision: tests compare it to 1e-6 sigma
     s.precision(17);
@@ -378,7 +374,7 @@ Component collision() {
     check_reach(p);
     if (p.string("gap_between") == "atoms" && p.real("gap_sigma") < 0.8)
       throw InputError(p.value("gap_sigma").where(),
-                       "gap_sigma: " + num(p.real("gap_sigma")) +
+                       "gap_sigma: " + format_short(p.real("gap_sigma")) +
                            " sigma between the closest atoms (gap_between: atoms) overlaps the "
                            "particles; allowed range [0.8, 20] sigma");
   };
@@ -394,14 +390,14 @@ void validate_critical(const Params& p) {
   const double lo = p.has("v_low_law") ? p.real("v_low_law") : -1,
                hi = p.has("v_high_law") ? p.real("v_high_law") : -1;
   if (lo > 0 && hi > 0 && !(hi > lo))
-    throw InputError(p.value("v_high_law").where(), "v_high_law: " + num(hi) +
-                                                        " must exceed v_low_law (" + num(lo) +
-                                                        "); allowed range (v_low_law, 100]");
+    throw InputError(p.value("v_high_law").where(),
+                     "v_high_law: " + format_short(hi) + " must exceed v_low_law (" +
+                         format_short(lo) + "); allowed range (v_low_law, 100]");
   if (lo > 0 || hi > 0) return;  // the law sets the bracket guess
   if (!(p.real("v_high") > p.real("v_low")))
     throw InputError(p.value("v_high").where(),
-                     "v_high: " + num(p.real("v_high")) + " m/s must exceed v_low (" +
-                         num(p.real("v_low")) + " m/s); allowed range (v_low, inf) m/s");
+                     "v_high: " + format_short(p.real("v_high")) + " m/s must exceed v_low (" +
+                         format_short(p.real("v_low")) + " m/s); allowed range (v_low, inf) m/s");
 }
 
 // Before the run: the particle sizes and the interaction this study will simulate (the lattice
@@ -542,15 +538,16 @@ void run_critical(RunContext& ctx) {
     }
     std::string known;
     if (fastest_stick > 0)
-      known = "; the bracket is open: stuck up to " + num(fastest_stick) + " m/s" +
-              (slowest_undecided > 0 ? ", undecided at " + num(slowest_undecided) +
+      known = "; the bracket is open: stuck up to " + format_short(fastest_stick) + " m/s" +
+              (slowest_undecided > 0 ? ", undecided at " + format_short(slowest_undecided) +
                                            " m/s (undecided is no evidence of not sticking)"
                                      : "") +
               ", no decided non-sticking run above";
     const std::string m = std::string(
                               "md.critical_velocity: no seed found both a sticking and a decided "
                               "non-sticking (bounce, pass, fragment) run between ") +
-                          num(vmin) + " and " + num(vmax) + " m/s" + known + " (" +
+                          format_short(vmin) + " and " + format_short(vmax) + " m/s" + known +
+                          " (" +
                           (no_contact ? "a run never touched: raise max_approach_steps or v_low"
                            : undecided > 0     ? "raise max_extensions so runs decide, or v_high"
                            : fastest_stick > 0 ? "every run stuck: raise v_high"
@@ -571,7 +568,7 @@ void run_critical(RunContext& ctx) {
                : e.stopped_undecided
                    ? "a seed's bisection stopped at an undecided run (no evidence either way): "
                      "its bracket [" +
-                         num(e.v_stick_si) + ", " + num(e.v_nonstick_si) +
+                         format_short(e.v_stick_si) + ", " + format_short(e.v_nonstick_si) +
                          "] m/s is wider than the tolerance; raise max_extensions"
                    : "a seed stopped at max_runs with a bracket wider than the tolerance");
   Table t = critical_velocity_table(r, s, s.offset_fraction, s.angle1);
@@ -584,7 +581,7 @@ void run_critical(RunContext& ctx) {
       "is no evidence either way and stops the seed's search";
   t.meta["undecided_runs"] = std::to_string(undecided);
   add_law_columns(t, p, s, r);
-  t.meta["tolerance"] = num(s.rel_tol);
+  t.meta["tolerance"] = format_short(s.rel_tol);
   t.meta["seeds"] = std::to_string(s.seeds.size()) + " from " + std::to_string(ctx.seed());
   t.meta["bracketed_seeds"] = std::to_string(r.bracketed);
   // What this v_crit is valid for (maic/validity.hpp): the particles, the interaction and the
@@ -597,10 +594,11 @@ void run_critical(RunContext& ctx) {
                        std::to_string(std::min(s.molecules, s.molecules2)) + "-" +
                        std::to_string(std::max(s.molecules, s.molecules2)) + " molecules)"});
   set_valid_range(t, "epsilon", {s.units.epsilon, s.units.epsilon, "J", "the LJ well depth run"});
-  set_valid_range(t, "impact_velocity",
-                  {0.0, vmax, "m/s",
-                   "up to the fastest impact the MD ran (" + num(vmin) + "-" + num(vmax) +
-                       " m/s sampled); slower impacts stick as the slowest sticking run did"});
+  set_valid_range(
+      t, "impact_velocity",
+      {0.0, vmax, "m/s",
+       "up to the fastest impact the MD ran (" + format_short(vmin) + "-" + format_short(vmax) +
+           " m/s sampled); slower impacts stick as the slowest sticking run did"});
   set_valid_range(t, "offset",
                   {s.offset_fraction, s.offset_fraction, "1", "the impact offset run (b / D)"});
   ctx.set_output("critical_velocity", std::move(t));

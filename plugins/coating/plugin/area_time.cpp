@@ -56,16 +56,17 @@ void run(RunContext& ctx) {
   double total = 0, mean_dem = 0, mean_used = 0;
   for (std::size_t r : w.rows) {
     if (!(dem_force[r] >= 0) || !std::isfinite(dem_force[r]))
-      throw Error("input 'collisions': max_normal_force[" + std::to_string(r) +
-                  "] = " + num(dem_force[r]) + " N is outside the allowed range [0, inf) N");
+      throw Error("input 'collisions': max_normal_force[" + std::to_string(r) + "] = " +
+                  format_short(dem_force[r]) + " N is outside the allowed range [0, inf) N");
     double F = dem_force[r];
     if (rebuild) {
       const double v = collisions.f64("normal_velocity")[r];
       const double m = collisions.f64("reduced_mass")[r], R = collisions.f64("effective_radius")[r];
       if (!(v >= 0 && std::isfinite(v)) || !(m > 0 && std::isfinite(m)) ||
           !(R > 0 && std::isfinite(R)))
-        throw Error("input 'collisions': row " + std::to_string(r) + ": normal_velocity " + num(v) +
-                    " m/s, reduced_mass " + num(m) + " kg, effective_radius " + num(R) +
+        throw Error("input 'collisions': row " + std::to_string(r) + ": normal_velocity " +
+                    format_short(v) + " m/s, reduced_mass " + format_short(m) +
+                    " kg, effective_radius " + format_short(R) +
                     " m must be finite, >= 0, > 0, > 0");
       // Johnson (1985) eqs 11.22-11.24: F_max of the real-material impact [N]
       F = contact::hertz_impact(v, m, R, e_star).force;
@@ -117,10 +118,10 @@ void run(RunContext& ctx) {
   terms.meta["force"] =
       rebuild ? "each collision's peak force rebuilt from normal_velocity, reduced_mass and "
                 "effective_radius by Hertz impact with E* " +
-                    num(e_star) + " Pa (Johnson 1985, eqs 11.22-11.24)"
+                    format_short(e_star) + " Pa (Johnson 1985, eqs 11.22-11.24)"
               : "max_normal_force of the collisions table, as the DEM computed it";
-  terms.meta["mean_dem_force"] = num(mean_dem / nrows);
-  terms.meta["mean_force_used"] = num(mean_used / nrows);
+  terms.meta["mean_dem_force"] = format_short(mean_dem / nrows);
+  terms.meta["mean_force_used"] = format_short(mean_used / nrows);
   ctx.set_output("coating_time", Scalar{chosen_time, "s"});
   ctx.set_output("terms", std::move(terms));
 }
@@ -140,11 +141,12 @@ Component contact_area_time() {
   for (auto& p : host_material_params()) c.params.push_back(std::move(p));
   c.params.push_back(patch_count_param());
   c.params.push_back(
-      Param::choice("force_from", {"hertz_impact", "dem"},
-                    "Peak force of each host-host collision in eq 4.42: hertz_impact (default) "
-                    "rebuilds it from the impact speed, reduced mass and effective radius with "
-                    "the real host modulus, independent of the DEM's springs (docs/errata.md I40); dem "
-                    "takes the DEM's max_normal_force, as the thesis")
+      Param::choice(
+          "force_from", {"hertz_impact", "dem"},
+          "Peak force of each host-host collision in eq 4.42: hertz_impact (default) "
+          "rebuilds it from the impact speed, reduced mass and effective radius with "
+          "the real host modulus, independent of the DEM's springs (docs/errata.md I40); dem "
+          "takes the DEM's max_normal_force, as the thesis")
           .def("hertz_impact"));
   c.inputs = {Port::table("collisions", schemas::collisions(),
                           "Collision log; uses pair and max_normal_force (and normal_velocity, "

@@ -1,32 +1,21 @@
 #include "plugin/collision_window.hpp"
+#include "maic/format.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <regex>
 #include <sstream>
 
+#include "maic/schemas/meta.hpp"
 #include "maic/units.hpp"
 
 namespace maic::coating_plugin {
 
 namespace {
 
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(4);
-  s << x;
-  return s.str();
-}
-
 // A meta value with a unit ("0.1 s", "1e-4", "100 um"), or NaN when the key is absent.
 double meta_quantity(const Table& t, const std::string& key, Dimension d) {
-  const auto it = t.meta.find(key);
-  if (it == t.meta.end()) return NAN;
-  try {
-    return parse_si(it->second, d);
-  } catch (const UnitError& e) {
-    throw Error("input 'collisions': meta " + key + " = '" + it->second + "': " + e.what());
-  }
+  return schemas::meta::quantity(t, key, d, "collisions");
 }
 
 // dem.device also writes the window as "[t0, t1] s (t_start)".
@@ -96,7 +85,8 @@ CollisionWindow read_collision_window(const RunContext& ctx, const Table& collis
   if (p.given("window")) {
     w.window = p.real("window");
     w.window_source = "given";
-  } else if (double d = meta_quantity(collisions, "window_duration", dim::time); !std::isnan(d)) {
+  } else if (double d = meta_quantity(collisions, schemas::meta::kWindowDuration, dim::time);
+             !std::isnan(d)) {
     w.window = d;
     w.window_source = "the table's meta window_duration";
   } else if (double i = window_from_interval(collisions); !std::isnan(i)) {
@@ -108,16 +98,16 @@ CollisionWindow read_collision_window(const RunContext& ctx, const Table& collis
         "parameter window (the time span the collisions were logged over)");
   }
   if (!(w.window > 0) || !std::isfinite(w.window))
-    throw Error("window = " + num(w.window) + " s (" + w.window_source +
+    throw Error("window = " + format_short(w.window) + " s (" + w.window_source +
                 ") is outside the allowed range (0, inf) s: a zero window has no collision rate");
 
-  const std::string count_key = "count_" + host;
+  const std::string count_key = schemas::meta::count_key(host);
   if (p.given("host_count")) {
     w.hosts = static_cast<std::size_t>(p.integer("host_count"));
     w.hosts_source = "given";
   } else if (double n = meta_quantity(collisions, count_key, dim::none); !std::isnan(n)) {
     if (!(n >= 1) || n != std::floor(n))
-      throw Error("input 'collisions': meta " + count_key + " = " + num(n) +
+      throw Error("input 'collisions': meta " + count_key + " = " + format_short(n) +
                   " is not a whole number >= 1");
     w.hosts = static_cast<std::size_t>(n);
     w.hosts_source = "the table's meta " + count_key;
@@ -137,13 +127,13 @@ CollisionWindow read_collision_window(const RunContext& ctx, const Table& collis
     const double r = meta_quantity(collisions, "host_radius", dim::length);
     if (!origin.empty() && !std::isnan(r) &&
         std::fabs(r - w.host_radius) > 1e-9 * std::max(r, w.host_radius))
-      throw Error("input 'collisions': its meta host_radius = " + num(r) +
-                  " m (the DEM's host species) contradicts host_radius = " + num(w.host_radius) +
-                  " m from " + w.radius_source + " (" + origin + ")" +
+      throw Error("input 'collisions': its meta host_radius = " + format_short(r) +
+                  " m (the DEM's host species) contradicts host_radius = " +
+                  format_short(w.host_radius) + " m from " + w.radius_source + " (" + origin + ")" +
                   ": bind the DEM's host species to the same particle, or correct one of them");
   } else if (double r = meta_quantity(collisions, "host_radius", dim::length); !std::isnan(r)) {
     if (!(r > 0) || !std::isfinite(r))
-      throw Error("input 'collisions': meta host_radius = " + num(r) +
+      throw Error("input 'collisions': meta host_radius = " + format_short(r) +
                   " m is outside the allowed range (0, inf) m");
     w.host_radius = r;
     w.radius_source = "the table's meta host_radius";
@@ -156,9 +146,9 @@ CollisionWindow read_collision_window(const RunContext& ctx, const Table& collis
 
 std::string describe(const CollisionWindow& w, std::size_t table_rows) {
   return w.pair + ": " + std::to_string(w.rows.size()) + " of " + std::to_string(table_rows) +
-         " collisions in a " + num(w.window) + " s window (" + w.window_source + "), " +
+         " collisions in a " + format_short(w.window) + " s window (" + w.window_source + "), " +
          std::to_string(w.hosts) + " hosts (" + w.hosts_source + ") of radius " +
-         num(w.host_radius) + " m (" + w.radius_source + ")";
+         format_short(w.host_radius) + " m (" + w.radius_source + ")";
 }
 
 }  // namespace maic::coating_plugin

@@ -1,4 +1,5 @@
 #include "plugin/common.hpp"
+#include "maic/format.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -6,13 +7,6 @@
 #include "maic/units.hpp"
 
 namespace maic::coating_plugin {
-
-std::string num(double x) {
-  std::ostringstream s;
-  s.precision(4);
-  s << x;
-  return s.str();
-}
 
 // No defaults: a host material taken silently (PMMA, once) made a glass host coat 3x too fast.
 // The workflow's particles: section gives them once for every node (issue 13).
@@ -36,9 +30,10 @@ const char* const kPatchCountReason =
     "over 2 pi a^2 of host surface (docs/errata.md I39); 'once' is the thesis's count (97.5 s)";
 
 ParamSpec patch_count_param() {
-  return Param::choice("patch_count", {"both", "once"},
-                       "How many host surfaces one host-host patch covers: both (default: "
-                       "each patch lies on two hosts, docs/errata.md I39) or once (the thesis's count)")
+  return Param::choice(
+             "patch_count", {"both", "once"},
+             "How many host surfaces one host-host patch covers: both (default: "
+             "each patch lies on two hosts, docs/errata.md I39) or once (the thesis's count)")
       .def("both");
 }
 

@@ -6,11 +6,10 @@
 #include <vector>
 
 #include "engine/contact_area.hpp"
+#include "maic/format.hpp"
 #include "maic/plugin.hpp"
 
 namespace maic::coating_plugin {
-
-std::string num(double x);
 
 // host_youngs_modulus, host_poisson_ratio: required, bound to the workflow's host material.
 std::vector<ParamSpec> host_material_params();

@@ -18,6 +18,7 @@
 #include "maic/contact/guest_layer.hpp"
 #include "maic/schemas/collisions.hpp"
 #include "maic/schemas/critical_velocity.hpp"
+#include "maic/schemas/meta.hpp"
 #include "maic/units.hpp"
 #include "maic/validity.hpp"
 #include "plugin/collision_window.hpp"
@@ -61,11 +62,11 @@ struct BondGrid {
 };
 
 double meta_number(const Table& t, const char* key, const char* input) {
-  auto it = t.meta.find(key);
-  if (it == t.meta.end())
+  const double v = schemas::meta::quantity(t, key, dim::none, input);
+  if (std::isnan(v))
     throw Error(std::string("input '") + input + "' has no meta '" + key +
                 "' (impact.guest_host writes it)");
-  return parse_si(it->second, dim::none);
+  return v;
 }
 
 BondGrid read_bonds(const Table& b, const std::string& theory, double r_g) {
@@ -89,7 +90,7 @@ BondGrid read_bonds(const Table& b, const std::string& theory, double r_g) {
   const auto& bonded = b.i64(col);
   for (std::size_t i = 0; i < b.rows(); ++i) {
     auto bad = [&](const char* c, double x, const char* range) {
-      return Error("input 'bonds': row " + std::to_string(i) + ": " + c + " = " + num(x) +
+      return Error("input 'bonds': row " + std::to_string(i) + ": " + c + " = " + format_short(x) +
                    " is outside the allowed range " + range);
     };
     if (!(cov[i] >= 0 && cov[i] <= 1)) throw bad("coverage", cov[i], "[0, 1]");
@@ -117,7 +118,7 @@ BondGrid read_bonds(const Table& b, const std::string& theory, double r_g) {
     for (std::size_t j = 0; j < J; ++j)
       if (std::isnan(g.speed[l][j]))
         throw Error("input 'bonds': collision " + std::to_string(g.collisions[j]) +
-                    " has no row at coverage " + num(g.levels[l]) +
+                    " has no row at coverage " + format_short(g.levels[l]) +
                     " (every collision must be evaluated at every level)");
   return g;
 }
@@ -165,18 +166,19 @@ double dose_coverage(const RunContext& ctx, const Table& bonds, double D, double
     throw InputError(p.value(p.given("dose") ? "dose" : "guests_per_host").where(),
                      "give at most one of dose, guests_per_host and guest_mass_fraction");
   if (p.given("guests_per_host")) {
-    source = "guests_per_host " + num(p.real("guests_per_host"));
+    source = "guests_per_host " + format_short(p.real("guests_per_host"));
     return contact::dose_coverage(p.real("guests_per_host"), D, d);
   }
   if (p.given("guest_mass_fraction")) {
     const double x = p.real("guest_mass_fraction");
     const double n = contact::guests_per_host_from_mass_ratio(
-        x / (1 - x), D, meta_number(bonds, "host_density", "bonds"), d,
-        meta_number(bonds, "guest_density", "bonds"));
-    source = "guest_mass_fraction " + num(x) + " (" + num(n) + " guests per host)";
+        x / (1 - x), D, meta_number(bonds, schemas::meta::kHostDensity, "bonds"), d,
+        meta_number(bonds, schemas::meta::kGuestDensity, "bonds"));
+    source =
+        "guest_mass_fraction " + format_short(x) + " (" + format_short(n) + " guests per host)";
     return contact::dose_coverage(n, D, d);
   }
-  source = "dose " + num(p.real("dose")) + " Hersey monolayer(s)";
+  source = "dose " + format_short(p.real("dose")) + " Hersey monolayer(s)";
   return p.real("dose");
 }
 
@@ -225,8 +227,8 @@ Measured read_measured(const RunContext& ctx) {
   if (m.t.empty()) throw Error("input 'measured' has no rows");
   for (std::size_t i = 0; i < m.t.size(); ++i) {
     auto bad = [&](const char* c, double x, const char* range) {
-      return Error("input 'measured': row " + std::to_string(i) + ": " + c + " = " + num(x) +
-                   " is outside the allowed range " + range);
+      return Error("input 'measured': row " + std::to_string(i) + ": " + c + " = " +
+                   format_short(x) + " is outside the allowed range " + range);
     };
     if (!(m.t[i] >= 0) || !std::isfinite(m.t[i])) throw bad("t", m.t[i], "[0, inf) s");
     if (!(m.theta[i] >= 0 && m.theta[i] <= 1)) throw bad("coverage", m.theta[i], "[0, 1]");
@@ -297,11 +299,11 @@ void run(RunContext& ctx) {
   const Table& bonds = ctx.table("bonds");
   // The particle sizes are the bonds' (defined once, in impact.guest_host) and checked against
   // the collisions' host radius.
-  const double r_g = meta_number(bonds, "guest_radius", "bonds");
-  const double R_b = meta_number(bonds, "host_radius", "bonds");
+  const double r_g = meta_number(bonds, schemas::meta::kGuestRadius, "bonds");
+  const double R_b = meta_number(bonds, schemas::meta::kHostRadius, "bonds");
   if (std::abs(R_b - w.host_radius) > 1e-9 * w.host_radius)
-    throw Error("the bonds' host_radius " + num(R_b) + " m differs from the collisions' " +
-                num(w.host_radius) + " m (" + w.radius_source +
+    throw Error("the bonds' host_radius " + format_short(R_b) + " m differs from the collisions' " +
+                format_short(w.host_radius) + " m (" + w.radius_source +
                 "): the two inputs describe different hosts");
   const double d = 2 * r_g, D = 2 * w.host_radius;
   const std::string theory = ctx.string("theory");
@@ -313,8 +315,8 @@ void run(RunContext& ctx) {
     if (v_crit.empty()) throw Error("input 'critical_velocity' has no rows");
     for (std::size_t i = 0; i < v_crit.size(); ++i)
       if (!(v_crit[i] > 0) || !std::isfinite(v_crit[i]))
-        throw Error("input 'critical_velocity': v_crit[" + std::to_string(i) +
-                    "] = " + num(v_crit[i]) + " m/s is outside the allowed range (0, inf) m/s");
+        throw Error("input 'critical_velocity': v_crit[" + std::to_string(i) + "] = " +
+                    format_short(v_crit[i]) + " m/s is outside the allowed range (0, inf) m/s");
   } else {
     ctx.warn("critical_velocity is not wired: every bonded guest sticks (no sticking criterion)");
   }
@@ -329,16 +331,17 @@ void run(RunContext& ctx) {
   m.saturation = saturation(ctx.string("saturation"));
   m.theta_sites = coating::sites_hexagonal(D, d) * m.eps_g;
   if (m.theta_dose > 1)
-    ctx.warn("the guest dose is " + num(m.theta_dose) +
+    ctx.warn("the guest dose is " + format_short(m.theta_dose) +
              " Hersey monolayers: its projected area exceeds the host surface, so at least the "
              "excess cannot bond to the host and stays loose");
   // The coverage in the gap runs from phi theta_dose (no guest bonded yet) to theta_dose (or 1):
   // the bonds at the levels that bracket that range are the ones the balance applies.
   const double gap_lo = std::min(1.0, m.phi * m.theta_dose), gap_hi = std::min(1.0, m.theta_dose);
   if (gap_hi > grid.levels.back() + 1e-12 || gap_lo < grid.levels.front() - 1e-12)
-    ctx.warn("the guests in the gap span coverage " + num(gap_lo) + "-" + num(gap_hi) +
-             " but the bonds were evaluated at " + num(grid.levels.front()) + "-" +
-             num(grid.levels.back()) + ": P_t is held at the end levels beyond");
+    ctx.warn("the guests in the gap span coverage " + format_short(gap_lo) + "-" +
+             format_short(gap_hi) + " but the bonds were evaluated at " +
+             format_short(grid.levels.front()) + "-" + format_short(grid.levels.back()) +
+             ": P_t is held at the end levels beyond");
   std::vector<double> used;
   for (std::size_t l = 0; l < grid.levels.size(); ++l) {
     const bool below_next = l + 1 < grid.levels.size() && grid.levels[l + 1] <= gap_lo;
@@ -356,7 +359,7 @@ void run(RunContext& ctx) {
         rows_at_coverage(bonds, level, {"normal_velocity", theory == "rp" ? "H_p" : "a_" + theory}),
         theory, d, false);
     for (const auto& [q, msg] : r) {
-      ranges.emplace_back(q + "@" + num(level), msg);
+      ranges.emplace_back(q + "@" + format_short(level), msg);
       if (msg.find(" outside the valid range") == std::string::npos) continue;
       auto& w = worst[q];
       if (w.first.empty() || count(msg) > count(w.first)) w.first = msg;
@@ -382,8 +385,8 @@ void run(RunContext& ctx) {
     ctx.progress(0, "fitting loose_in_gap");
     fit = fit_phi(m, measured);
     m.phi = fit.phi;
-    fitted = "loose_in_gap = " + num(fit.phi) + " (68 % interval " + num(fit.lo) + "-" +
-             num(fit.hi) + ", chi^2 " + num(fit.chi2) + " for " +
+    fitted = "loose_in_gap = " + format_short(fit.phi) + " (68 % interval " + format_short(fit.lo) +
+             "-" + format_short(fit.hi) + ", chi^2 " + format_short(fit.chi2) + " for " +
              std::to_string(measured.t.size() - 1) +
              " degrees of freedom) FITTED to the measured input of this node";
     ctx.warn("loose_in_gap is fitted to the measured coverage (" + fitted +
@@ -399,7 +402,7 @@ void run(RunContext& ctx) {
   for (double x : targets)
     if (!(x > 0 && x < 1))
       throw InputError(ctx.value("targets").where(),
-                       "targets: each must be in (0, 1), got " + num(x));
+                       "targets: each must be in (0, 1), got " + format_short(x));
 
   // The band: bootstrap replicates of the collisions (with their count Poisson-varied, which
   // moves gamma) and one sticking threshold drawn per replicate.
@@ -458,7 +461,7 @@ void run(RunContext& ctx) {
     cmp.add("uncertainty", "1", measured.sigma).add("theta", "1", part(th, n_times, e));
     cmp.add("theta_low", "1", part(lo, n_times, e)).add("theta_high", "1", part(hi, n_times, e));
     cmp.add("difference", "1", std::move(diff));
-    cmp.meta["max_abs_difference"] = measured.t.empty() ? "no measured input" : num(worst);
+    cmp.meta["max_abs_difference"] = measured.t.empty() ? "no measured input" : format_short(worst);
     cmp.meta["fitted"] = fitted;
     ctx.set_output("comparison", std::move(cmp));
   }
@@ -469,7 +472,8 @@ void run(RunContext& ctx) {
   for (std::size_t i = 0; i <= targets.size(); ++i) {
     const bool att = i == targets.size();
     const double target = att ? 0.9 * central.attainable() : targets[i];
-    what.push_back(att ? "90 % of the attainable coverage" : num(100 * target) + " % coverage");
+    what.push_back(att ? "90 % of the attainable coverage"
+                       : format_short(100 * target) + " % coverage");
     value.push_back(target);
     t_c.push_back(central.time_to(target));
     t_lo.push_back(B ? hb.low[i] : NAN);
@@ -496,17 +500,17 @@ void run(RunContext& ctx) {
       "d theta/dt = 2 gamma eps_g <P_t n> S(theta), n = 1 + phi (theta_dose - theta) rho_l^2 / "
       "(2 r_g^2), theta_gap = theta + phi (theta_dose - theta) (engine/coverage.hpp); Alonso's "
       "eq 4.50 for n = 1, S = 1 - theta/theta_sites";
-  meta["gamma_t"] = num(m.gamma) + " 1/s: " + describe(w, collisions.rows());
-  meta["eps_g"] = num(m.eps_g);
-  meta["dose"] = dose_source + ": theta_dose " + num(m.theta_dose);
-  meta["loose_in_gap"] = num(m.phi);
+  meta["gamma_t"] = format_short(m.gamma) + " 1/s: " + describe(w, collisions.rows());
+  meta["eps_g"] = format_short(m.eps_g);
+  meta["dose"] = dose_source + ": theta_dose " + format_short(m.theta_dose);
+  meta["loose_in_gap"] = format_short(m.phi);
   meta["saturation"] = ctx.string("saturation") + " (limit " +
-                       num(coating::saturation_limit(m.saturation, m.theta_sites)) + ")";
-  meta["attainable"] = num(central.attainable());
+                       format_short(coating::saturation_limit(m.saturation, m.theta_sites)) + ")";
+  meta["attainable"] = format_short(central.attainable());
   meta["theory"] = theory;
   meta["fitted"] = fitted;
   meta["levels_used"] = std::to_string(used.size()) + " coverage level(s) of the bonds, " +
-                        num(used.front()) + "-" + num(used.back());
+                        format_short(used.front()) + "-" + format_short(used.back());
   meta["band"] = B ? std::to_string(B) +
                          " bootstrap replicates of the collisions (count varied as Poisson), one "
                          "sticking threshold per replicate; 5-95 %"

@@ -92,8 +92,8 @@ TransferResult transfer(RunContext& ctx) {
     v_crit = ctx.table("critical_velocity").f64("v_crit");
     for (std::size_t i = 0; i < v_crit.size(); ++i)
       if (!(v_crit[i] > 0) || !std::isfinite(v_crit[i]))
-        throw Error("input 'critical_velocity': v_crit[" + std::to_string(i) +
-                    "] = " + num(v_crit[i]) + " m/s is outside the allowed range (0, inf) m/s");
+        throw Error("input 'critical_velocity': v_crit[" + std::to_string(i) + "] = " +
+                    format_short(v_crit[i]) + " m/s is outside the allowed range (0, inf) m/s");
     if (v_crit.empty()) throw Error("input 'critical_velocity' has no rows");
     r.vmin = *std::min_element(v_crit.begin(), v_crit.end());
     r.vmax = *std::max_element(v_crit.begin(), v_crit.end());
@@ -116,8 +116,9 @@ void run(RunContext& ctx) {
   const CollisionWindow w = read_collision_window(ctx, collisions);
   const double d = ctx.real("guest_diameter"), D = 2 * w.host_radius;
   if (!(d < D))
-    throw Error("guest_diameter = " + num(d) + " m is not smaller than the host diameter " +
-                num(D) + " m (" + w.radius_source + "): allowed range (0, " + num(D) + ") m");
+    throw Error("guest_diameter = " + format_short(d) +
+                " m is not smaller than the host diameter " + format_short(D) + " m (" +
+                w.radius_source + "): allowed range (0, " + format_short(D) + ") m");
   const double hex = coating::sites_hexagonal(D, d);
   const double rnd = coating::sites_random(hex, ctx.real("lambda"));
   const std::string& sites = ctx.string("sites");
@@ -147,7 +148,8 @@ void run(RunContext& ctx) {
   quality.meta["inputs"] = describe(w, collisions.rows());
   quality.meta["gamma_t"] =
       "2 n_hh / (hosts * window): collisions per host per second (docs/errata.md I38)";
-  quality.meta["sites"] = sites + " (N_hex " + num(hex) + ", N_rnd " + num(rnd) + ")";
+  quality.meta["sites"] =
+      sites + " (N_hex " + format_short(hex) + ", N_rnd " + format_short(rnd) + ")";
 
   Table info;
   info.add("mode", std::vector<std::string>{tr.mode})

@@ -75,11 +75,11 @@ std::vector<double> parse_speed_times(const Params& p) {
     }
     if (!(t >= lo && t <= hi)) {
       std::string msg = "speed_times[" + std::to_string(k) + "]: ";
-      msg += fmt(t);
+      msg += format_g(t);
       msg += " s is outside the run [-settle, duration] = [";
-      msg += fmt(lo);
+      msg += format_g(lo);
       msg += ", ";
-      msg += fmt(hi);
+      msg += format_g(hi);
       msg += "] s";
       throw InputError(v.where(), msg);
     }
@@ -126,13 +126,13 @@ void validate_device(const Params& p) {
   parse_speed_times(p);
   if (p.given("stats_window") && p.real("stats_window") > p.real("duration"))
     throw InputError(p.value("stats_window").where(),
-                     "stats_window: " + fmt(p.real("stats_window")) +
-                         " s is longer than the duration " + fmt(p.real("duration")) + " s");
+                     "stats_window: " + format_g(p.real("stats_window")) +
+                         " s is longer than the duration " + format_g(p.real("duration")) + " s");
   const double box_z = device_box(p).z();
   if (p.real("insert_height") > box_z)
     throw InputError(p.value("insert_height").where(),
-                     "insert_height: " + fmt(p.real("insert_height")) +
-                         " m is above the box height " + fmt(box_z) + " m");
+                     "insert_height: " + format_g(p.real("insert_height")) +
+                         " m is above the box height " + format_g(box_z) + " m");
   if (p.real("time_step") > p.real("duration"))
     throw InputError(p.value("time_step").where(), "time_step: longer than the duration");
   // What `run` refuses, validate refuses: the engine's checks on its parameters, the stability
@@ -200,10 +200,10 @@ std::vector<std::string> advise_device(const Params& p, const std::map<std::stri
   const double ratio = e.dt / bound;
   // above 1 validate_device has refused the run
   if (ratio > 0.8)
-    out.push_back("time_step " + fmt(e.dt) + " s is " + fmt(100 * ratio) +
-                  " % of the stability bound " + fmt(bound) +
+    out.push_back("time_step " + format_g(e.dt) + " s is " + format_g(100 * ratio) +
+                  " % of the stability bound " + format_g(bound) +
                   " s (collision time / 20 of the stiffest pair): contacts are resolved by ~" +
-                  fmt(20 / ratio) + " steps; 0 picks collision time / 25");
+                  format_g(20 / ratio) + " steps; 0 picks collision time / 25");
   return out;
 }
 

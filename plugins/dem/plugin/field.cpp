@@ -264,9 +264,9 @@ Table field_table(const dem::FieldParams& f0, const Eigen::Vector3d& box, int n)
       .add("By", "T", by)
       .add("Bz", "T", bz)
       .add("grad_B_peak", "T/m", grad);
-  t.meta["B_peak_at_centre"] = fmt(peak.front()) + " T";
-  t.meta["current"] = fmt(f.current) + " A";
-  t.meta["instant"] = fmt(t_peak) + " s after the switch-on (the largest |B| at the centre)";
+  t.meta["B_peak_at_centre"] = format_g(peak.front()) + " T";
+  t.meta["current"] = format_g(f.current) + " A";
+  t.meta["instant"] = format_g(t_peak) + " s after the switch-on (the largest |B| at the centre)";
   t.meta["columns"] =
       "where: centre, or slice (the vertical x-z mid-plane, y = box/2); B_peak: the largest |B| "
       "over a period; Bx, By, Bz: B at the instant; grad_B_peak: |grad B_peak|";

@@ -10,14 +10,12 @@
 #include <vector>
 
 #include "engine/params.hpp"
+#include "maic/format.hpp"
 #include "maic/params.hpp"
 #include "maic/table.hpp"
 #include "maic/value.hpp"
 
 namespace maic::dem_plugin {
-
-// "%.6g": numbers in messages and table metadata.
-std::string fmt(double x);
 
 // item[key] in SI of dimension d; a missing key is an error when required, else the fallback.
 double si_field(const Value& item, const std::string& where, const char* key, Dimension d,

@@ -46,9 +46,9 @@ void check_placement(const std::vector<Placed>& placed, const std::vector<Specie
     for (int d = 0; d < 3; ++d)
       if (p.init.x[d] < r || p.init.x[d] > box[d] - r) {
         std::string msg = p.label + ".position: the sphere (radius ";
-        msg += fmt(r);
+        msg += format_g(r);
         msg += " m) is not inside the box [0, ";
-        msg += fmt(box[d]);
+        msg += format_g(box[d]);
         msg += "] m along ";
         msg += "xyz"[d];
         throw InputError(p.at, msg);
@@ -59,7 +59,7 @@ void check_placement(const std::vector<Placed>& placed, const std::vector<Specie
           (p.init.x - placed[j].init.x).norm() - r - species[placed[j].init.species].species.radius;
       if (gap < 0.0) {
         std::string msg = p.label + ".position: overlaps " + placed[j].label + " by ";
-        msg += fmt(-gap);
+        msg += format_g(-gap);
         msg += " m";
         throw InputError(p.at, msg);
       }

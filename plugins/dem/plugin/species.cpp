@@ -6,15 +6,10 @@
 #include <vector>
 
 #include "maic/errors.hpp"
+#include "maic/format.hpp"
 #include "plugin/parse.hpp"
 
 namespace maic::dem_plugin {
-
-std::string fmt(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", x);
-  return buf;
-}
 
 double si_field(const Value& item, const std::string& where, const char* key, Dimension d,
                 bool required, double fallback) {
@@ -34,8 +29,8 @@ void check(bool ok, const Value& item, const std::string& where, const char* key
            const std::string& rule, double value) {
   if (ok) return;
   const Value* v = item.find(key);
-  throw InputError(v ? v->where() : item.where(),
-                   where + "." + key + ": " + fmt(value) + " is outside the allowed range " + rule);
+  throw InputError(v ? v->where() : item.where(), where + "." + key + ": " + format_g(value) +
+                                                      " is outside the allowed range " + rule);
 }
 
 std::vector<SpeciesSpec> parse_species(const Value& tree, bool walton_braun) {

@@ -7,15 +7,16 @@
 #include <vector>
 
 #include "engine/diagnostics.hpp"
+#include "maic/schemas/meta.hpp"
 #include "plugin/parse.hpp"
 
 namespace maic::dem_plugin {
 
 std::string window_text(const Window& w) {
   std::string s = "[";
-  s += fmt(w.t0 - w.t_on);
+  s += format_g(w.t0 - w.t_on);
   s += ", ";
-  s += fmt(w.t1 - w.t_on);
+  s += format_g(w.t1 - w.t_on);
   s += ") s after the field is switched on (t_start)";
   return s;
 }
@@ -55,42 +56,44 @@ Table collisions_table(const dem::System& sys, const Window& w, const Params& p)
   const auto& e = sys.params();
   const bool wb = is_walton_braun(p);
   t.meta["contact_model"] = p.string("contact_model");
-  t.meta["time_step"] =
-      fmt(e.dt) + " s" + (p.real("time_step") == 0.0 ? " (automatic: collision time / 25)" : "");
-  t.meta["stiffness_scale"] = fmt(p.real("stiffness_scale"));
+  t.meta["time_step"] = format_g(e.dt) + " s" +
+                        (p.real("time_step") == 0.0 ? " (automatic: collision time / 25)" : "");
+  t.meta["stiffness_scale"] = format_g(p.real("stiffness_scale"));
   t.meta["window"] = window_text(w);
-  t.meta["settle"] = fmt(w.t_on) + " s (field off, before t = 0)";
+  t.meta["settle"] = format_g(w.t_on) + " s (field off, before t = 0)";
   t.meta["id_2"] = "-1 for a wall";
   for (const auto& s : e.species) {
     if (wb)
-      t.meta["stiffness_" + s.name] = fmt(s.material.kn) + " N/m";
+      t.meta["stiffness_" + s.name] = format_g(s.material.kn) + " N/m";
     else
-      t.meta["youngs_modulus_" + s.name] = fmt(s.material.youngs) + " Pa";
+      t.meta["youngs_modulus_" + s.name] = format_g(s.material.youngs) + " Pa";
   }
   if (wb)
-    t.meta["stiffness_wall"] = fmt(e.wall.kn) + " N/m";
+    t.meta["stiffness_wall"] = format_g(e.wall.kn) + " N/m";
   else
-    t.meta["youngs_modulus_wall"] = fmt(e.wall.youngs) + " Pa";
+    t.meta["youngs_modulus_wall"] = format_g(e.wall.youngs) + " Pa";
   // The values each pair's contacts used (after the mixing rules and the `pairs` overrides).
   const int ns = static_cast<int>(e.species.size());
   for (int a = 0; a < ns; ++a)
     for (int b = -1; b < ns; ++b) {
       if (b >= 0 && b < a) continue;
       const dem::PairCoeffs& c = sys.pair_coeffs(a, b);
-      std::string v = "restitution " + fmt(c.restitution) + ", friction " + fmt(c.friction);
-      v += wb ? ", K1 " + fmt(c.k1) + " N/m" : ", E* " + fmt(c.e_eff) + " Pa";
-      v += ", collision time " + fmt(c.collision_time) + " s";
+      std::string v =
+          "restitution " + format_g(c.restitution) + ", friction " + format_g(c.friction);
+      v += wb ? ", K1 " + format_g(c.k1) + " N/m" : ", E* " + format_g(c.e_eff) + " Pa";
+      v += ", collision time " + format_g(c.collision_time) + " s";
       t.meta["contact_" + sys.pair_type(a, b)] = v;
     }
   // host_radius for impact.guest_host: the radius of a species named "host", if any
   for (const auto& s : e.species)
-    if (s.name == "host") t.meta["host_radius"] = fmt(s.radius);
+    if (s.name == "host")
+      schemas::meta::set_quantity(t, schemas::meta::kHostRadius, s.radius, dim::length);
   // For the consumers of the table (coating.*): the window's length and the species counts.
-  t.meta["window_duration"] = fmt(w.t1 - w.t0) + " s";
+  schemas::meta::set_quantity(t, schemas::meta::kWindowDuration, w.t1 - w.t0, dim::time);
   std::vector<long> count(e.species.size(), 0);
   for (int i = 0; i < sys.size(); ++i) ++count[static_cast<std::size_t>(sys.species_of(i))];
   for (std::size_t k = 0; k < e.species.size(); ++k)
-    t.meta["count_" + e.species[k].name] = std::to_string(count[k]);
+    t.meta[schemas::meta::count_key(e.species[k].name)] = std::to_string(count[k]);
   return t;
 }
 
@@ -104,7 +107,7 @@ Table collision_counts_table(const dem::System& sys, const Window& w) {
   Table t;
   t.add("pair", std::move(pairs)).add("count", "1", std::move(n));
   t.meta["window"] = window_text(w);
-  t.meta["settle"] = fmt(w.t_on) + " s (field off, before t = 0)";
+  t.meta["settle"] = format_g(w.t_on) + " s (field off, before t = 0)";
   return t;
 }
 

@@ -48,12 +48,13 @@ RebuiltForces hertz_impact_forces(const Table& t, const std::vector<std::size_t>
       const double E = contact::reduced_modulus(a->youngs_modulus, a->poisson_ratio,
                                                 b->youngs_modulus, b->poisson_ratio);
       it = e_star.emplace(pair[r], E).first;
-      out.moduli += (out.moduli.empty() ? "" : ", ") + pair[r] + ": E* " + num(E) + " Pa (" +
+      out.moduli += (out.moduli.empty() ? "" : ", ") + pair[r] + ": E* " + format_g(E) + " Pa (" +
                     a->name + ", " + b->name + ")";
     }
     if (!(m[r] > 0 && std::isfinite(m[r])) || !(R[r] > 0 && std::isfinite(R[r])))
-      throw Error("input 'collisions': row " + std::to_string(r) + ": reduced_mass = " + num(m[r]) +
-                  " kg, effective_radius = " + num(R[r]) + " m; both must be in (0, inf)");
+      throw Error("input 'collisions': row " + std::to_string(r) +
+                  ": reduced_mass = " + format_g(m[r]) +
+                  " kg, effective_radius = " + format_g(R[r]) + " m; both must be in (0, inf)");
     // Johnson (1985) eqs 11.22-11.24: F_max = (4/3) E* sqrt(R*) delta_max^{3/2} [N]
     out.force[r] = contact::hertz_impact(v[r], m[r], R[r], it->second).force;
     out.mean_dem += F[r];

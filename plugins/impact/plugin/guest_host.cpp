@@ -86,11 +86,11 @@ GuestHostModel::GuestHostModel(const GuestHostInput& in, double P_lo, double P_h
   } else if (lambda_ < 1e-4) {
     md_mode_ = MdMode::kDmtLimit;
     F_sep_md_ = F_sep_dmt_;
-    md_method_ = "DMT limit (lambda " + num(lambda_) + " < 1e-4)";
+    md_method_ = "DMT limit (lambda " + format_g(lambda_) + " < 1e-4)";
   } else if (lambda_ > 1e4) {
     md_mode_ = MdMode::kJkrLimit;
     F_sep_md_ = F_sep_jkr_;
-    md_method_ = "JKR limit (lambda " + num(lambda_) + " > 1e4)";
+    md_method_ = "JKR limit (lambda " + format_g(lambda_) + " > 1e4)";
   } else {
     F_sep_md_ = maugis_dugdale_pull_off(w_, R_eff_, lambda_).force;
     md_mode_ = MdMode::kDirect;
@@ -99,13 +99,13 @@ GuestHostModel::GuestHostModel(const GuestHostInput& in, double P_lo, double P_h
       md_table_.emplace(w_, R_eff_, K_, lambda_, P_lo, P_hi, kMdTableTolerance);
       if (md_table_->converged()) {
         md_mode_ = MdMode::kTable;
-        md_method_ = "monotone cubic table of Maugis's A(Pbar) on [" + num(P_lo) + ", " +
-                     num(P_hi) + "] N, " + std::to_string(md_table_->nodes()) +
-                     " nodes, midpoint error " + num(md_table_->midpoint_error(), 2) +
+        md_method_ = "monotone cubic table of Maugis's A(Pbar) on [" + format_g(P_lo) + ", " +
+                     format_g(P_hi) + "] N, " + std::to_string(md_table_->nodes()) +
+                     " nodes, midpoint error " + format_g(md_table_->midpoint_error(), 2) +
                      " (relative, against the direct solve)";
       } else {
-        md_warning_ = "Maugis-Dugdale table did not reach " + num(kMdTableTolerance) +
-                      " relative accuracy (" + num(md_table_->midpoint_error(), 2) + " with " +
+        md_warning_ = "Maugis-Dugdale table did not reach " + format_g(kMdTableTolerance) +
+                      " relative accuracy (" + format_g(md_table_->midpoint_error(), 2) + " with " +
                       std::to_string(md_table_->nodes()) +
                       " nodes); a_md uses the direct solve (slow)";
         md_table_.reset();
@@ -356,7 +356,7 @@ SelectedCollisions select_collisions(const Table& t, const std::vector<std::stri
     const double v = (*s.velocity)[i], P = (*s.force)[i];
     auto bad = [&](const char* column, double x, const char* unit) {
       return Error("input 'collisions': row " + std::to_string(i) + " (pair '" + pair[i] +
-                   "'): " + column + " = " + num(x) + " " + unit +
+                   "'): " + column + " = " + format_g(x) + " " + unit +
                    " is outside the allowed range [0, inf) " + unit);
     };
     if (!(v >= 0 && std::isfinite(v))) throw bad("normal_velocity", v, "m/s");

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "maic/errors.hpp"
+#include "maic/schemas/meta.hpp"
 #include "maic/validity.hpp"
 #include "plugin/guest_host.hpp"
 #include "plugin/load_sharing.hpp"
@@ -247,28 +248,28 @@ std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
   auto& m = b.meta;
   m["guest"] = in.guest.name;
   m["host"] = in.host.name;
-  m["guest_radius"] = num(in.guest_radius, 10);
-  m["guest_density"] = num(in.guest.density, 10);
-  m["host_density"] = num(in.host.density, 10);
-  m["host_radius"] = num(in.host_radius, 10);
-  m["yield_stress"] = num(in.yield_stress, 10);
-  m["yield_pressure"] = num(model.yield_pressure(), 10);
-  m["hardness"] = num(model.hardness(), 10);
-  m["vdw_separation"] = num(in.separation, 10);
+  m[schemas::meta::kGuestRadius] = format_exact(in.guest_radius);
+  m[schemas::meta::kGuestDensity] = format_exact(in.guest.density);
+  m[schemas::meta::kHostDensity] = format_exact(in.host.density);
+  m[schemas::meta::kHostRadius] = format_exact(in.host_radius);
+  m["yield_stress"] = format_g(in.yield_stress, 10);
+  m["yield_pressure"] = format_g(model.yield_pressure(), 10);
+  m["hardness"] = format_g(model.hardness(), 10);
+  m["vdw_separation"] = format_g(in.separation, 10);
   m["formulas"] = in.formulas == impact::RogersReedInput::Formulas::thesis ? "thesis" : "corrected";
-  m["R_eff"] = num(model.R_eff(), 10);
-  m["K"] = num(model.K(), 10);
-  m["E_star"] = num(model.E_star(), 10);
-  m["work_of_adhesion"] = num(model.w(), 10);
-  m["hamaker_combined"] = num(model.A12(), 10);
-  m["psi"] = num(model.psi(), 10);
-  m["tabor"] = num(model.tabor(), 10);
-  m["maugis_lambda"] = num(model.lambda(), 10);
+  m["R_eff"] = format_g(model.R_eff(), 10);
+  m["K"] = format_g(model.K(), 10);
+  m["E_star"] = format_g(model.E_star(), 10);
+  m["work_of_adhesion"] = format_g(model.w(), 10);
+  m["hamaker_combined"] = format_g(model.A12(), 10);
+  m["psi"] = format_g(model.psi(), 10);
+  m["tabor"] = format_g(model.tabor(), 10);
+  m["maugis_lambda"] = format_g(model.lambda(), 10);
   m["regime"] = model.regime();
-  m["F_vdw"] = num(model.F_vdw(), 10);
-  m["F_sep_dmt"] = num(model.F_sep_dmt(), 10);
-  m["F_sep_jkr"] = num(model.F_sep_jkr(), 10);
-  m["F_sep_md"] = num(model.F_sep_md(), 10);
+  m["F_vdw"] = format_g(model.F_vdw(), 10);
+  m["F_sep_dmt"] = format_g(model.F_sep_dmt(), 10);
+  m["F_sep_jkr"] = format_g(model.F_sep_jkr(), 10);
+  m["F_sep_md"] = format_g(model.F_sep_md(), 10);
   m["bonded_rule"] = kBondedRule;
   m["a_md_method"] = model.md_method();
   m["guests_evaluated"] = std::to_string(n);
@@ -294,7 +295,7 @@ std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
     out.warnings.push_back(
         std::to_string(e.plastic) + " of " + std::to_string(n) +
         " guest contacts have an elastic mean pressure above the hardness H = " +
-        num(model.hardness()) +
+        format_g(model.hardness()) +
         " Pa: the host yields there, the elastic radii (hertz, dmt, jkr, md) are too small and "
         "the plastic one applies (mp; auto takes the larger)");
   if (e.rp_invalid > 0)
@@ -303,7 +304,7 @@ std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
                            " guests; r_p^2 = 2 R H_p has no meaning there (docs/errata.md I28)");
   if (e.negative_root > 0)
     out.warnings.push_back("thesis formulas: " + std::to_string(e.negative_root) +
-                           " guests below psi = " + num(model.psi()) +
+                           " guests below psi = " + format_g(model.psi()) +
                            " m/s got the thesis's squared negative root, a nonzero r_p for an "
                            "elastic impact (docs/errata.md I16)");
   if (!model.md_warning().empty()) out.warnings.push_back(model.md_warning());

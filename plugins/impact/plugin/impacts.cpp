@@ -97,16 +97,16 @@ ImpactsTable impacts_table(const RogersReedInput& in, double coverage, const Imp
   t.meta["formulas"] = thesis ? "thesis" : "corrected";
   t.meta["guest"] = labels.guest;
   t.meta["host"] = labels.host;
-  t.meta["yield_stress"] = num(in.yield_stress, 10) + " Pa (" + labels.yield_stress + ")";
+  t.meta["yield_stress"] = format_g(in.yield_stress, 10) + " Pa (" + labels.yield_stress + ")";
   t.meta["load"] = labels.load;
-  t.meta["coverage"] = num(coverage);
+  t.meta["coverage"] = format_g(coverage);
   t.meta["not_reproducible"] = join(r.not_reproducible);
   t.meta["notes"] = join(r.notes, " | ");
   if (thesis) {
     for (const auto& note : r.notes) out.warnings.push_back("thesis formulas: " + note);
   }
   if (!r.valid)
-    out.warnings.push_back("H_p/R = " + num(r.H_p_over_R, 3) +
+    out.warnings.push_back("H_p/R = " + format_g(r.H_p_over_R, 3) +
                            " >= 1: beyond small deformation, r_p^2 = 2 R H_p has no meaning "
                            "(docs/errata.md I28)");
   return out;

@@ -89,8 +89,8 @@ std::vector<GuestRow> share_loads(const Table& t, const std::vector<std::size_t>
       const double R_star = R_col ? (*R_col)[r] : in.host_radius / 2;
       if (!(R_star > in.guest_radius) || !std::isfinite(R_star))
         throw Error("input 'collisions': row " + std::to_string(r) + ": effective_radius = " +
-                    num(R_star) + " m is not larger than the guest radius " + num(in.guest_radius) +
-                    " m (allowed range (guest_radius, inf) m)");
+                    format_g(R_star) + " m is not larger than the guest radius " +
+                    format_g(in.guest_radius) + " m (allowed range (guest_radius, inf) m)");
       const double a_hh =
           in.host_deformation ? contact::hertz_contact_radius(F, R_star, K_hh) : 0.0;
       const double rho2 = contact::loaded_disc_radius_squared(R_star, in.guest_radius, a_hh);

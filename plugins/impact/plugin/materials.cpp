@@ -48,8 +48,8 @@ const FieldRule* rule_for(std::string_view name) {
 
 std::string range_text(const FieldRule& r) {
   const std::string unit = r.unit;
-  return std::string(r.min_exclusive ? "(" : "[") + num(r.min) + ", " +
-         (std::isinf(r.max) ? "inf" : num(r.max)) +
+  return std::string(r.min_exclusive ? "(" : "[") + format_g(r.min) + ", " +
+         (std::isinf(r.max) ? "inf" : format_g(r.max)) +
          (r.max_exclusive || std::isinf(r.max) ? ")" : "]") + (unit.empty() ? "" : " " + unit);
 }
 
@@ -72,7 +72,7 @@ double parse_field(const Value& v, const FieldRule& r, const std::string& prefix
     const std::string unit = r.unit;
     std::string shown = v.brief();
     if (v.is_string() && !unit.empty())
-      shown = std::string(1, '\'') + shown + "' (= " + num(x) + " " + unit + ")";
+      shown = std::string(1, '\'') + shown + "' (= " + format_g(x) + " " + unit + ")";
     throw InputError(v.where(), prefix + std::string(r.name) + ": " + shown +
                                     " is outside the allowed range " + range_text(r));
   }

@@ -277,14 +277,14 @@ Calibration calibration_from_params(const Params& p) {
 void check_sizes(const Params& p) {
   if (p.real("guest_radius") >= p.real("host_radius"))
     throw InputError(p.value("guest_radius").where(),
-                     "guest_radius: " + num(p.real("guest_radius")) +
-                         " m is not smaller than host_radius (" + num(p.real("host_radius")) +
+                     "guest_radius: " + format_g(p.real("guest_radius")) +
+                         " m is not smaller than host_radius (" + format_g(p.real("host_radius")) +
                          " m); allowed range (0, host_radius)");
   if (!(p.real("calibrated_size_max") > p.real("calibrated_size_min")))
     throw InputError(p.value("calibrated_size_max").where(),
                      "calibrated_size_max: must exceed calibrated_size_min (" +
-                         num(p.real("calibrated_size_min")) + "); allowed range (" +
-                         num(p.real("calibrated_size_min")) + ", inf)");
+                         format_g(p.real("calibrated_size_min")) + "); allowed range (" +
+                         format_g(p.real("calibrated_size_min")) + ", inf)");
 }
 
 // The guest diameter at which the pair's size parameter is s (R* = s w/E*, 1/R* = 1/r_g + 1/r_h).
@@ -296,7 +296,7 @@ double guest_diameter_at(double s, const Contact& c, double r_h) {
 ValidRange diameter_range(const StickingFit& f, const Contact& c, double r_h) {
   return {guest_diameter_at(f.s_min, c, r_h), std::numeric_limits<double>::infinity(), "m",
           "the continuum sticking law, calibrated by MD from adhesion size s = R* E*/w = " +
-              num(f.s_min, 3) +
+              format_g(f.s_min, 3) +
               " up (the ladder's smallest fitted size; larger s is the "
               "continuum side the law is made for)"};
 }
@@ -321,8 +321,8 @@ Quantiles quantiles(const StickingFit& f, const Contact& c) {
 ValidRange velocity_range(const Contact& c, const Quantiles& q) {
   const double hi = std::max(c.v_yield, q.v.back());
   return {0.0, hi, "m/s",
-          "elastic sticking law: impacts slower than max(V_y = " + num(c.v_yield, 3) +
-              " m/s, the 95 % v_crit " + num(q.v.back(), 3) +
+          "elastic sticking law: impacts slower than max(V_y = " + format_g(c.v_yield, 3) +
+              " m/s, the 95 % v_crit " + format_g(q.v.back(), 3) +
               " m/s); faster ones yield the contact (" + c.yielding +
               ") and may stick plastically (Thornton & Ning's plastic branch, not modelled)"};
 }
@@ -429,14 +429,16 @@ void run(RunContext& ctx) {
     ctx.warn(out_of_range_message("guest diameters (guest_radius) are", o, dr) +
              ": the sticking law is extrapolated below the MD-calibrated sizes");
   if (c.s > cal.fit.s_max)
-    ctx.warn("the guest's adhesion size s = " + num(c.s, 4) + " is " + num(c.s / cal.fit.s_max, 3) +
-             "x above the largest calibrated size (" + num(cal.fit.s_max, 4) +
+    ctx.warn("the guest's adhesion size s = " + format_g(c.s, 4) + " is " +
+             format_g(c.s / cal.fit.s_max, 3) + "x above the largest calibrated size (" +
+             format_g(cal.fit.s_max, 4) +
              "): the exponent's error carries the extrapolation into the band");
   if (c.v_yield < q.median)
-    ctx.warn("the contact yields below the law's sticking velocity (V_y = " + num(c.v_yield, 3) +
-             " m/s < v_crit = " + num(q.median, 3) + " m/s, p_y = 1.6 Y of " + c.yielding +
-             "): impacts up to v_crit stick in either model; faster ones may stick plastically, "
-             "so the law's v_crit is a lower bound there");
+    ctx.warn(
+        "the contact yields below the law's sticking velocity (V_y = " + format_g(c.v_yield, 3) +
+        " m/s < v_crit = " + format_g(q.median, 3) + " m/s, p_y = 1.6 Y of " + c.yielding +
+        "): impacts up to v_crit stick in either model; faster ones may stick plastically, "
+        "so the law's v_crit is a lower bound there");
   const std::size_t n = q.v.size();
   Table t;
   t.add("epsilon", "J", std::vector<double>(n, 0.0))
@@ -462,22 +464,23 @@ void run(RunContext& ctx) {
       "v_crit = prefactor V_s (s/s_ref)^(exponent + 5/6); V_s = sqrt(2 W_s/m*), W_s = 7.09 (w^5 "
       "R*^4/E*^2)^(1/3) (Thornton & Ning, Powder Technol. 99 (1998) 154; libs/contact "
       "sticking.hpp); s = R* E*/w";
-  t.meta["v_crit_median"] = num(q.median, 6);
-  t.meta["v_crit_band_90"] = num(q.v.front(), 6) + " - " + num(q.v.back(), 6) + " m/s";
-  t.meta["v_crit_ln_sigma"] = num(q.ln_sigma, 6);
-  t.meta["calibration"] = cal.source + ": prefactor " + num(cal.fit.alpha, 5) + " (ln error " +
-                          num(cal.fit.ln_alpha_se, 3) + "), exponent " + num(cal.fit.beta, 4) +
-                          " +- " + num(cal.fit.beta_se, 3) + ", s_ref " + num(cal.fit.s_ref, 5) +
-                          ", calibrated s " + num(cal.fit.s_min, 4) + " - " +
-                          num(cal.fit.s_max, 4) + ", dof " + std::to_string(cal.fit.dof);
-  t.meta["pair"] = pair.guest.name + " guest (r = " + num(r_g, 4) + " m) on " + pair.host.name +
-                   " host (r = " + num(r_h, 4) + " m): w = " + num(c.w, 5) +
-                   " J/m^2 (Owens-Wendt), E* = " + num(c.E_star, 5) +
-                   " Pa, R* = " + num(c.R_star, 5) + " m, m* = " + num(c.m_star, 5) +
-                   " kg, s = " + num(c.s, 5) + ", Tabor parameter " + num(c.tabor, 3) +
-                   " (z0 = separation)";
-  t.meta["yield"] = "V_y = " + num(c.v_yield, 5) + " m/s at p_y = 1.6 Y = " + num(c.p_y, 4) +
-                    " Pa of " + c.yielding +
+  t.meta["v_crit_median"] = format_g(q.median, 6);
+  t.meta["v_crit_band_90"] = format_g(q.v.front(), 6) + " - " + format_g(q.v.back(), 6) + " m/s";
+  t.meta["v_crit_ln_sigma"] = format_g(q.ln_sigma, 6);
+  t.meta["calibration"] = cal.source + ": prefactor " + format_g(cal.fit.alpha, 5) + " (ln error " +
+                          format_g(cal.fit.ln_alpha_se, 3) + "), exponent " +
+                          format_g(cal.fit.beta, 4) + " +- " + format_g(cal.fit.beta_se, 3) +
+                          ", s_ref " + format_g(cal.fit.s_ref, 5) + ", calibrated s " +
+                          format_g(cal.fit.s_min, 4) + " - " + format_g(cal.fit.s_max, 4) +
+                          ", dof " + std::to_string(cal.fit.dof);
+  t.meta["pair"] =
+      pair.guest.name + " guest (r = " + format_g(r_g, 4) + " m) on " + pair.host.name +
+      " host (r = " + format_g(r_h, 4) + " m): w = " + format_g(c.w, 5) +
+      " J/m^2 (Owens-Wendt), E* = " + format_g(c.E_star, 5) + " Pa, R* = " + format_g(c.R_star, 5) +
+      " m, m* = " + format_g(c.m_star, 5) + " kg, s = " + format_g(c.s, 5) + ", Tabor parameter " +
+      format_g(c.tabor, 3) + " (z0 = separation)";
+  t.meta["yield"] = "V_y = " + format_g(c.v_yield, 5) +
+                    " m/s at p_y = 1.6 Y = " + format_g(c.p_y, 4) + " Pa of " + c.yielding +
                     " (Thornton & Ning 1998; first yield of a Hertz contact at 1.6 Y, Johnson "
                     "1985 sec. 6.2)";
   set_valid_range(t, "diameter", dr);

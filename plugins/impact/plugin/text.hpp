@@ -5,14 +5,9 @@
 #include <string>
 #include <string_view>
 
-namespace maic::impact_plugin {
+#include "maic/format.hpp"
 
-// printf-style "%.<digits>g" of a number: 1e-09, 0.216207, inf.
-inline std::string num(double x, int digits = 6) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, x);
-  return buf;
-}
+namespace maic::impact_plugin {
 
 // Items joined by a separator.
 template <class Range>

@@ -1,0 +1,48 @@
+// Metadata that crosses plugins: the keys one component writes into a table's meta and another
+// reads back as a number (dem.device's collisions -> impact and coating; impact.guest_host's
+// bonds -> coating). Written by set_quantity at full precision (the shortest text that reads
+// back to the same double) with the SI unit, read by quantity with a clear error, so that
+// no value loses digits between two scales.
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "maic/errors.hpp"
+#include "maic/format.hpp"
+#include "maic/table.hpp"
+#include "maic/units.hpp"
+
+namespace maic::schemas::meta {
+
+// collisions (dem.device): the radius of the species named "host" [m], the statistics window's
+// length [s], and count_<species> (an integer) per species
+inline constexpr const char* kHostRadius = "host_radius";
+inline constexpr const char* kWindowDuration = "window_duration";
+inline std::string count_key(const std::string& species) {
+  return "count_" + species;
+}
+// bonds (impact.guest_host): the guest's radius and both densities [m, kg m^-3]
+inline constexpr const char* kGuestRadius = "guest_radius";
+inline constexpr const char* kGuestDensity = "guest_density";
+inline constexpr const char* kHostDensity = "host_density";
+
+// "<value> <unit>" at full precision; the number alone for a dimensionless value.
+inline void set_quantity(Table& t, const std::string& key, double si, const Dimension& d) {
+  t.meta[key] = format_exact(si) + (d.dimensionless() ? "" : " " + d.si_unit());
+}
+
+// The value of `key` in SI (a unit in the text is converted; none means SI), NaN when the key is
+// absent. A value that is not a quantity of dimension d is an Error naming `input` and the key.
+inline double quantity(const Table& t, const std::string& key, const Dimension& d,
+                       const std::string& input) {
+  const auto it = t.meta.find(key);
+  if (it == t.meta.end()) return NAN;
+  try {
+    return parse_si(it->second, d);
+  } catch (const UnitError& e) {
+    throw Error("input '" + input + "': meta " + key + " = '" + it->second + "': " + e.what());
+  }
+}
+
+}  // namespace maic::schemas::meta

@@ -8,7 +8,7 @@ add_subdirectory(plugins)
 file(GLOB MAIC_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/test_*.cpp)
 add_executable(maic_core_tests ${MAIC_CORE_TEST_SOURCES})
 target_link_libraries(maic_core_tests PRIVATE maic_cli_lib maic_core GTest::gtest_main
-                      HDF5::HDF5 fmt::fmt yaml-cpp)
+                      HDF5::HDF5 fmt::fmt yaml-cpp maic::schemas)
 target_include_directories(maic_core_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_compile_definitions(maic_core_tests PRIVATE
   MAIC_TEST_PLUGIN_DIR="${CMAKE_CURRENT_BINARY_DIR}/plugins"

@@ -22,6 +22,12 @@
 // among the magnets, each pair once into its own slot, summed per magnet in a fixed order
 // (dipole_pairs.hpp; O(M^2), intended for M up to a few hundred). The result is BITWISE
 // identical for any thread count, and for any skin.
+//
+// The implementation, by topic: system.cpp (construction, per-particle properties),
+// system_insertion.cpp, system_neighbours.cpp (list and history carry-over), system_pairs.cpp
+// (pair forces and their thread split), system_walls.hpp, system_integration.cpp (advance),
+// collision_log.cpp, system_queries.cpp (energies, contacts, diagnostics), system_checkpoint.cpp;
+// the state's structures are in system_state.hpp.
 #pragma once
 
 #include <Eigen/Core>
@@ -39,6 +45,7 @@
 #include "engine/neighbour_search.hpp"
 #include "engine/params.hpp"
 #include "engine/spin_barrier.hpp"
+#include "engine/system_state.hpp"
 
 namespace maic::dem {
 
@@ -64,23 +71,25 @@ class System {
   void run(long nsteps);
 
   // --- state ---
-  int size() const { return static_cast<int>(x_.size()); }
-  double time() const { return t_; }
-  long steps() const { return step_; }
-  const Params& params() const { return p_; }
-  int species_of(int i) const { return sp_[i]; }
-  const Eigen::Vector3d& position(int i) const { return x_[i]; }
-  const Eigen::Vector3d& velocity(int i) const { return v_[i]; }
-  const Eigen::Vector3d& omega(int i) const { return w_[i]; }
-  const Eigen::Quaterniond& orientation(int i) const { return q_[i]; }
-  const Eigen::Vector3d& force(int i) const { return f_[i]; }
-  const Eigen::Vector3d& torque(int i) const { return tq_[i]; }
-  Eigen::Vector3d dipole(int i) const { return q_[i] * mb_[i]; }  // space frame [A m^2]
-  double mass(int i) const { return mass_[i]; }
-  double inertia(int i) const { return inertia_[i]; }
-  double radius(int i) const { return rad_[i]; }
-  void set_velocity(int i, const Eigen::Vector3d& v) { v_[i] = v; }
-  void set_omega(int i, const Eigen::Vector3d& w) { w_[i] = w; }
+  int size() const { return static_cast<int>(particles_.position.size()); }
+  double time() const { return time_; }
+  long steps() const { return steps_; }
+  const Params& params() const { return params_; }
+  int species_of(int i) const { return particles_.species[i]; }
+  const Eigen::Vector3d& position(int i) const { return particles_.position[i]; }
+  const Eigen::Vector3d& velocity(int i) const { return particles_.velocity[i]; }
+  const Eigen::Vector3d& omega(int i) const { return particles_.omega[i]; }
+  const Eigen::Quaterniond& orientation(int i) const { return particles_.orientation[i]; }
+  const Eigen::Vector3d& force(int i) const { return particles_.force[i]; }
+  const Eigen::Vector3d& torque(int i) const { return particles_.torque[i]; }
+  Eigen::Vector3d dipole(int i) const {  // space frame [A m^2]
+    return particles_.orientation[i] * particles_.body_dipole[i];
+  }
+  double mass(int i) const { return properties_.mass[i]; }
+  double inertia(int i) const { return properties_.inertia[i]; }
+  double radius(int i) const { return properties_.radius[i]; }
+  void set_velocity(int i, const Eigen::Vector3d& v) { particles_.velocity[i] = v; }
+  void set_omega(int i, const Eigen::Vector3d& w) { particles_.omega[i] = w; }
 
   // --- energies [J] ---
   double kinetic_energy() const;  // translational
@@ -91,12 +100,12 @@ class System {
   // --- contacts ---
   std::vector<std::pair<int, int>> contact_pairs() const;  // overlapping pairs from the list
   std::vector<std::pair<int, int>> contact_pairs_brute_force() const;
-  double max_friction_ratio() const { return max_ratio_; }  // max |F_t|/(mu F_N) so far
-  long neighbour_builds() const { return builds_; }
-  std::size_t neighbour_pairs() const { return pi_.size(); }
+  double max_friction_ratio() const { return max_friction_ratio_; }  // max |F_t|/(mu F_N) so far
+  long neighbour_builds() const { return neighbour_builds_; }
+  std::size_t neighbour_pairs() const { return pairs_.i.size(); }
 
   // --- collision log ---
-  const std::vector<CollisionRecord>& collisions() const { return log_; }
+  const std::vector<CollisionRecord>& collisions() const { return collisions_; }
   std::map<std::string, long> collision_counts(double t0, double t1) const;  // t_start in [t0,t1)
 
   // --- diagnostics ---
@@ -116,96 +125,97 @@ class System {
   static double max_time_step(Params p);
   const PairCoeffs& pair_coeffs(int si, int sj) const {  // sj = -1: wall
     if (sj >= 0 && sj < si) std::swap(si, sj);
-    return coeffs_[static_cast<std::size_t>(coeff_index(si, sj))];
+    return coeff_table_[static_cast<std::size_t>(coeff_index(si, sj))];
   }
   std::string pair_type(int si, int sj) const;
 
  private:
-  struct EndRec {  // a contact that ended, sorted by step, then key = i (n + 6) + (j | n + wall)
-    long step;
-    std::uint64_t key;
-    CollisionRecord r;
-  };
+  using StepConstants = detail::StepConstants;
+  using EndedContact = detail::EndedContact;
+
+  // --- construction (system.cpp) ---
+  void build_coeff_table();
+  void check_time_step() const;
   void add_particle(int s, const Eigen::Vector3d& x, const Eigen::Vector3d& v,
                     const Eigen::Vector3d& w, const Eigen::Quaterniond& q,
                     const Eigen::Vector3d& mb);
-  void check_time_step() const;
-  void derive_per_particle();  // masses, radii, magnet index, activity masks from the state
+  void derive_per_particle();  // properties_ and the wall masks from the state
   void derive_particle(std::size_t i);
+  int coeff_index(int si, int sj) const {
+    return si * (species_count_ + 1) + (sj < 0 ? species_count_ : sj);
+  }
+
+  // --- neighbour list (system_neighbours.cpp) ---
   void build_neighbours();
-  void advance(long nsteps);  // nsteps velocity-Verlet steps in one OpenMP region
+  bool moved_since_build() const;  // a particle moved more than skin/2, or the list is stale
+
+  // --- pair forces and their thread split (system_pairs.cpp) ---
   // one pair's force (false: none this step)
-  bool pair_force(int k, long stepno, double t, std::vector<EndRec>& ended, double& ratio,
+  bool pair_force(int k, long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                   Eigen::Vector3d& fo, Eigen::Vector3d& to);
-  // pair forces summed into sF_, sT_ (orphaned: called by every thread of advance's region)
-  void pair_forces(long stepno, double t, std::vector<EndRec>& ended, double& ratio,
+  // pair forces summed into pair_sums_ (orphaned: called by every thread of advance's region)
+  void pair_forces(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                    std::size_t tid);
   void partition_pairs(int nth);
-  int coeff_index(int si, int sj) const { return si * (ns_ + 1) + (sj < 0 ? ns_ : sj); }
-  void finish_record(CollisionRecord& r, int si, int sj, const ContactLog& lg, double vn_end,
-                     const PairCoeffs& c, double t) const;
+  void estimate_costs();                  // schedule_.cost from the last step's contacts
+  void correct_costs_by_timing(int nth);  // ... scaled by each thread's measured time
+  void assign_cross_pairs(int nth);       // cross pairs and their slots for the new ranges
 
-  Params p_;
-  int ns_ = 0;
+  // --- walls (system_walls.hpp) ---
+  void wall_forces(const StepConstants& c, int i, long stepno, double t,
+                   std::vector<EndedContact>& ended, double& ratio, Eigen::Vector3d& F,
+                   Eigen::Vector3d& T);
+
+  // --- integration (system_integration.cpp) ---
+  void advance(long nsteps);  // nsteps velocity-Verlet steps in one OpenMP region
+  StepConstants step_constants() const;
+  void prepare_run(const StepConstants& c);  // per-thread scratch, pair sums, magnets' moments
+  void step_loop(const StepConstants& c, long nsteps, bool init, int team, std::size_t tid,
+                 long& done);   // one thread's part of advance
+  void first_forces(int team);  // the list and split before the first force evaluation
+  void force_phase(const StepConstants& c, long stepno, double t, bool kick, bool fuse,
+                   std::size_t tid);
+  void finish_particle(const StepConstants& c, int i, long stepno, double t,
+                       const Eigen::Vector3d& B_uniform, bool kick, std::size_t tid,
+                       std::vector<EndedContact>& ended, double& ratio);
+  void drift(const StepConstants& c, int i, std::size_t tid);
+  bool any_moved(const StepConstants& c) const;
+  int first_nonfinite(const StepConstants& c) const;
+  void finish_run(const StepConstants& c, long done);  // time, merged logs, finiteness check
+
+  // --- collision log (collision_log.cpp) ---
+  // closes the record of a contact of i with j (j = -1: wall `wall`) that ended at stepno
+  void end_contact(std::vector<EndedContact>& ended, long stepno, double t, int i, int j, int wall,
+                   const ContactLog& lg, double vn_end, const PairCoeffs& c) const;
+  void merge_ended_contacts(std::size_t threads);  // into collisions_, in a fixed order
+
+  // configuration
+  Params params_;
+  int species_count_ = 0;
   ExternalField field_;
-  std::vector<PairCoeffs> coeffs_;  // (ns+1) x ns layout via coeff_index
-  double range_extra_ = 0.0;        // vdW range beyond contact [m]
+  std::vector<PairCoeffs> coeff_table_;  // (ns + 1) x ns layout via coeff_index
+  double vdw_range_ = 0.0;               // vdW range beyond contact [m]
 
-  double t_ = 0.0;
-  long step_ = 0;
-  bool forces_valid_ = false;
-  // particles (state; checkpointed)
-  std::vector<Eigen::Vector3d> x_, v_, w_, f_, tq_, mb_, xref_;
-  std::vector<Eigen::Quaterniond> q_;
-  std::vector<int> sp_;
-  // per particle, derived from the species (not checkpointed)
-  std::vector<double> mass_, inertia_, rad_, inv_mass_, inv_inertia_;
-  std::vector<int> magnets_;    // particle index of each magnet
-  std::vector<int> mag_index_;  // magnet number of each particle, -1 if none
+  // state
+  double time_ = 0.0;
+  long steps_ = 0;
+  bool forces_valid_ = false;                // particles_.force and torque are those of now
+  detail::ParticleState particles_;          // checkpointed
+  detail::ParticleProperties properties_;    // derived from the species
+  detail::WallContacts walls_;               // wall contact histories
+  detail::PairList pairs_;                   // neighbour pairs and their contact histories
+  std::vector<CollisionRecord> collisions_;  // the collision log
+  long neighbour_builds_ = 0;
+  double max_friction_ratio_ = 0.0;
 
-  // neighbour pairs, structure of arrays: (pi_[k], pj_[k]) sorted, i < j
+  // machinery of the step (not state: rebuilt as needed)
   NeighbourSearch search_;
-  std::vector<std::int32_t> pi_, pj_;
-  std::vector<ContactHistory> ph_;  // contact history per pair (checkpointed)
-  std::vector<ContactLog> pl_;      // collision-log accumulators per pair (checkpointed)
-  std::vector<int> own_begin_;      // pairs with first index i: [own_begin_[i], own_begin_[i+1])
-  // per-thread pair ranges (pair_forces): particles [rb_[t], rb_[t+1]); the cross pairs of each
-  // thread (xk_: pair k, its slot), the slots of each particle's cross pairs (CSR xin_begin_,
-  // ordered by pair), and the slots: force on i, n x F_t, 1 if the pair acts this step
-  struct CrossPair {
-    int k, slot;
-  };
-  std::vector<int> rb_, xin_begin_;
-  std::vector<std::vector<CrossPair>> xk_;
-  std::vector<Eigen::Vector3d> xf_, xt_;
-  std::vector<std::uint8_t> xon_;
-  int partition_threads_ = 0;        // thread count the partition was made for (0: stale)
-  std::vector<double> cost_;         // partition scratch
-  std::vector<int> old_rb_;          // the previous partition
-  struct alignas(64) Busy {          // per thread (one cache line each)
-    double start = 0.0, busy = 0.0;  // [s]
-  };
-  std::vector<Busy> tbusy_;
-  std::vector<Eigen::Vector3d> sF_, sT_;  // per particle: pair force, sum of n x F_t
-  std::vector<ContactHistory> wall_;      // 6 per particle
-  std::vector<ContactLog> wl_;            // 6 per particle
-  std::vector<std::uint8_t> wmask_;       // bit w: wall_[6 i + w].active
-  std::vector<std::int32_t> npi_, npj_;   // rebuild scratch
-  std::vector<ContactHistory> nph_;
-  std::vector<ContactLog> npl_;
-  std::vector<int> fill_;
-  long builds_ = 0;
-  double max_ratio_ = 0.0;
-
-  DipolePairs dipoles_;  // magnet–magnet pairs
-  SpinBarrier bar_;      // the per-step barriers of advance (spin_barrier.hpp)
-
-  std::vector<std::vector<EndRec>> tend_;  // per thread
-  std::vector<double> tratio_;             // per thread
-  std::vector<int> tbad_;                  // per thread: first non-finite particle (n: none)
-  std::vector<int> tmoved_;                // per thread: a particle moved > skin/2
-
-  std::vector<CollisionRecord> log_;
+  detail::PairList next_pairs_;    // the list being built (build_neighbours' scratch)
+  detail::PairSchedule schedule_;  // the threads' ranges and cross pairs
+  detail::PairSums pair_sums_;     // per particle, written by pair_forces
+  detail::ThreadScratch scratch_;  // per thread results of a run
+  DipolePairs dipoles_;            // magnet–magnet pairs
+  SpinBarrier barrier_;            // the per-step barriers of advance (spin_barrier.hpp)
 };
 
 }  // namespace maic::dem

@@ -1,0 +1,132 @@
+// The state a System holds, grouped by purpose: the particles' dynamic state (checkpointed) and
+// the values derived from their species, the wall and pair contacts with their histories, the
+// threads' split of the pair list, and the per-thread scratch of a run. Private to System: plain
+// structures of arrays, so that the force loops index the arrays directly.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "engine/contact.hpp"
+#include "engine/params.hpp"
+
+namespace maic::dem::detail {
+
+// Dynamic state of every particle, indexed by particle (checkpointed).
+struct ParticleState {
+  std::vector<Eigen::Vector3d> position;     // x [m]
+  std::vector<Eigen::Vector3d> velocity;     // v [m/s]
+  std::vector<Eigen::Vector3d> omega;        // space-frame angular velocity w [rad/s]
+  std::vector<Eigen::Vector3d> force;        // F of the last force evaluation [N]
+  std::vector<Eigen::Vector3d> torque;       // tau of the last force evaluation [N m]
+  std::vector<Eigen::Vector3d> body_dipole;  // magnetic moment in the body frame [A m^2]
+  // positions at the last neighbour build (empty: the list is stale)
+  std::vector<Eigen::Vector3d> position_at_build;
+  std::vector<Eigen::Quaterniond> orientation;  // q: body frame to space frame
+  std::vector<int> species;                     // species index
+};
+
+// Per particle values that follow from the species (derived again after a load).
+struct ParticleProperties {
+  std::vector<double> mass, inertia, radius;  // [kg], [kg m^2], [m]
+  std::vector<double> inv_mass, inv_inertia;  // their inverses, for the kicks
+  std::vector<int> magnets;                   // particle index of each magnet
+  std::vector<int> magnet_index;              // magnet number of each particle, -1 if none
+};
+
+// Contacts with the six box walls: slot 6 i + w for particle i and wall w (x-, x+, y-, y+, z-,
+// z+).
+struct WallContacts {
+  std::vector<ContactHistory> history;  // per slot (checkpointed)
+  std::vector<ContactLog> log;          // per slot, collision-log accumulators (checkpointed)
+  // per particle, bit w = history[6 i + w].active, so that particles away from the walls skip
+  // them (derived)
+  std::vector<std::uint8_t> active_mask;
+};
+
+// The half Verlet list as structure of arrays: pairs (i[k], j[k]) sorted by (i, j), i < j.
+// Checkpointed, so that a restart continues the contacts.
+struct PairList {
+  std::vector<std::int32_t> i, j;       // the pair's particles
+  std::vector<ContactHistory> history;  // per pair
+  std::vector<ContactLog> log;          // per pair, collision-log accumulators
+  std::vector<int> own_begin;  // pairs with first particle i: [own_begin[i], own_begin[i + 1])
+};
+
+// Per particle sums of the pair forces of one step (System::pair_forces).
+struct PairSums {
+  std::vector<Eigen::Vector3d> force;       // pair forces on the particle [N]
+  std::vector<Eigen::Vector3d> tangential;  // sum of n x F_t over its pairs [N]; tau = R times it
+};
+
+// A pair whose second particle belongs to a later thread's range (System::pair_forces).
+struct CrossPair {
+  int k;     // pair index
+  int slot;  // its output slot; the slots are ordered by (j, k)
+};
+
+// The split of the particles and their pairs among the threads, remade with the neighbour list.
+struct PairSchedule {
+  int threads = 0;  // thread count the split was made for (0: stale)
+  // thread t owns the particles [range_begin[t], range_begin[t + 1]) and their own pairs
+  std::vector<int> range_begin;
+  std::vector<int> previous_range_begin;            // the split before, for the timing correction
+  std::vector<std::vector<CrossPair>> cross_pairs;  // per thread, k ascending
+  // particle j's cross-pair slots: [cross_begin[j], cross_begin[j + 1]), ordered by pair
+  std::vector<int> cross_begin;
+  std::vector<Eigen::Vector3d> cross_force;       // per slot: the force on i [N]
+  std::vector<Eigen::Vector3d> cross_tangential;  // per slot: n x F_t [N]
+  std::vector<std::uint8_t> cross_on;             // per slot: 1 if the pair acts this step
+  std::vector<double> cost;                       // scratch: cumulative cost per particle
+  std::vector<int> fill;                          // scratch: next free slot per particle
+};
+
+// A contact that ended, sorted by step, then by key = i (n + 6) + (j, or n + wall).
+struct EndedContact {
+  long step;
+  std::uint64_t key;
+  CollisionRecord record;
+};
+
+// Time a thread spent on its own range (one cache line each) [s].
+struct alignas(64) ThreadBusy {
+  double start = 0.0;  // when the current step's work began
+  double busy = 0.0;   // summed since the last split
+};
+
+// Per thread results of one run, written by that thread and read by all after a barrier (the
+// flags) or once after the run (the rest).
+struct ThreadScratch {
+  std::vector<std::vector<EndedContact>> ended;  // contacts that ended, merged after the run
+  std::vector<double> friction_ratio;            // largest |F_t| / (mu F_N)
+  std::vector<int> first_nonfinite;              // first particle with a non-finite state (n: none)
+  std::vector<int> moved;                        // 1: a particle moved more than skin/2 (rebuild)
+  std::vector<ThreadBusy> busy;                  // per thread, for the timing-corrected split
+};
+
+// Values fixed for one call of System::advance, read by every particle at every step.
+struct StepConstants {
+  int n;                     // particles
+  std::size_t threads;       // thread count asked for (the per-thread arrays' size)
+  long first_step;           // steps done before this run
+  double dt, half_dt;        // [s]
+  double rebuild_distance2;  // (skin/2)^2: a particle moved further forces a rebuild [m^2]
+  bool vdw;                  // van der Waals on
+  double vdw_cutoff;         // [m]
+  double vdw_min_sep;        // [m]
+  double hamaker;            // [J]
+  bool collision_log;        // log the contacts
+  Eigen::Vector3d box_lo;    // [m]
+  Eigen::Vector3d box_hi;    // [m]
+  Eigen::Vector3d gravity;   // [m/s^2]
+  int magnets;               // magnet count
+  bool dipole_pairs;         // magnet-magnet forces (dipole_dipole with two magnets or more)
+  bool field_on;             // an external field
+  bool field_uniform;        // ... that is uniform (no gradient force; B once a step)
+  bool rotate_all;           // integrate every orientation, not only the magnets'
+};
+
+}  // namespace maic::dem::detail

@@ -406,7 +406,12 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
     // when the results are written (issue 16: the whole DAG ran, then nothing was kept).
     for (const fs::path& dir : {opts.out_dir, opts.cache_dir}) {
       if (const std::string why = writable_dir(dir); !why.empty()) {
-        fmt::print(stderr, "error: {}; nothing was run\n", why);
+        // the default cache lives outside the output folder: say how to move or skip it
+        const bool cache = dir == opts.cache_dir && dir != opts.out_dir;
+        fmt::print(stderr, "error: {}{}; nothing was run\n", why,
+                   cache ? " (the cache: move it with --cache DIR or MAIC_CACHE, or run with "
+                           "--no-cache)"
+                         : "");
         return 2;
       }
       if (!opts.use_cache) break;

@@ -357,6 +357,10 @@ nodes:
     EXPECT_EQ(r.status, 2) << r.out;
     EXPECT_NE(r.out.find("cannot create the folder"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("nothing was run"), std::string::npos) << r.out;
+    // an unwritable cache says how to move or skip it; an unwritable output folder does not
+    EXPECT_EQ(r.out.find("--no-cache") != std::string::npos,
+              args.find("--cache") != std::string::npos)
+        << r.out;
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
               3.0);  // the 5 s node never started
   }

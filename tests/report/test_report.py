@@ -24,6 +24,7 @@ usage: test_report.py --maic EXE --source SRC --work WORK [--build BUILD] STEP
 """
 
 import argparse
+import contextlib
 import html.parser
 import os
 import shutil
@@ -518,15 +519,23 @@ def fmt4(x):
     return f"{x:.4g}"
 
 
-def _check_without_coverage_column(a, full):
-    """bonds tables as impact.guest_host wrote them before coverage levels (no coverage column)
-    still get their plots and bonded fractions."""
-    d = a.work / "no-coverage-column"
+@contextlib.contextmanager
+def _derived_results(a, full, name):
+    """A fresh folder WORK/<name> and a results file written there from parts of FULL's:
+    yields (folder, source file, new file); the caller seals it afterwards."""
+    d = a.work / name
     if d.exists():
         shutil.rmtree(d)
     d.mkdir()
     with h5py.File(full / "results.h5") as src, \
             h5py.File(d / "results.h5", "w", userblock_size=512) as dst:
+        yield d, src, dst
+
+
+def _check_without_coverage_column(a, full):
+    """bonds tables as impact.guest_host wrote them before coverage levels (no coverage column)
+    still get their plots and bonded fractions."""
+    with _derived_results(a, full, "no-coverage-column") as (d, src, dst):
         for key in ("provenance", "nodes/bonds_shared", "nodes/log"):
             src.copy(src[key], dst, name=key)
         for port in ("bonds", "bond_summary"):
@@ -651,12 +660,7 @@ def _extras_file(a, full):
     """A copy of WORK/full's collision log, quality, coverage and swept scalar nodes, with a
     second collision log (EXTRA_PAIRS, EXTRA_WARNINGS) and signed seeds (BIG_SEEDS on node
     quality, RUN_SEED as the run's)."""
-    d = a.work / "extras"
-    if d.exists():
-        shutil.rmtree(d)
-    d.mkdir()
-    with h5py.File(full / "results.h5") as src, \
-            h5py.File(d / "results.h5", "w", userblock_size=512) as dst:
+    with _derived_results(a, full, "extras") as (d, src, dst):
         # (not the coverage nodes' transfer curves, nor quality_constant: time)
         for key in ("provenance", "nodes/log/table", "nodes/quality/quality",
                     "nodes/synthetic_quality/quality", "nodes/area_counts/coating_time"):

@@ -6,6 +6,7 @@ add_library(maic_core SHARED
   src/value.cpp
   src/table.cpp
   src/params.cpp
+  src/structure.cpp
   src/definitions.cpp
   src/ports.cpp
   src/hash.cpp
@@ -59,7 +60,8 @@ target_compile_definitions(maic_core PRIVATE
   MAIC_GIT_COMMIT="${MAIC_GIT_COMMIT}")
 
 # The maic command. Tests use maic_cli_lib to call the commands in-process.
-add_library(maic_cli_lib STATIC cli/commands.cpp cli/report_command.cpp cli/show_command.cpp)
+add_library(maic_cli_lib STATIC cli/commands.cpp cli/plugins_command.cpp cli/report_command.cpp
+                             cli/show_command.cpp)
 # `maic report` finds its program in the source tree when run from this build tree, else at
 # <bindir>/../share/maic/report, found at run time from the binary's own location.
 cmake_path(RELATIVE_PATH MAIC_INSTALL_REPORT_DIR BASE_DIRECTORY ${CMAKE_INSTALL_BINDIR}

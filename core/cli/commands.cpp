@@ -18,6 +18,7 @@
 #include "hdf5_store.hpp"
 #include "maic/suggest.hpp"
 #include "maic/version.hpp"
+#include "plugins_command.hpp"
 #include "registry.hpp"
 #include "report_command.hpp"
 #include "resolve.hpp"
@@ -89,45 +90,6 @@ bool load_plan(const std::string& file, const Common& common, std::unique_ptr<Re
   return true;
 }
 
-std::string default_text(const ParamSpec& p) {
-  if (!p.default_value) return p.is_optional ? "(optional)" : "(required)";
-  const Value& v = *p.default_value;
-  if (v.is_string() && p.type != ParamType::Real) return v.as_string();
-  if (p.type == ParamType::Real) {
-    if (v.is_string()) return v.as_string();
-    std::string u = p.dimension.si_unit();
-    return u == "1" ? fmt::format("{:g}", v.as_real()) : fmt::format("{:g} {}", v.as_real(), u);
-  }
-  return v.brief();
-}
-
-std::string type_text(const ParamSpec& p) {
-  switch (p.type) {
-    case ParamType::Real:
-      return p.dimension.dimensionless()
-                 ? "number"
-                 : fmt::format("{} [{}]",
-                               p.dimension.name().empty() ? "quantity" : p.dimension.name(),
-                               p.dimension.si_unit());
-    case ParamType::Choice:
-      return fmt::format("{{{}}}", fmt::join(p.choices, "|"));
-    default:
-      return std::string(param_type_name(p.type));
-  }
-}
-
-void print_port(const PortSpec& p) {
-  if (p.kind == PortKind::Scalar) {
-    fmt::print("  {:<22} scalar [{}]  {}\n", p.name, p.dimension.si_unit(), p.doc);
-    return;
-  }
-  fmt::print("  {:<22} table{}{}  {}\n", p.name,
-             p.schema.name.empty() ? "" : " <" + p.schema.name + ">",
-             p.is_optional ? " (optional)" : "", p.doc);
-  for (const auto& c : p.schema.columns)
-    fmt::print("      {:<20} {:<8} [{}]  {}\n", c.name, column_type_name(c.type), c.unit, c.doc);
-}
-
 // Where a run keeps its cache unless --cache says: one folder for every output folder, so that
 // a new -o reuses what an earlier run finished (the entries are keyed by content, not by folder).
 // $MAIC_CACHE, else $XDG_CACHE_HOME/maic, else $HOME/.cache/maic; DIR/.cache without a home.
@@ -140,52 +102,6 @@ fs::path default_cache_dir(const fs::path& out_dir) {
     return std::string_view(var) == "HOME" ? base / ".cache" / "maic" : base / "maic";
   }
   return out_dir / ".cache";
-}
-
-int cmd_plugins(const Common& common, const std::string& show) {
-  Registry registry(Registry::compose_search_path(as_paths(common.plugin_path), {}));
-  registry.load_all();
-  for (const auto& p : registry.problems()) fmt::print(stderr, "warning: {}\n", p);
-  if (show.empty()) {
-    if (registry.components().empty()) {
-      std::vector<std::string> searched;
-      for (const fs::path& p : registry.search_path()) searched.push_back(p.string());
-      fmt::print(stderr, "no plugins found; searched: {}\n", fmt::join(searched, ":"));
-      return 1;
-    }
-    for (const auto& [name, ref] : registry.components())
-      fmt::print("{:<28} {:<8} {}\n", name, ref.component->version, ref.component->doc);
-    return 0;
-  }
-  auto it = registry.components().find(show);
-  if (it == registry.components().end()) {
-    fmt::print(stderr, "error: unknown plugin '{}'{}{}\n", show,
-               did_you_mean(show, registry.component_names()), registry.search_hint());
-    return 2;
-  }
-  const Component& c = *it->second.component;
-  fmt::print("{} {}\n  {}\n  library: {} ({}, version {})\n\nparameters:\n", c.name, c.version,
-             c.doc, it->second.library->library->name, it->second.library->path.string(),
-             it->second.library->library->version);
-  for (const auto& p : c.params) {
-    fmt::print("  {:<22} {:<24} default {:<14}{}\n      {}\n", p.name, type_text(p),
-               default_text(p), p.has_range() ? " range " + p.range_text() : "", p.doc);
-    if (!p.binding.empty())
-      fmt::print("      bound: the workflow's particles: section may give it as {}{}\n", p.binding,
-                 p.binding_factor != 1.0 ? fmt::format(" (times {:g})", p.binding_factor) : "");
-    for (const auto& b : p.item_bindings)
-      fmt::print(
-          "      bound: an item whose {} names a particle of the workflow's particles: "
-          "section takes {} from <particle>.{}\n",
-          p.item_key, b.field, b.path);
-  }
-  if (c.params.empty()) fmt::print("  (none)\n");
-  fmt::print("\ninputs:\n");
-  for (const auto& p : c.inputs) print_port(p);
-  if (c.inputs.empty()) fmt::print("  (none)\n");
-  fmt::print("\noutputs:\n");
-  for (const auto& p : c.outputs) print_port(p);
-  return 0;
 }
 
 }  // namespace
@@ -336,7 +252,7 @@ int main(int argc, char** argv, const std::atomic<bool>& cancel) {
   }
 
   try {
-    if (plugins->parsed()) return cmd_plugins(common, show);
+    if (plugins->parsed()) return cmd_plugins(as_paths(common.plugin_path), show);
     if (report->parsed()) {
       g_exit_on_interrupt.store(false);  // the report passes the interrupt on to its Python
       return cmd_report(report_opts, cancel);

@@ -51,6 +51,12 @@ ParamSpec real(std::string name, Dimension d, std::string doc) {
   p.dimension = d;
   return p;
 }
+ParamSpec real(std::string name, QuantityKind q, std::string doc) {
+  ParamSpec p = real(std::move(name), q.dimension, std::move(doc));
+  p.quantity_name = q.name;
+  p.quantity_unit = q.unit;
+  return p;
+}
 ParamSpec integer(std::string name, std::string doc) {
   return make(std::move(name), ParamType::Integer, std::move(doc));
 }
@@ -67,6 +73,43 @@ ParamSpec choice(std::string name, std::vector<std::string> choices, std::string
 }
 ParamSpec tree(std::string name, std::string doc) {
   return make(std::move(name), ParamType::Tree, std::move(doc));
+}
+static ParamSpec structure(std::string name, Shape shape, std::string doc) {
+  ParamSpec p = make(std::move(name), ParamType::Tree, std::move(doc));
+  p.shape = shape;
+  return p;
+}
+ParamSpec record(std::string name, std::vector<ParamSpec> fields, std::string doc) {
+  ParamSpec p = structure(std::move(name), Shape::Record, std::move(doc));
+  p.fields = std::move(fields);
+  return p;
+}
+ParamSpec list(std::string name, ParamSpec item, std::string doc) {
+  ParamSpec p = structure(std::move(name), Shape::List, std::move(doc));
+  p.item.push_back(std::move(item));
+  return p;
+}
+ParamSpec map(std::string name, ParamSpec item, std::string doc) {
+  ParamSpec p = structure(std::move(name), Shape::Map, std::move(doc));
+  p.item.push_back(std::move(item));
+  return p;
+}
+ParamSpec vector3(std::string name, Dimension d, std::string doc) {
+  ParamSpec p = list(std::move(name), real("", d, ""), std::move(doc));
+  p.length = 3;
+  return p;
+}
+ParamSpec vector3(std::string name, QuantityKind q, std::string doc) {
+  ParamSpec p = list(std::move(name), real("", q, ""), std::move(doc));
+  p.length = 3;
+  return p;
+}
+ParamSpec fields(std::vector<ParamSpec> fields) {
+  return record("", std::move(fields), "");
+}
+std::vector<ParamSpec> section(const std::string& group, std::vector<ParamSpec> specs) {
+  for (ParamSpec& s : specs) s.group = group;
+  return specs;
 }
 }  // namespace Param
 

@@ -12,6 +12,7 @@
 
 #include "hash.hpp"
 #include "resolve.hpp"
+#include "structure.hpp"
 
 namespace fs = std::filesystem;
 
@@ -106,9 +107,15 @@ void check_component(const Component& c, const std::string& lib) {
       if (b.field.empty() || bad_path(b.path))
         throw Error(fmt::format("component '{}': parameter '{}' binds item field '{}' to '{}'",
                                 c.name, p.name, b.field, b.path));
+    try {
+      check_declaration(p, p.name, c.params);
+    } catch (const Error& e) {
+      throw Error(fmt::format("component '{}': {}", c.name, e.what()));
+    }
     if (p.default_value) {
       try {
         resolve_param(p, *p.default_value);
+        if (p.type == ParamType::Tree) check_structure(p, *p.default_value, Params{});
       } catch (const InputError& e) {
         throw Error(fmt::format("component '{}': default of '{}' is invalid: {}", c.name, p.name,
                                 e.message));

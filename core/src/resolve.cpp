@@ -4,6 +4,7 @@
 
 #include "hash.hpp"
 #include "sampling.hpp"
+#include "structure.hpp"
 #include "tree_path.hpp"
 
 #include <fmt/format.h>
@@ -227,6 +228,17 @@ Params resolve_params(const Component& c, const Value::Map& given, const Locatio
       diag.errors.push_back(e);
     }
   }
+  // Declared structures after every parameter is resolved: a field may be required only under
+  // another parameter's word (ParamSpec::required_when).
+  for (const auto& spec : c.params)
+    if (diag.ok() && spec.type == ParamType::Tree && spec.shape != Shape::Any &&
+        out.has(spec.name)) {
+      try {
+        check_structure(spec, out.value(spec.name), out);
+      } catch (const InputError& e) {
+        diag.errors.push_back(e);
+      }
+    }
   if (diag.ok() && c.validate) {
     try {
       c.validate(out);

@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,19 @@ enum class ParamType {
   Tree,    // any YAML structure, checked by the component's own validate hook
 };
 std::string_view param_type_name(ParamType t);
+
+// What a structure parameter (ParamType::Tree) holds. Any: any YAML, checked by the component's
+// own validate hook. The others are declared field by field (Param::record, Param::list,
+// Param::map): the core checks keys, required fields, dimensions and ranges before the
+// component's hook runs, with errors at the offending value, and the component reads the value
+// in SI through maic::Record (record.hpp). The value itself is kept as written, so declaring a
+// structure does not change a cache key.
+enum class Shape {
+  Any,
+  Record,  // a mapping with declared fields (`fields`)
+  List,    // a list whose items are all `item[0]`
+  Map,     // a mapping from free names to values that are all `item[0]`
+};
 
 // For a structure parameter that is a list of mappings (a particle species list): items whose
 // `key` field names a particle of the workflow's `particles:` section take `field` from the
@@ -60,6 +74,25 @@ struct ParamSpec {
   // Structure parameters only: the list items bound to particles by their `item_key` field.
   std::string item_key;
   std::vector<ItemBinding> item_bindings;
+  // Declared structures (Shape): a record's fields; a list's or map's item, one entry (a vector,
+  // because a ParamSpec cannot hold a ParamSpec by value); a list's exact length (0: any) and
+  // its least number of items.
+  Shape shape = Shape::Any;
+  std::vector<ParamSpec> fields;
+  std::vector<ParamSpec> item;
+  std::size_t length = 0;
+  std::size_t min_items = 0;
+  // A field of a list's record items whose value no two items may share (a species' name).
+  bool unique = false;
+  // A field required only when the component's parameter `required_when_param` is one of the
+  // words `required_when_words` (a species' stiffness under the contact models that take one).
+  std::string required_when_param;
+  std::vector<std::string> required_when_words;
+  // The heading `maic plugins show` lists the parameter under (Param::section); empty: none.
+  std::string group;
+  // From a QuantityKind (units.hpp): the name and unit help prints, "stiffness [N/m]".
+  std::string quantity_name;
+  std::string quantity_unit;
 
   ParamSpec& def(Value v) {
     default_value = std::move(v);
@@ -108,6 +141,21 @@ struct ParamSpec {
     item_bindings = std::move(fields);
     return *this;
   }
+  ParamSpec& unique_in_list() {
+    unique = true;
+    return *this;
+  }
+  // Required when the component's choice parameter `param` is one of `words`; else optional.
+  ParamSpec& required_when(std::string param, std::vector<std::string> words) {
+    is_optional = true;
+    required_when_param = std::move(param);
+    required_when_words = std::move(words);
+    return *this;
+  }
+  ParamSpec& at_least_items(std::size_t n) {
+    min_items = n;
+    return *this;
+  }
   ParamSpec& positive() { return above(0.0); }
   ParamSpec& non_negative() { return at_least(0.0); }
 
@@ -117,13 +165,60 @@ struct ParamSpec {
   std::string range_text() const;
 };
 
+// The words of a choice and the values they stand for, declared once: the declaration takes
+// its words, the component reads the value (Params::choice) instead of comparing strings.
+template <class E>
+class Choices {
+ public:
+  Choices(std::initializer_list<std::pair<const char*, E>> words) : words_(words) {}
+  std::vector<std::string> words() const {
+    std::vector<std::string> out;
+    for (const auto& w : words_) out.emplace_back(w.first);
+    return out;
+  }
+  // A word the declaration accepted; another is a programming error (the core checked it).
+  E of(std::string_view word) const {
+    for (const auto& w : words_)
+      if (word == w.first) return w.second;
+    throw std::logic_error("Choices: '" + std::string(word) + "' is not a declared word");
+  }
+  std::string_view word(E value) const {
+    for (const auto& w : words_)
+      if (w.second == value) return w.first;
+    throw std::logic_error("Choices: a value without a word");
+  }
+
+ private:
+  std::vector<std::pair<const char*, E>> words_;
+};
+
 namespace Param {
 ParamSpec real(std::string name, Dimension d, std::string doc);
+// A real whose help names its quantity: stiffness [N/m], frequency [Hz], angle [rad].
+ParamSpec real(std::string name, QuantityKind q, std::string doc);
 ParamSpec integer(std::string name, std::string doc);
 ParamSpec boolean(std::string name, std::string doc);
 ParamSpec string(std::string name, std::string doc);
 ParamSpec choice(std::string name, std::vector<std::string> choices, std::string doc);
 ParamSpec tree(std::string name, std::string doc);
+template <class E>
+ParamSpec choice(std::string name, const Choices<E>& c, std::string doc) {
+  return choice(std::move(name), c.words(), std::move(doc));
+}
+// Declared structures (Shape). A record: a mapping with these fields (each a ParamSpec with its
+// dimension, range, default and doc; a field may itself be a structure).
+ParamSpec record(std::string name, std::vector<ParamSpec> fields, std::string doc);
+// A list whose every item is `item` (its name is not used); `fields(...)` makes a record item.
+ParamSpec list(std::string name, ParamSpec item, std::string doc);
+// A mapping from free names ("magnet-host") to values that are all `item`.
+ParamSpec map(std::string name, ParamSpec item, std::string doc);
+// A list of 3 reals of dimension d, [x, y, z], each in SI or with a unit.
+ParamSpec vector3(std::string name, Dimension d, std::string doc);
+ParamSpec vector3(std::string name, QuantityKind q, std::string doc);
+// A record item of a list or map.
+ParamSpec fields(std::vector<ParamSpec> fields);
+// The parameters listed under one heading of `maic plugins show`.
+std::vector<ParamSpec> section(const std::string& group, std::vector<ParamSpec> specs);
 }  // namespace Param
 
 // Parameters after validation: every declared parameter is present (given or defaulted),
@@ -134,7 +229,11 @@ class Params {
   std::int64_t integer(std::string_view name) const;
   bool boolean(std::string_view name) const;
   const std::string& string(std::string_view name) const;  // String and Choice
-  const Value& value(std::string_view name) const;         // any type; Tree parameters
+  template <class E>
+  E choice(std::string_view name, const Choices<E>& c) const {
+    return c.of(string(name));
+  }
+  const Value& value(std::string_view name) const;  // any type; Tree parameters
   bool has(std::string_view name) const;
   // True when the user set it in the workflow (not the default): in the node, or through a
   // definition of the workflow's particles or materials it is bound to.

@@ -79,6 +79,26 @@ inline constexpr Dimension dynamic_viscosity = pressure * time;
 inline constexpr Dimension stiffness = force / length;  // N/m, a spring constant
 }  // namespace dim
 
+// A dimension with the word and the unit people use for it, for declarations and their help
+// text: a Dimension alone cannot tell a stiffness (N/m) from a surface energy (J/m^2), nor a
+// frequency (Hz) from an angular velocity (rad/s), nor an angle (rad) from a plain number.
+// Values stay SI; only what `maic plugins show` prints differs.
+struct QuantityKind {
+  Dimension dimension;
+  std::string_view name;
+  std::string_view unit;
+  constexpr operator Dimension() const { return dimension; }  // NOLINT: a kind is its dimension
+};
+
+namespace kind {
+inline constexpr QuantityKind stiffness{dim::stiffness, "stiffness", "N/m"};
+inline constexpr QuantityKind surface_energy{dim::surface_energy, "surface energy", "J/m^2"};
+inline constexpr QuantityKind frequency{dim::frequency, "frequency", "Hz"};
+inline constexpr QuantityKind angular_velocity{dim::frequency, "angular velocity", "rad/s"};
+inline constexpr QuantityKind angle{dim::none, "angle", "rad"};
+inline constexpr QuantityKind modulus{dim::pressure, "modulus", "Pa"};
+}  // namespace kind
+
 // A number with its dimension, in SI.
 struct Quantity {
   double value = 0.0;

@@ -8,37 +8,39 @@
 
 #include "engine/system.hpp"
 #include "maic/errors.hpp"
+#include "maic/record.hpp"
 #include "plugin/parse.hpp"
 
 namespace maic::dem_plugin {
 
 Eigen::Vector3d parse_box(const Value& tree) {
-  if (!tree.is_map())
-    throw InputError(tree.where(), "box: expected {x, y, z} lengths, got " + tree.brief());
-  for (const auto& [key, v] : tree.as_map())
-    if (key != "x" && key != "y" && key != "z")
-      throw InputError(v.key_where(), "box: unknown key '" + key + "' (known: x, y, z)");
-  Eigen::Vector3d L;
-  const char* keys[3] = {"x", "y", "z"};
-  for (int d = 0; d < 3; ++d) {
-    L[d] = si_field(tree, "box", keys[d], dim::length, true, 0);
-    check(L[d] > 0 && std::isfinite(L[d]), tree, "box", keys[d], "(0, inf) m", L[d]);
-  }
-  return L;
+  const Record box(box_param(), tree, "box");
+  return {box.real("x"), box.real("y"), box.real("z")};
 }
+
+namespace {
+
+// box_scale on all three lengths, or on x and y at constant height
+enum class ScaleMode { All, Horizontal };
+const Choices<ScaleMode>& scale_modes() {
+  static const Choices<ScaleMode> c{{"all", ScaleMode::All}, {"horizontal", ScaleMode::Horizontal}};
+  return c;
+}
+
+}  // namespace
 
 Eigen::Vector3d device_box(const Params& p) {
   Eigen::Vector3d L = parse_box(p.value("box"));
   const double s = p.real("box_scale");
   L.x() *= s;
   L.y() *= s;
-  if (p.string("scale_mode") == "all") L.z() *= s;
+  if (p.choice("scale_mode", scale_modes()) == ScaleMode::All) L.z() *= s;
   return L;
 }
 
 double volume_ratio(const Params& p) {
   const double s = p.real("box_scale");
-  return p.string("scale_mode") == "all" ? s * s * s : s * s;
+  return p.choice("scale_mode", scale_modes()) == ScaleMode::All ? s * s * s : s * s;
 }
 
 bool is_walton_braun(const Params& p) {
@@ -61,30 +63,14 @@ dem::Material wall_material(const Params& p) {
 
 std::vector<double> parse_speed_times(const Params& p) {
   const Value& tree = p.value("speed_times");
-  if (!tree.is_list())
-    throw InputError(tree.where(), "speed_times: expected a list of times, got " + tree.brief());
-  std::vector<double> out;
+  std::vector<double> out = reals(speed_times_param(), tree);
   const double lo = -p.real("settle"), hi = p.real("duration");
-  for (std::size_t k = 0; k < tree.as_list().size(); ++k) {
-    const Value& v = tree.as_list()[k];
-    double t = 0.0;
-    try {
-      t = v.as_si(dim::time);
-    } catch (const InputError& e) {
-      throw InputError(v.where(), "speed_times[" + std::to_string(k) + "]: " + e.message);
-    }
-    if (!(t >= lo && t <= hi)) {
-      std::string msg = "speed_times[" + std::to_string(k) + "]: ";
-      msg += format_g(t);
-      msg += " s is outside the run [-settle, duration] = [";
-      msg += format_g(lo);
-      msg += ", ";
-      msg += format_g(hi);
-      msg += "] s";
-      throw InputError(v.where(), msg);
-    }
-    out.push_back(t);
-  }
+  for (std::size_t k = 0; k < out.size(); ++k)
+    if (!(out[k] >= lo && out[k] <= hi))
+      throw InputError(tree.as_list()[k].where(),
+                       "speed_times[" + std::to_string(k) + "]: " + format_g(out[k]) +
+                           " s is outside the run [-settle, duration] = [" + format_g(lo) + ", " +
+                           format_g(hi) + "] s");
   if (out.empty()) out.push_back(hi);
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -112,7 +98,7 @@ std::string engine_error_param(const std::string& what) {
 }
 
 void validate_device(const Params& p) {
-  auto species = parse_species(p.value("species"), is_walton_braun(p));
+  auto species = parse_species(p.value("species"));
   apply_counts(species, p.value("counts"));
   parse_pairs(p.value("pairs"), species, is_walton_braun(p));
   const auto given = placed_particles(p, species, device_box(p));
@@ -150,7 +136,7 @@ void validate_device(const Params& p) {
 dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts,
                           std::vector<dem::ParticleInit>& placed) {
   dem::Params e;
-  auto species = parse_species(p.value("species"), is_walton_braun(p));
+  auto species = parse_species(p.value("species"));
   apply_counts(species, p.value("counts"));
   for (const auto& s : species) {
     e.species.push_back(s.species);
@@ -221,165 +207,178 @@ std::string checkpoint_key(const Params& p) {
   return q.canonical();
 }
 
+namespace {
+
+std::vector<ParamSpec> particle_specs() {
+  return Param::section(
+      "particles and box",
+      {
+          box_param(),
+          species_param(),
+          counts_param(),
+          Param::real(
+              "box_scale", dim::none,
+              "Scale-up of the box (thesis sec. 4.3.3): its lengths times box_scale (x, y "
+              "and z, or x and y only, see scale_mode), the species counts times the volume "
+              "ratio (constant particles per volume; rounded); insert_height is kept")
+              .range(0.1, 100)
+              .def(1.0),
+          Param::choice("scale_mode", scale_modes(),
+                        "box_scale acts on all three lengths, or on x and y at constant height")
+              .def("all"),
+          particles_param(),
+          Param::string(
+              "particles_file",
+              "CSV of explicitly placed particles, relative to the workflow file: a header "
+              "row species,x,y,z[,vx,vy,vz][,wx,wy,wz][,dx,dy,dz], then a particle a row in "
+              "SI (m, m/s, rad/s); added to the particles list. Empty: none")
+              .def(""),
+          Param::real("insert_height", dim::length,
+                      "Random insertion fills the bottom insert_height of the box (0: the whole "
+                      "box); a lower fill settles sooner")
+              .non_negative()
+              .def(0.0),
+      });
+}
+
+std::vector<ParamSpec> contact_specs() {
+  return Param::section(
+      "contact and forces",
+      {
+          Param::choice("contact_model", {"walton_braun", "hertz_mindlin"},
+                        "Normal contact: Walton-Braun latching springs (thesis) or Hertz-Mindlin")
+              .def("walton_braun"),
+          pairs_param(),
+          Param::real("wall_stiffness", kind::stiffness, "Wall K1 (Walton-Braun)")
+              .positive()
+              .def("1000 N/m"),
+          Param::real("wall_youngs_modulus", kind::modulus, "Wall E (Hertz-Mindlin)")
+              .positive()
+              .def("3.3 GPa"),
+          Param::real("wall_poisson_ratio", dim::none, "Wall Poisson ratio")
+              .range(-0.99, 0.49)
+              .def(0.3),
+          Param::real("wall_restitution", dim::none, "Wall restitution")
+              .above(0)
+              .at_most(1)
+              .def(0.8),
+          Param::real("wall_friction", dim::none, "Wall friction coefficient")
+              .non_negative()
+              .def(0.5),
+          Param::real("stiffness_scale", dim::none,
+                      "Factor on every Young's modulus (Hertz-Mindlin) or spring K1 (Walton-Braun) "
+                      "of the species, walls and pairs: a softer DEM for longer time steps, or a "
+                      "stiffness study (workflows/stiffness_study.yaml). Forces that feed the "
+                      "adhesion models can be rebuilt independent of it (force_from: hertz_impact)")
+              .range(1e-6, 1e6)
+              .def(1.0),
+          Param::real("gravity", dim::acceleration, "Gravity, along -z")
+              .non_negative()
+              .def("9.81 m/s^2"),
+          Param::real("dipole_cutoff", dim::length,
+                      "Dipole-dipole forces between magnets closer than this (centre distance); 0: "
+                      "all pairs. The pair force falls as r^-4: at 4 diameters it is 0.4 % of the "
+                      "contact value")
+              .non_negative()
+              .def(0.0),
+          Param::real("hamaker", dim::energy, "Hamaker constant of the vdW force (0: off)")
+              .non_negative()
+              .def(0.0),
+          Param::real("vdw_cutoff", dim::length, "vdW acts for surface gaps below this")
+              .non_negative()
+              .def(0.0),
+      });
+}
+
+std::vector<ParamSpec> time_specs() {
+  return Param::section(
+      "time",
+      {
+          Param::real("settle", dim::time,
+                      "Settling time under gravity with the field off, before it is switched on "
+                      "(thesis sec. 4.4.1: statistics 'after the particles are deposited'); every "
+                      "output time counts from the switch-on (settling samples are negative). The "
+                      "default covers the 0.11 s fall through the thesis's 6 cm box and its first "
+                      "rebounds")
+              .non_negative()
+              .def("0.2 s"),
+          Param::real("duration", dim::time, "Simulated time after the field is switched on")
+              .positive(),
+          Param::real("time_step", dim::time,
+                      "Time step; must be below the engine's limit (collision time / 20 of the "
+                      "stiffest pair; Hertz-Mindlin at 1 m/s). 0: automatic, collision time / 25")
+              .non_negative()
+              .def("1e-6 s"),
+          Param::real("checkpoint_every", dim::time,
+                      "Interval of the checkpoints of a long run, <output>/<node>.checkpoint (each "
+                      "replaces the last, written atomically); 0: none")
+              .non_negative()
+              .def(0.0),
+          Param::string("restart_from",
+                        "Checkpoint to resume the same run from (relative to the workflow file): "
+                        "the tables equal those of the uninterrupted run. Empty: start afresh")
+              .def(""),
+      });
+}
+
+std::vector<ParamSpec> output_specs() {
+  return Param::section(
+      "outputs",
+      {
+          Param::real("stats_window", dim::time,
+                      "Collisions (table and counts) starting in the last stats_window of the "
+                      "duration, [duration - window, duration] after the switch-on; 0: the whole "
+                      "duration (settling collisions are never counted)")
+              .non_negative()
+              .def(0.0),
+          Param::real(
+              "trajectory_every", dim::time,
+              "Interval of the trajectory frames (positions, velocities, angular velocities, "
+              "orientations) written to <output>/<node>.trajectory.h5 with an .xdmf for "
+              "ParaView, from the insertion on; 0: none")
+              .non_negative()
+              .def(0.0),
+          Param::real("sample_every", dim::time, "Diagnostics interval (0: duration / 10)")
+              .non_negative()
+              .def(0.0),
+          Param::integer("mixing_cells",
+                         "Cells along each axis of the box for Lacey's mixing index (mixing_index)")
+              .range(1, 100)
+              .def(4),
+          Param::integer("displacement_bins",
+                         "Bins of the displacement histogram (displacement_distribution)")
+              .range(1, 100000)
+              .def(20),
+          Param::integer("density_cells", "Horizontal cells of the number density")
+              .range(1, 1000)
+              .def(5),
+          Param::integer("granular_cells",
+                         "Horizontal slabs of the granular_state table (density, solid fraction, "
+                         "granular temperature over the statistics window)")
+              .range(1, 10000)
+              .def(20),
+          speed_times_param(),
+          Param::integer("speed_bins", "Bins of each speed histogram").range(1, 100000).def(20),
+          Param::real(
+              "speed_max", dim::velocity,
+              "Upper edge of the translational histogram; speeds above it join the last bin "
+              "(upper edge inf). 0: the species' largest speed over the histogram times")
+              .non_negative()
+              .def(0.0),
+          Param::real("spin_max", kind::angular_velocity,
+                      "Upper edge of the rotational histogram, as speed_max")
+              .non_negative()
+              .def(0.0),
+      });
+}
+
+}  // namespace
+
 std::vector<ParamSpec> device_param_specs() {
-  std::vector<ParamSpec> specs = {
-      Param::tree("box", "Box lengths {x, y, z}; z is vertical (gravity along -z)")
-          .def(Value(
-              Value::Map{{"x", Value("2.5 cm")}, {"y", Value("2.5 cm")}, {"z", Value("6 cm")}})),
-      Param::tree("species",
-                  "List of {name, count, radius, density, youngs_modulus?, poisson_ratio?, "
-                  "restitution? (0.8), friction? (0.5), stiffness (Walton-Braun K1, N/m; required "
-                  "for walton_braun), dipole_moment? (A m^2 or emu; 0)}. Pair names are "
-                  "'<a>-<b>' in list order, walls 'wall'")
-          // A species named like a particle of the workflow's particles: section is that
-          // particle: its radius and its material's density come from there (or must agree).
-          // Not the moduli: a DEM's are often softened on purpose (stiffness_scale, K1).
-          .binds_items("name", {{"radius", "radius", dim::length},
-                                {"density", "material.density", dim::density}}),
-      Param::tree("counts",
-                  "Counts that override the species list's, {name: count}, e.g. {magnet: 20}. "
-                  "To sweep one species' count, sweep species.<name>.count instead: a number "
-                  "column rather than this mapping's text")
-          .def(Value(Value::Map{})),
-      Param::real("box_scale", dim::none,
-                  "Scale-up of the box (thesis sec. 4.3.3): its lengths times box_scale (x, y "
-                  "and z, or x and y only, see scale_mode), the species counts times the volume "
-                  "ratio (constant particles per volume; rounded); insert_height is kept")
-          .range(0.1, 100)
-          .def(1.0),
-      Param::choice("scale_mode", {"all", "horizontal"},
-                    "box_scale acts on all three lengths, or on x and y at constant height")
-          .def("all"),
-      Param::tree("particles",
-                  "Explicitly placed particles, list of {species (a name), position [x, y, z], "
-                  "velocity? [..] (0), angular_velocity? [..] (0), dipole_direction? [..] (z)}; "
-                  "inside the box, not overlapping; the species counts are inserted at random "
-                  "around them")
-          .def(Value(Value::List{})),
-      Param::string("particles_file",
-                    "CSV of explicitly placed particles, relative to the workflow file: a header "
-                    "row species,x,y,z[,vx,vy,vz][,wx,wy,wz][,dx,dy,dz], then a particle a row in "
-                    "SI (m, m/s, rad/s); added to the particles list. Empty: none")
-          .def(""),
-      Param::tree("pairs",
-                  "Contact values of particular pairs, replacing the mixing rules (e, mu: "
-                  "arithmetic means; K1: harmonic mean), e.g. {magnet-host: {restitution: 0.6, "
-                  "friction: 0.3, stiffness: 500 N/m}, host-wall: {restitution: 0.5}}; pair "
-                  "names '<a>-<b>' in either order, walls '<a>-wall'. stiffness: Walton-Braun "
-                  "only")
-          .def(Value(Value::Map{})),
-      Param::choice("contact_model", {"walton_braun", "hertz_mindlin"},
-                    "Normal contact: Walton-Braun latching springs (thesis) or Hertz-Mindlin")
-          .def("walton_braun"),
-      Param::real("wall_stiffness", dim::stiffness, "Wall K1 (Walton-Braun)")
-          .positive()
-          .def("1000 N/m"),
-      Param::real("wall_youngs_modulus", dim::pressure, "Wall E (Hertz-Mindlin)")
-          .positive()
-          .def("3.3 GPa"),
-      Param::real("wall_poisson_ratio", dim::none, "Wall Poisson ratio")
-          .range(-0.99, 0.49)
-          .def(0.3),
-      Param::real("wall_restitution", dim::none, "Wall restitution").above(0).at_most(1).def(0.8),
-      Param::real("wall_friction", dim::none, "Wall friction coefficient").non_negative().def(0.5),
-      Param::real("gravity", dim::acceleration, "Gravity, along -z")
-          .non_negative()
-          .def("9.81 m/s^2"),
-      Param::real("dipole_cutoff", dim::length,
-                  "Dipole-dipole forces between magnets closer than this (centre distance); 0: "
-                  "all pairs. The pair force falls as r^-4: at 4 diameters it is 0.4 % of the "
-                  "contact value")
-          .non_negative()
-          .def(0.0),
-      Param::real("hamaker", dim::energy, "Hamaker constant of the vdW force (0: off)")
-          .non_negative()
-          .def(0.0),
-      Param::real("vdw_cutoff", dim::length, "vdW acts for surface gaps below this")
-          .non_negative()
-          .def(0.0),
-      Param::real("insert_height", dim::length,
-                  "Random insertion fills the bottom insert_height of the box (0: the whole "
-                  "box); a lower fill settles sooner")
-          .non_negative()
-          .def(0.0),
-      Param::real("settle", dim::time,
-                  "Settling time under gravity with the field off, before it is switched on "
-                  "(thesis sec. 4.4.1: statistics 'after the particles are deposited'); every "
-                  "output time counts from the switch-on (settling samples are negative). The "
-                  "default covers the 0.11 s fall through the thesis's 6 cm box and its first "
-                  "rebounds")
-          .non_negative()
-          .def("0.2 s"),
-      Param::real("duration", dim::time, "Simulated time after the field is switched on")
-          .positive(),
-      Param::real("time_step", dim::time,
-                  "Time step; must be below the engine's limit (collision time / 20 of the "
-                  "stiffest pair; Hertz-Mindlin at 1 m/s). 0: automatic, collision time / 25")
-          .non_negative()
-          .def("1e-6 s"),
-      Param::real("stiffness_scale", dim::none,
-                  "Factor on every Young's modulus (Hertz-Mindlin) or spring K1 (Walton-Braun) "
-                  "of the species, walls and pairs: a softer DEM for longer time steps, or a "
-                  "stiffness study (workflows/stiffness_study.yaml). Forces that feed the "
-                  "adhesion models can be rebuilt independent of it (force_from: hertz_impact)")
-          .range(1e-6, 1e6)
-          .def(1.0),
-      Param::real("stats_window", dim::time,
-                  "Collisions (table and counts) starting in the last stats_window of the "
-                  "duration, [duration - window, duration] after the switch-on; 0: the whole "
-                  "duration (settling collisions are never counted)")
-          .non_negative()
-          .def(0.0),
-      Param::real("trajectory_every", dim::time,
-                  "Interval of the trajectory frames (positions, velocities, angular velocities, "
-                  "orientations) written to <output>/<node>.trajectory.h5 with an .xdmf for "
-                  "ParaView, from the insertion on; 0: none")
-          .non_negative()
-          .def(0.0),
-      Param::real("checkpoint_every", dim::time,
-                  "Interval of the checkpoints of a long run, <output>/<node>.checkpoint (each "
-                  "replaces the last, written atomically); 0: none")
-          .non_negative()
-          .def(0.0),
-      Param::string("restart_from",
-                    "Checkpoint to resume the same run from (relative to the workflow file): "
-                    "the tables equal those of the uninterrupted run. Empty: start afresh")
-          .def(""),
-      Param::integer("mixing_cells",
-                     "Cells along each axis of the box for Lacey's mixing index (mixing_index)")
-          .range(1, 100)
-          .def(4),
-      Param::integer("displacement_bins",
-                     "Bins of the displacement histogram (displacement_distribution)")
-          .range(1, 100000)
-          .def(20),
-      Param::integer("density_cells", "Horizontal cells of the number density")
-          .range(1, 1000)
-          .def(5),
-      Param::integer("granular_cells",
-                     "Horizontal slabs of the granular_state table (density, solid fraction, "
-                     "granular temperature over the statistics window)")
-          .range(1, 10000)
-          .def(20),
-      Param::real("sample_every", dim::time, "Diagnostics interval (0: duration / 10)")
-          .non_negative()
-          .def(0.0),
-      Param::tree("speed_times",
-                  "Times of the speed histograms (speed_distributions, thesis Figs 4.22-4.26) "
-                  "after the switch-on, in [-settle, duration]; []: the end of the run")
-          .def(Value(Value::List{})),
-      Param::integer("speed_bins", "Bins of each speed histogram").range(1, 100000).def(20),
-      Param::real("speed_max", dim::velocity,
-                  "Upper edge of the translational histogram; speeds above it join the last bin "
-                  "(upper edge inf). 0: the species' largest speed over the histogram times")
-          .non_negative()
-          .def(0.0),
-      Param::real("spin_max", dim::frequency,
-                  "Upper edge of the rotational histogram [rad/s], as speed_max")
-          .non_negative()
-          .def(0.0),
-  };
-  for (ParamSpec& f : field_param_specs()) specs.push_back(std::move(f));
+  std::vector<ParamSpec> specs;
+  for (auto group :
+       {particle_specs(), contact_specs(), time_specs(), output_specs(), field_param_specs()})
+    for (ParamSpec& s : group) specs.push_back(std::move(s));
   return specs;
 }
 

@@ -12,6 +12,7 @@
 
 #include "engine/magnetics.hpp"
 #include "maic/errors.hpp"
+#include "maic/record.hpp"
 #include "plugin/parse.hpp"
 
 namespace maic::dem_plugin {
@@ -52,112 +53,97 @@ bool wire_in_box(const dem::CurrentLoop& l, const Eigen::Vector3d& box) {
 }
 
 std::vector<dem::CurrentLoop> parse_loops(const Value& tree, const Eigen::Vector3d& box) {
-  if (tree.is_null()) return {};
-  if (!tree.is_list())
-    throw InputError(tree.where(),
-                     "loops: expected a list of {centre, axis, radius, turns?, "
-                     "phase?}, got " +
-                         tree.brief());
   std::vector<dem::CurrentLoop> loops;
-  for (std::size_t k = 0; k < tree.as_list().size(); ++k) {
-    const Value& item = tree.as_list()[k];
-    const std::string at = "loops[" + std::to_string(k) + "]";
-    if (!item.is_map()) throw InputError(item.where(), at + ": expected a mapping");
-    for (const auto& [key, v] : item.as_map())
-      if (key != "centre" && key != "axis" && key != "radius" && key != "turns" && key != "phase")
-        throw InputError(v.key_where(), at + ": unknown key '" + key +
-                                            "' (known: centre, axis, radius, turns, "
-                                            "phase)");
+  for (const Record& item : records(loops_param(), tree)) {
     dem::CurrentLoop l;
-    const Value* c = item.find("centre");
-    l.centre = c ? vector3_value(*c, at + ".centre", dim::length) : Eigen::Vector3d(0.5 * box);
-    if (const Value* a = item.find("axis")) l.axis = unit_axis(*a, at + ".axis");
-    l.radius = si_field(item, at, "radius", dim::length, true, 0.0);
-    check(l.radius > 0 && std::isfinite(l.radius), item, at, "radius", "(0, inf) m", l.radius);
-    l.turns = si_field(item, at, "turns", dim::none, false, 1.0);
-    check(l.turns > 0 && std::isfinite(l.turns), item, at, "turns", "(0, inf)", l.turns);
-    l.phase = si_field(item, at, "phase", dim::none, false, 0.0);
-    check(std::isfinite(l.phase), item, at, "phase", "a finite angle [rad]", l.phase);
+    l.centre = item.has("centre")
+                   ? vector3_value(item.value("centre"), item.path() + ".centre", dim::length)
+                   : Eigen::Vector3d(0.5 * box);
+    l.axis = unit_axis(item.value("axis"), item.path() + ".axis");
+    l.radius = item.real("radius");
+    l.turns = item.real("turns");
+    l.phase = item.real("phase");
     if (wire_in_box(l, box))
-      throw InputError(item.where(), at + ": the loop's wire passes through the container (box), "
-                                          "where a particle would meet an infinite field; move "
-                                          "the loop outside the box or around it");
+      throw InputError(item.where(), item.path() +
+                                         ": the loop's wire passes through the container (box), "
+                                         "where a particle would meet an infinite field; move "
+                                         "the loop outside the box or around it");
     loops.push_back(l);
   }
   return loops;
 }
 
-dem::FieldMode mode_of(const std::string& m) {
-  if (m == "solenoid") return dem::FieldMode::Solenoid;
-  if (m == "rotating") return dem::FieldMode::Rotating;
-  if (m == "finite_solenoid") return dem::FieldMode::FiniteSolenoid;
-  if (m == "loops") return dem::FieldMode::Loops;
-  if (m == "map") return dem::FieldMode::Map;
-  return dem::FieldMode::None;
+// The words of field_mode, declared once for the parameter and for reading it.
+const Choices<dem::FieldMode>& field_modes() {
+  static const Choices<dem::FieldMode> c{
+      {"off", dem::FieldMode::None},          {"solenoid", dem::FieldMode::Solenoid},
+      {"rotating", dem::FieldMode::Rotating}, {"finite_solenoid", dem::FieldMode::FiniteSolenoid},
+      {"loops", dem::FieldMode::Loops},       {"map", dem::FieldMode::Map}};
+  return c;
 }
 
 }  // namespace
 
 std::vector<ParamSpec> field_param_specs() {
-  return {
-      Param::choice("field_mode",
-                    {"off", "solenoid", "rotating", "finite_solenoid", "loops", "map"},
-                    "External field: none; an infinite solenoid B = mu0 N I0 sin(2 pi f t + phase) "
-                    "z (thesis eq 4.17); a uniform field of magnitude mu0 N I0 rotating in x-z; a "
-                    "finite solenoid (coil_radius, coil_length, coil_centre, coil_axis; Derby & "
-                    "Olbert 2010); circular current loops (loops; Biot-Savart, Smythe 1950); or a "
-                    "tabulated field (map: field_map, trilinear). The last three have gradients: "
-                    "their force grad(m.B) acts on the magnets")
-          .def("off"),
-      Param::real("turns_per_metre", dim::inverse_length,
-                  "Coil turns per metre N (solenoid, rotating, finite_solenoid)")
-          .non_negative()
-          .def(0.0),
-      Param::real("current", dim::current,
-                  "Current amplitude I0 (every loop carries I0 x its turns); 0 with "
-                  "field_strength: derived from it")
-          .non_negative()
-          .def(0.0),
-      Param::real("frequency", dim::frequency, "Current frequency f").non_negative().def(0.0),
-      Param::real("phase", dim::none, "Phase [rad] (f = 0, phase = pi/2: a steady field)").def(0.0),
-      Param::real("coil_radius", dim::length, "finite_solenoid: winding radius")
-          .above(0)
-          .def("5 cm"),
-      Param::real("coil_length", dim::length, "finite_solenoid: length").above(0).def("10 cm"),
-      Param::tree("coil_centre",
-                  "finite_solenoid: the coil's centre [x, y, z] in the box's coordinates (the "
-                  "box spans [0, box]); default the box centre")
-          .def(Value()),
-      Param::tree("coil_axis", "finite_solenoid: the coil's axis [x, y, z] (normalised)")
-          .def(Value(Value::List{Value(0.0), Value(0.0), Value(1.0)})),
-      Param::tree("loops",
-                  "field_mode loops: a list of {centre [x, y, z] (default the box centre), axis, "
-                  "radius, turns (default 1), phase [rad] (default 0)}; loop k carries I0 turns "
-                  "sin(2 pi f t + phase + phase_k): two sets a quarter period apart make a "
-                  "rotating field")
-          .def(Value()),
-      Param::string("field_map",
-                    "field_mode map: a CSV grid, relative to the workflow file: header x, y, z, "
-                    "Bx, By, Bz (optionally x[m] ... Bx[T] ...: SI only), one row per point of a "
-                    "regular grid (every combination of its x, y and z values, any order) that "
-                    "covers the box; B(x, t) = map(x) sin(2 pi f t + phase), scaled by "
-                    "field_strength if given")
-          .def(""),
-      Param::real("field_strength", dim::magnetic_flux_density,
-                  "Alternative to the current: the field's amplitude (largest |B| over a period) "
-                  "at field_point, e.g. 35 mT; the current is scaled to give it. 0: use current")
-          .non_negative()
-          .def(0.0),
-      Param::tree("field_point",
-                  "Where field_strength holds, [x, y, z] in the box's coordinates; default the "
-                  "box centre")
-          .def(Value()),
-  };
+  return Param::section(
+      "external field",
+      {
+          Param::choice(
+              "field_mode", field_modes(),
+              "External field: none; an infinite solenoid B = mu0 N I0 sin(2 pi f t + phase) "
+              "z (thesis eq 4.17); a uniform field of magnitude mu0 N I0 rotating in x-z; a "
+              "finite solenoid (coil_radius, coil_length, coil_centre, coil_axis; Derby & "
+              "Olbert 2010); circular current loops (loops; Biot-Savart, Smythe 1950); or a "
+              "tabulated field (map: field_map, trilinear). The last three have gradients: "
+              "their force grad(m.B) acts on the magnets")
+              .def("off"),
+          Param::real("turns_per_metre", dim::inverse_length,
+                      "Coil turns per metre N (solenoid, rotating, finite_solenoid)")
+              .non_negative()
+              .def(0.0),
+          Param::real("current", dim::current,
+                      "Current amplitude I0 (every loop carries I0 x its turns); 0 with "
+                      "field_strength: derived from it")
+              .non_negative()
+              .def(0.0),
+          Param::real("frequency", kind::frequency, "Current frequency f").non_negative().def(0.0),
+          Param::real("phase", kind::angle, "Phase (f = 0, phase = pi/2: a steady field)").def(0.0),
+          Param::real("coil_radius", dim::length, "finite_solenoid: winding radius")
+              .above(0)
+              .def("5 cm"),
+          Param::real("coil_length", dim::length, "finite_solenoid: length").above(0).def("10 cm"),
+          Param::vector3(
+              "coil_centre", dim::length,
+              "finite_solenoid: the coil's centre in the box's coordinates (the box spans "
+              "[0, box]); null: the box centre")
+              .def(Value()),
+          Param::vector3("coil_axis", dim::none, "finite_solenoid: the coil's axis (normalised)")
+              .def(Value(Value::List{Value(0.0), Value(0.0), Value(1.0)})),
+          loops_param(),
+          Param::string(
+              "field_map",
+              "field_mode map: a CSV grid, relative to the workflow file: header x, y, z, "
+              "Bx, By, Bz (optionally x[m] ... Bx[T] ...: SI only), one row per point of a "
+              "regular grid (every combination of its x, y and z values, any order) that "
+              "covers the box; B(x, t) = map(x) sin(2 pi f t + phase), scaled by "
+              "field_strength if given")
+              .def(""),
+          Param::real(
+              "field_strength", dim::magnetic_flux_density,
+              "Alternative to the current: the field's amplitude (largest |B| over a period) "
+              "at field_point, e.g. 35 mT; the current is scaled to give it. 0: use current")
+              .non_negative()
+              .def(0.0),
+          Param::vector3(
+              "field_point", dim::length,
+              "Where field_strength holds, in the box's coordinates; null: the box centre")
+              .def(Value()),
+      });
 }
 
 dem::FieldParams field_params(const Params& p, const Eigen::Vector3d& box) {
   dem::FieldParams f;
-  f.mode = mode_of(p.string("field_mode"));
+  f.mode = p.choice("field_mode", field_modes());
   f.turns_per_m = p.real("turns_per_metre");
   f.current = p.real("current");
   f.frequency = p.real("frequency");

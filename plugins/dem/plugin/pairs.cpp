@@ -4,10 +4,12 @@
 // (sec. 4.2.1); measured restitutions are pair properties too (a PMMA sphere on a steel wall
 // rebounds differently from two PMMA spheres).
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "maic/errors.hpp"
+#include "maic/record.hpp"
 #include "plugin/parse.hpp"
 
 namespace maic::dem_plugin {
@@ -46,50 +48,25 @@ std::vector<dem::PairOverride> parse_pairs(const Value& tree,
                                            const std::vector<SpeciesSpec>& species,
                                            bool walton_braun) {
   std::vector<dem::PairOverride> out;
-  if (tree.is_null()) return out;
-  if (!tree.is_map())
-    throw InputError(tree.where(),
-                     "pairs: expected a mapping {\"<a>-<b>\": {restitution?, "
-                     "friction?, stiffness?}}, got " +
-                         tree.brief());
-  for (const auto& [key, item] : tree.as_map()) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Record& item : records(pairs_param(), tree)) {
+    const std::string& key = item.key();
     dem::PairOverride o;
+    const Location& at = tree.find(key)->key_where();
     if (!match_pair(key, species, o.a, o.b))
-      throw InputError(
-          item.key_where(),
-          "pairs: '" + key + "' is not a pair of the species list (" + pair_names(species) + ")");
+      throw InputError(at, "pairs: '" + key + "' is not a pair of the species list (" +
+                               pair_names(species) + ")");
     for (const dem::PairOverride& prev : out)
       if ((prev.a == o.a && prev.b == o.b) || (o.b >= 0 && prev.a == o.b && prev.b == o.a))
-        throw InputError(item.key_where(), "pairs: '" + key + "' is given twice (in either order)");
-    const std::string where = "pairs." + key;
-    if (!item.is_map())
-      throw InputError(item.where(), where +
-                                         ": expected a mapping {restitution?, friction?, "
-                                         "stiffness?}, got " +
-                                         item.brief());
-    for (const auto& [k, v] : item.as_map())
-      if (k != "restitution" && k != "friction" && k != "stiffness")
-        throw InputError(v.key_where(), where + ": unknown key '" + k +
-                                            "' (known: restitution, friction, "
-                                            "stiffness)");
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    o.restitution = si_field(item, where, "restitution", dim::none, false, nan);
-    if (!std::isnan(o.restitution))
-      check(o.restitution > 0.0 && o.restitution <= 1.0, item, where, "restitution", "(0, 1]",
-            o.restitution);
-    o.friction = si_field(item, where, "friction", dim::none, false, nan);
-    if (!std::isnan(o.friction))
-      check(o.friction >= 0.0 && std::isfinite(o.friction), item, where, "friction", "[0, inf)",
-            o.friction);
-    o.kn = si_field(item, where, "stiffness", dim::stiffness, false, nan);
-    if (!std::isnan(o.kn)) {
-      if (!walton_braun)
-        throw InputError(item.at("stiffness").where(),
-                         where +
-                             ".stiffness: the Walton-Braun K1; hertz_mindlin takes the "
-                             "species' youngs_modulus and poisson_ratio");
-      check(o.kn > 0.0 && std::isfinite(o.kn), item, where, "stiffness", "(0, inf) N/m", o.kn);
-    }
+        throw InputError(at, "pairs: '" + key + "' is given twice (in either order)");
+    o.restitution = item.real_or("restitution", nan);
+    o.friction = item.real_or("friction", nan);
+    o.kn = item.real_or("stiffness", nan);
+    if (!std::isnan(o.kn) && !walton_braun)
+      throw InputError(item.where("stiffness"),
+                       item.path() +
+                           ".stiffness: the Walton-Braun K1; hertz_mindlin takes the species' "
+                           "youngs_modulus and poisson_ratio");
     out.push_back(o);
   }
   return out;

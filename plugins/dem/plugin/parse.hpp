@@ -17,20 +17,23 @@
 
 namespace maic::dem_plugin {
 
-// item[key] in SI of dimension d; a missing key is an error when required, else the fallback.
-double si_field(const Value& item, const std::string& where, const char* key, Dimension d,
-                bool required, double fallback);
-// Throws an InputError at item[key] naming the allowed range unless ok.
-void check(bool ok, const Value& item, const std::string& where, const char* key,
-           const std::string& rule, double value);
+// The structure parameters, declared field by field (structures.cpp): the core checks them
+// before the component runs; the readers below take them in SI through maic::Record.
+const ParamSpec& species_param();
+const ParamSpec& pairs_param();
+const ParamSpec& counts_param();
+const ParamSpec& box_param();
+const ParamSpec& particles_param();
+const ParamSpec& loops_param();
+const ParamSpec& speed_times_param();
 
 struct SpeciesSpec {
   dem::Species species;
   int count = 0;
 };
 
-// The `species` list (species.cpp). Walton-Braun needs each species' stiffness.
-std::vector<SpeciesSpec> parse_species(const Value& tree, bool walton_braun);
+// The `species` list (species.cpp).
+std::vector<SpeciesSpec> parse_species(const Value& tree);
 
 // The `counts` mapping {species name: count} (species.cpp): overrides the counts of the species
 // list, so that a sweep can vary one count without repeating the list.

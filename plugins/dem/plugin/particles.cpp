@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "maic/errors.hpp"
+#include "maic/record.hpp"
 #include "plugin/parse.hpp"
 
 namespace maic::dem_plugin {
@@ -30,13 +31,6 @@ Eigen::Vector3d vector3_value(const Value& v, const std::string& at, Dimension d
 }
 
 namespace {
-
-Eigen::Vector3d vector3(const Value& item, const std::string& where, const char* key, Dimension d,
-                        const Eigen::Vector3d& fallback) {
-  const Value* v = item.find(key);
-  if (!v || v->is_null()) return fallback;
-  return vector3_value(*v, where + "." + key, d);
-}
 
 void check_placement(const std::vector<Placed>& placed, const std::vector<SpeciesSpec>& species,
                      const Eigen::Vector3d& box) {
@@ -71,40 +65,27 @@ void check_placement(const std::vector<Placed>& placed, const std::vector<Specie
 
 std::vector<Placed> parse_particles(const Value& tree, const std::vector<SpeciesSpec>& species) {
   std::vector<Placed> out;
-  if (tree.is_null()) return out;
-  if (!tree.is_list())
-    throw InputError(tree.where(),
-                     "particles: expected a list of {species, position, ...}, got " + tree.brief());
-  const auto& list = tree.as_list();
-  for (std::size_t k = 0; k < list.size(); ++k) {
-    const Value& item = list[k];
-    const std::string where = "particles[" + std::to_string(k) + "]";
-    if (!item.is_map())
-      throw InputError(item.where(), where + ": expected a mapping, got " + item.brief());
-    for (const auto& [key, v] : item.as_map())
-      if (key != "species" && key != "position" && key != "velocity" && key != "angular_velocity" &&
-          key != "dipole_direction")
-        throw InputError(v.key_where(), where + ": unknown key '" + key +
-                                            "' (known: species, position, velocity, "
-                                            "angular_velocity, dipole_direction)");
+  for (const Record& item : records(particles_param(), tree)) {
     dem::ParticleInit p;
-    const Value& name = item.at("species");
+    const std::string& name = item.string("species");
     p.species = -1;
     for (std::size_t s = 0; s < species.size(); ++s)
-      if (name.is_string() && species[s].species.name == name.as_string())
-        p.species = static_cast<int>(s);
+      if (species[s].species.name == name) p.species = static_cast<int>(s);
     if (p.species < 0)
-      throw InputError(name.where(),
-                       where + ".species: " + name.brief() + " is not a name in the species list");
-    if (!item.find("position")) throw InputError(item.where(), where + ": missing key 'position'");
-    p.x = vector3(item, where, "position", dim::length, Eigen::Vector3d::Zero());
-    p.v = vector3(item, where, "velocity", dim::velocity, Eigen::Vector3d::Zero());
-    p.omega = vector3(item, where, "angular_velocity", dim::frequency, Eigen::Vector3d::Zero());
-    p.dipole_dir = vector3(item, where, "dipole_direction", dim::none, p.dipole_dir);
+      throw InputError(item.where("species"),
+                       item.path() + ".species: '" + name + "' is not a name in the species list");
+    auto vec = [&](const char* field) {
+      const std::vector<double> v = item.reals(field);
+      return Eigen::Vector3d(v[0], v[1], v[2]);
+    };
+    p.x = vec("position");
+    p.v = vec("velocity");
+    p.omega = vec("angular_velocity");
+    p.dipole_dir = vec("dipole_direction");
     if (species[p.species].species.dipole > 0.0 && p.dipole_dir.norm() == 0.0)
-      throw InputError(item.at("dipole_direction").where(),
-                       where + ".dipole_direction: the zero vector has no direction");
-    out.push_back({p, item.at("position").where(), where});
+      throw InputError(item.where("dipole_direction"),
+                       item.path() + ".dipole_direction: the zero vector has no direction");
+    out.push_back({p, item.where("position"), item.path()});
   }
   return out;
 }

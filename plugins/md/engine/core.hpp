@@ -4,8 +4,8 @@
 //   phi(r) = 4 [ (1/r)^12 - (1/r)^6 ] - phi(rc)   for r < rc, 0 beyond          [epsilon, r in
 //   sigma] force on i from j:  F_ij = 24 [ 2 (1/r)^12 - (1/r)^6 ] / r^2 * (r_i - r_j)
 //   [epsilon/sigma]
-// The shift changes energies only; the force is discontinuous at rc (docs/modelling-notes.md: grazing collisions
-// probe the cutoff).
+// The shift changes energies only; the force is discontinuous at rc (docs/modelling-notes.md:
+// grazing collisions probe the cutoff).
 //
 // Neighbour search: the thesis's "chaining mesh + linked list" (sec. 2.3; Hockney & Eastwood,
 // Allen & Tildesley sec. 5.3.2), built here by a counting sort of atoms by bin instead of
@@ -102,6 +102,7 @@ class NeighborList {
     std::vector<int> at, off;
   };
   std::vector<Scratch> scratch_;
+  struct Builder;  // build()'s steps and the state they share (neighbor_list.cpp)
 };
 
 struct EnergyTerms {

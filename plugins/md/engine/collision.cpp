@@ -2,16 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <exception>
 #include <fstream>
 #include <limits>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace maic::md {
 
@@ -152,15 +147,11 @@ int find(std::vector<int>& parent, int i) {
   return i;
 }
 
-}  // namespace
-
-Observation observe(const Simulation& sim, int n1) {
+// The centre-of-mass motion of the two particles, their temperatures and the energies.
+void observe_particles(const Simulation& sim, int n1, Observation& o) {
   const int n = sim.size();
   const auto& x = sim.positions();
   const auto& v = sim.velocities();
-  Observation o;
-  o.step = sim.steps_done();
-  o.time = o.step * sim.params().dt;
   double c1[3], c2[3], v1[3], v2[3];
   center_of_mass(x, 0, n1, c1);
   center_of_mass(x, n1, n, c2);
@@ -177,15 +168,26 @@ Observation observe(const Simulation& sim, int n1) {
   o.potential = sim.potential_energy();
   o.kinetic = sim.kinetic_energy();
   o.total = o.potential + o.kinetic;
+}
 
-  // One pass over the Verlet pairs (they contain every pair within rc).
+// Per atom: bonds (within 1.5 sigma) to its own and to the other particle, whether any atom is
+// within rc, whether it touches the other particle; and the 1.5 sigma graph's components.
+struct BondGraph {
+  std::vector<int> same, other, parent;
+  std::vector<char> has_rc, contact;
+  explicit BondGraph(int n) : same(n, 0), other(n, 0), parent(n), has_rc(n, 0), contact(n, 0) {
+    std::iota(parent.begin(), parent.end(), 0);
+  }
+};
+
+// One pass over the Verlet pairs (they contain every pair within rc): the bond graph, and the
+// force on particle 1 from particle 2 into o.force12.
+void observe_pairs(const Simulation& sim, int n1, BondGraph& g, Observation& o) {
   constexpr double kBond2 = 1.5 * 1.5;
+  const auto& x = sim.positions();
   const double rc2 = sim.lj().rc2;
   // the cross pairs' force as the integrator sees it (core.hpp, "Cross interaction")
   const double e12 = sim.params().split == n1 ? sim.params().epsilon_12 : 1.0;
-  std::vector<int> same(n, 0), other(n, 0), parent(n);
-  std::vector<char> has_rc(n, 0), contact(n, 0);
-  std::iota(parent.begin(), parent.end(), 0);
   const NeighborList& nl = sim.neighbor_list();
   for (const auto& c : nl.chunks())
     for (int i = c.i0; i < c.i1; ++i)
@@ -197,7 +199,7 @@ Observation observe(const Simulation& sim, int n1) {
                              x[3 * i + 2] - x[3 * j + 2] - sh[2]};
         const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
         if (r2 >= rc2) continue;
-        has_rc[i] = has_rc[j] = 1;
+        g.has_rc[i] = g.has_rc[j] = 1;
         const bool cross = (i < n1) != (j < n1);
         if (cross) {
           const double sr2 = 1.0 / r2, sr6 = sr2 * sr2 * sr2;
@@ -207,49 +209,69 @@ Observation observe(const Simulation& sim, int n1) {
         }
         if (r2 >= kBond2) continue;
         if (cross) {
-          ++other[i], ++other[j];
-          contact[i] = contact[j] = 1;
+          ++g.other[i], ++g.other[j];
+          g.contact[i] = g.contact[j] = 1;
         } else {
-          ++same[i], ++same[j];
+          ++g.same[i], ++g.same[j];
         }
-        const int a = find(parent, i), b = find(parent, j);
-        if (a != b) parent[std::max(a, b)] = std::min(a, b);
+        const int a = find(g.parent, i), b = find(g.parent, j);
+        if (a != b) g.parent[std::max(a, b)] = std::min(a, b);
       }
+}
+
+// Exchanged and evaporated atoms, the main clusters, whether they are one, and the lost atoms.
+void observe_clusters(int n, int n1, BondGraph& g, Observation& o) {
   for (int i = 0; i < n; ++i) {
-    if (other[i] > same[i]) ++o.exchanged;
-    if (!has_rc[i]) ++o.evaporated;
+    if (g.other[i] > g.same[i]) ++o.exchanged;
+    if (!g.has_rc[i]) ++o.evaporated;
   }
-  // Main clusters.
   std::vector<int> count1(n, 0), count2(n, 0);
-  for (int i = 0; i < n; ++i) ++(i < n1 ? count1 : count2)[find(parent, i)];
+  for (int i = 0; i < n; ++i) ++(i < n1 ? count1 : count2)[find(g.parent, i)];
   const int m1 = static_cast<int>(std::max_element(count1.begin(), count1.end()) - count1.begin());
   const int m2 = static_cast<int>(std::max_element(count2.begin(), count2.end()) - count2.begin());
   o.connected = m1 == m2;
   for (int i = 0; i < n; ++i) {
-    const int r = find(parent, i);
-    if (r != m1 && r != m2 && has_rc[i]) ++o.lost[i < n1 ? 0 : 1];
+    const int r = find(g.parent, i);
+    if (r != m1 && r != m2 && g.has_rc[i]) ++o.lost[i < n1 ? 0 : 1];
   }
-  // Neck.
+}
+
+// The neck: twice the largest distance of a contact atom from the axis through the contact
+// atoms' centroid along the COM separation (0 without contact atoms).
+double neck_diameter(const std::vector<double>& x, const BondGraph& g, const Observation& o) {
+  const int n = static_cast<int>(g.contact.size());
   double cs[3] = {0, 0, 0};
   int ns = 0;
   for (int i = 0; i < n; ++i)
-    if (contact[i]) {
+    if (g.contact[i]) {
       for (int d = 0; d < 3; ++d) cs[d] += x[3 * i + d];
       ++ns;
     }
-  if (ns > 0 && o.distance > 0.0) {
-    const double u[3] = {o.sep[0] / o.distance, o.sep[1] / o.distance, o.sep[2] / o.distance};
-    for (double& c : cs) c /= ns;
-    double rmax2 = 0.0;
-    for (int i = 0; i < n; ++i) {
-      if (!contact[i]) continue;
-      const double r[3] = {x[3 * i] - cs[0], x[3 * i + 1] - cs[1], x[3 * i + 2] - cs[2]};
-      const double along = r[0] * u[0] + r[1] * u[1] + r[2] * u[2];
-      const double p2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - along * along;
-      rmax2 = std::max(rmax2, p2);
-    }
-    o.neck_diameter = 2.0 * std::sqrt(rmax2);
+  if (!(ns > 0 && o.distance > 0.0)) return 0.0;
+  const double u[3] = {o.sep[0] / o.distance, o.sep[1] / o.distance, o.sep[2] / o.distance};
+  for (double& c : cs) c /= ns;
+  double rmax2 = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (!g.contact[i]) continue;
+    const double r[3] = {x[3 * i] - cs[0], x[3 * i + 1] - cs[1], x[3 * i + 2] - cs[2]};
+    const double along = r[0] * u[0] + r[1] * u[1] + r[2] * u[2];
+    const double p2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2] - along * along;
+    rmax2 = std::max(rmax2, p2);
   }
+  return 2.0 * std::sqrt(rmax2);
+}
+
+}  // namespace
+
+Observation observe(const Simulation& sim, int n1) {
+  Observation o;
+  o.step = sim.steps_done();
+  o.time = o.step * sim.params().dt;
+  observe_particles(sim, n1, o);
+  BondGraph g(sim.size());
+  observe_pairs(sim, n1, g, o);
+  observe_clusters(sim.size(), n1, g, o);
+  o.neck_diameter = neck_diameter(sim.positions(), g, o);
   return o;
 }
 
@@ -382,170 +404,6 @@ CollisionResult run_collision(const PairSystem& sys, const MDParams& md,
   std::erase_if(res.observations, [&](const Observation& o) { return o.step % every != 0; });
   res.steps = sim.steps_done();
   res.list_builds = sim.list_builds();
-  return res;
-}
-
-CriticalVelocityResult critical_velocity(const CriticalVelocitySpec& spec) {
-  if (spec.seeds.empty()) throw std::invalid_argument("md: critical velocity needs a seed");
-  if (!(spec.v_low_si > 0.0 && spec.v_high_si > spec.v_low_si))
-    throw std::invalid_argument("md: need 0 < v_low < v_high");
-  if (!(spec.rel_tol > 0.0 && spec.rel_tol < 1.0))
-    throw std::invalid_argument("md: need 0 < rel_tol < 1");
-  const Units& u = spec.units;
-  const double a = fcc_equilibrium_lattice_constant(LJ(spec.md.cutoff, spec.md.shift));
-  const int n2 = spec.molecules2 > 0 ? spec.molecules2 : spec.molecules;
-  const ParticleShape s1 = build_fcc_sphere(spec.molecules, a, spec.angle1);
-  const ParticleShape s2 = build_fcc_sphere(n2, a, spec.angle2);
-  const int nseeds = static_cast<int>(spec.seeds.size());
-#ifdef _OPENMP
-  const int budget = spec.md.threads > 0 ? spec.md.threads : omp_get_max_threads();
-#else
-  const int budget = 1;
-#endif
-  // Seeds in parallel with one thread per run, or one seed at a time with all threads: a
-  // Simulation inside an active parallel region would get a team of one thread (nested
-  // parallelism is off) while splitting its work in md.threads chunks.
-  const int outer = std::max(1, std::min(nseeds, budget));
-  MDParams md = spec.md;
-  md.threads = outer > 1 ? 1 : budget;
-  CriticalVelocityResult res;
-  res.per_seed.resize(nseeds);
-  res.diameter_si = u.to_si(s1.diameter, Units::Kind::Length);
-  res.diameter2_si = u.to_si(s2.diameter, Units::Kind::Length);
-  std::exception_ptr error;
-  bool failed = false;
-  int runs_done = 0, reported = 0;
-#pragma omp parallel for num_threads(outer) schedule(dynamic, 1)
-  for (int k = 0; k < nseeds; ++k) {
-    bool stop = false;
-#pragma omp atomic read
-    stop = failed;
-    if (stop) continue;
-    try {
-      CriticalVelocityEstimate& est = res.per_seed[k];
-      est.seed = spec.seeds[k];
-      EquilibrationParams e1 = spec.eq, e2 = spec.eq;
-      e1.seed = est.seed;
-      e2.seed = est.seed + 0x9E3779B97F4A7C15ull;
-      const bool scripted = static_cast<bool>(spec.scripted_outcome);
-      const Particle p1 = scripted ? Particle{} : equilibrate_particle(s1, md, e1);
-      const Particle p2 = scripted ? Particle{} : equilibrate_particle(s2, md, e2);
-      // Undecided is no evidence for either side (a run that neither stuck nor separated within
-      // its extensions); NoContact says nothing about sticking at all.
-      enum Verdict { kSticks, kNotSticking, kUndecided, kNoInfo };
-      const auto sticks = [&](double v_si) -> Verdict {
-        bool halt = false;
-#pragma omp atomic read
-        halt = failed;
-        if (halt) throw std::runtime_error("md: stopped");  // another seed failed
-        PairPlacement pl;
-        pl.gap = spec.gap;
-        pl.offset_fraction = spec.offset_fraction;
-        pl.impact_velocity = u.to_reduced(v_si, Units::Kind::Velocity);
-        const Outcome o = scripted
-                              ? spec.scripted_outcome(v_si, est.seed)
-                              : run_collision(place_pair(p1, p2, pl), md, spec.collision).outcome;
-        est.runs.emplace_back(v_si, o);
-#pragma omp atomic
-        ++runs_done;
-#ifdef _OPENMP
-        if (spec.on_run && omp_get_thread_num() == 0) {
-#else
-        if (spec.on_run) {
-#endif
-          int done = 0;
-#pragma omp atomic read
-          done = runs_done;
-          if (done != reported) spec.on_run(reported = done);
-        }
-        switch (o) {
-          case Outcome::Stick:
-            return kSticks;
-          case Outcome::NoContact:
-            return kNoInfo;
-          case Outcome::Undecided:
-            ++est.undecided;
-            return kUndecided;
-          default:
-            return kNotSticking;
-        }
-      };
-      const auto room = [&] { return static_cast<int>(est.runs.size()) < spec.max_runs; };
-      double lo = spec.v_low_si, hi = spec.v_high_si;
-      bool have_lo = false, have_hi = false;
-      for (int t = 0; t < 7 && !have_lo && !est.no_contact && room(); ++t) {
-        const Verdict r = sticks(lo);
-        if (r == kSticks)
-          have_lo = true;
-        else if (r == kNotSticking)
-          hi = lo, have_hi = true, lo *= 0.5;
-        else if (r == kUndecided)
-          lo *= 0.5;  // not an upper end: look for a decided run below
-        else
-          est.no_contact = true;  // slower would not touch either
-      }
-      if (have_lo && !have_hi && hi <= lo) hi = 2.0 * lo;
-      for (int t = 0; t < 7 && have_lo && !have_hi && !est.no_contact && room(); ++t) {
-        const Verdict r = sticks(hi);
-        if (r == kNotSticking)
-          have_hi = true;
-        else if (r == kSticks)
-          lo = hi, hi *= 2.0;
-        else if (r == kUndecided)
-          hi *= 2.0;  // not an upper end: the sticking end stays, look faster
-        else
-          est.no_contact = true;
-      }
-      est.bracketed = have_lo && have_hi;
-      while (est.bracketed && !est.no_contact && !est.stopped_undecided &&
-             (hi - lo) / hi > spec.rel_tol && room()) {
-        const double mid = 0.5 * (lo + hi);
-        const Verdict r = sticks(mid);
-        if (r == kNoInfo)
-          est.no_contact = true;
-        else if (r == kUndecided)
-          est.stopped_undecided = true;  // neither end can move: the bracket stays open inside
-        else
-          (r == kSticks ? lo : hi) = mid;
-      }
-      if (!est.bracketed) {
-        // what is known, for the error message: the fastest stick and the slowest decided
-        // non-stick seen (0 if none)
-        for (const auto& [v, o] : est.runs) {
-          if (o == Outcome::Stick) est.v_stick_si = std::max(est.v_stick_si, v);
-          if (o == Outcome::Bounce || o == Outcome::Pass || o == Outcome::Fragment)
-            est.v_nonstick_si = est.v_nonstick_si > 0.0 ? std::min(est.v_nonstick_si, v) : v;
-        }
-      }
-      if (est.bracketed) {
-        est.v_stick_si = lo;
-        est.v_nonstick_si = hi;
-        est.v_crit_si = 0.5 * (lo + hi);
-      }
-    } catch (...) {
-#pragma omp critical(maic_md_cv_error)
-      if (!error) error = std::current_exception();
-#pragma omp atomic write
-      failed = true;
-    }
-  }
-  if (error) std::rethrow_exception(error);
-  double sum = 0.0;
-  int cnt = 0;
-  res.min_si = 1e300;
-  res.max_si = 0.0;
-  for (const auto& e : res.per_seed) {
-    res.runs += static_cast<int>(e.runs.size());
-    if (e.bracketed) {
-      sum += e.v_crit_si;
-      ++cnt;
-      res.min_si = std::min(res.min_si, e.v_crit_si);
-      res.max_si = std::max(res.max_si, e.v_crit_si);
-    }
-  }
-  res.bracketed = cnt;
-  res.mean_si = cnt ? sum / cnt : 0.0;
-  if (!cnt) res.min_si = 0.0;
   return res;
 }
 

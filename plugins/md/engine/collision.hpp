@@ -47,8 +47,8 @@
 //    (the particles are still approaching, or at rest apart): the run says nothing about
 //    sticking (e.g. a start at rest beyond the cutoff, or an approach longer than the cap);
 //  * otherwise unclear: the run is extended by extension_steps, at most max_extensions times
-//    (a neck can break long after contact, docs/modelling-notes.md "MD"), then reported as Undecided. A no_contact
-//    run is extended in the same way.
+//    (a neck can break long after contact, docs/modelling-notes.md "MD"), then reported as
+//    Undecided. A no_contact run is extended in the same way.
 // Evaporated atoms are counted separately and never decide the outcome.
 //
 // Energy drift monitor: every 1000 steps, if |E(t) - E(t - 1000 steps)| / |E0| exceeds
@@ -163,8 +163,9 @@ CollisionResult run_collision(const PairSystem& sys, const MDParams& md, const C
 Outcome classify(const std::vector<Observation>& obs, const PairSystem& sys,
                  const CollisionParams& cp, std::string* reason = nullptr);
 
-// Critical velocity: for each equilibration seed, a bisection on the impact velocity between a
-// sticking and a non-sticking run, until (v_nonstick - v_stick) / v_nonstick <= rel_tol.
+// Critical velocity (critical_velocity.cpp): for each equilibration seed, a bisection on the impact
+// velocity between a sticking and a non-sticking run, until (v_nonstick - v_stick) / v_nonstick <=
+// rel_tol.
 //  * Bracket: the first run is at v_low; while it does not stick, v_low is halved (at most 6
 //    times; that run becomes the non-sticking end). Once a run sticks and no non-sticking end is
 //    known, v_high is tried and doubled (at most 6 times) until a run does not stick. Without a

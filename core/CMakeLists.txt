@@ -14,7 +14,10 @@ add_library(maic_core SHARED
   src/seal.cpp
   src/registry.cpp
   src/workflow.cpp
-  src/resolve.cpp
+  src/resolve_params.cpp
+  src/node_instances.cpp
+  src/wire_inputs.cpp
+  src/build_plan.cpp
   src/sampling.cpp
   src/design.cpp
   src/join_sweep.cpp

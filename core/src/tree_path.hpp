@@ -1,6 +1,6 @@
 // Paths into the value of a structure (Tree) parameter: `species.host.friction` names the
 // `friction` of the item of `species` whose `name` is host. The workflow's sample design
-// (design.hpp) and a node's sweep (resolve.cpp) replace a value written at such a path; the
+// (design.hpp) and a node's sweep (node_instances.cpp) replace a value written at such a path; the
 // field has no declaration of its own, so its dimension is the one of the value written there.
 #pragma once
 

@@ -26,6 +26,7 @@ add_library(maic_core SHARED
   src/datum_bytes.cpp
   src/cache.cpp
   src/executor.cpp
+  src/execution.cpp
   src/progress.cpp
   src/invoke.cpp
   src/context.cpp

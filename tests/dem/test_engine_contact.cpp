@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
+#include <string_view>
 
 #include "engine/system.hpp"
 
@@ -324,4 +327,28 @@ TEST(DemContact, WaltonTangentialStiffnessAndTurningPoint) {
   walton_tangential(h2, n, Vector3d(1e-4, 0, 0), fn, k0, mu, 1.0 / 3.0);
   walton_tangential(h2, n, Vector3d(0, 1e-5, 0), fn, k0, mu, 1.0 / 3.0);
   EXPECT_NEAR(h2.t.y(), k0 * 1e-5, 1e-12);
+}
+
+// The one list of normal models (contact_models.hpp): each is found by its word and its
+// enumerator, the dispatch reaches its type, and a word of no model is refused with the known
+// ones.
+TEST(DemContact, EveryListedNormalModelIsSelectable) {
+  ASSERT_EQ(normal_models().size(), NormalModels::size);
+  for (const NormalModelInfo& m : normal_models()) {
+    EXPECT_EQ(normal_model_named(m.name), m.model);
+    EXPECT_EQ(normal_model_info(m.model).name, m.name);
+    const std::string_view reached =
+        with_normal_model(m.model, []<class M>(std::type_identity<M>) { return M::kName; });
+    EXPECT_EQ(reached, m.name);
+  }
+  EXPECT_EQ(normal_model_info(NormalModel::WaltonBraun).name, "walton_braun");
+  EXPECT_EQ(normal_model_info(NormalModel::HertzMindlin).name, "hertz_mindlin");
+  EXPECT_EQ(Params{}.model, NormalModel::WaltonBraun);
+  try {
+    normal_model_named("linear");
+    ADD_FAILURE() << "an unknown model was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("walton_braun, hertz_mindlin"), std::string::npos)
+        << e.what();
+  }
 }

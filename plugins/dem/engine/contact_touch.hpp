@@ -1,7 +1,7 @@
 // One contact step of an overlapping pair or wall contact as System's force loops take it: the
-// contact law of contact.hpp plus the bookkeeping around it (history start, collision-record
-// maxima, the largest friction ratio). Shared by the pair loop (system_pairs.cpp) and the wall
-// loop (system_walls.hpp).
+// contact law of normal model M (contact.hpp) plus the bookkeeping around it (history start,
+// collision-record maxima, the largest friction ratio). Shared by the pair loop (system_pairs.cpp)
+// and the wall loop (system_walls.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -15,6 +15,7 @@ namespace maic::dem::detail {
 // First touch starts the history (and opens the collision record: lg, when logging); every
 // contact step updates the record's maxima.
 // (inlined: it runs for every contact of every step, and the call spilled the result to memory)
+template <class M>
 [[gnu::always_inline]] inline ContactResult touch(const Params& p, const PairCoeffs& c,
                                                   ContactHistory& h, ContactLog* lg,
                                                   const Eigen::Vector3d& nrm, double alpha,
@@ -29,7 +30,7 @@ namespace maic::dem::detail {
       lg->vn_impact = -vc.dot(nrm);
     }
   }
-  const ContactResult res = contact_force(p, c, h, nrm, alpha, vc, p.dt);
+  const ContactResult res = contact_force<M>(p, c, h, nrm, alpha, vc, p.dt);
   if (lg) {
     lg->max_fn = std::max(lg->max_fn, res.fn);
     lg->max_overlap = std::max(lg->max_overlap, alpha);

@@ -31,7 +31,8 @@ struct Species {
                         // 0.26 emu = 2.6e-4 A m^2 (1 emu = 1e-3 A m^2)
 };
 
-enum class NormalModel { WaltonBraun, HertzMindlin };
+// The normal contact model: its values are listed with the models, in contact_models.hpp.
+enum class NormalModel : int;
 
 // Hertz–Mindlin damping coefficient from the restitution e:
 //  Exact    : the dimensionless coefficient c(e) of  x'' = -x^{3/2} - c x^{1/4} x'  solved
@@ -102,7 +103,7 @@ struct Params {
   Eigen::Vector3d box_hi{0.025, 0.025, 0.06};  // thesis 2.5 x 2.5 x 6 cm
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};    // [m/s^2]
 
-  NormalModel model = NormalModel::WaltonBraun;
+  NormalModel model{};  // the first model of contact_models.hpp: Walton–Braun
   HertzDamping damping = HertzDamping::Exact;
   double walton_gamma = 1.0 / 3.0;  // exponent gamma of thesis eq 4.6 (0: linear)
   double kt_ratio = 2.0 / 7.0;      // Walton K0 = kt_ratio K1 (2/7: equal normal and tangential

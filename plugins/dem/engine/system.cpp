@@ -104,8 +104,7 @@ void System::check_time_step() const {
     os.precision(4);
     os << "dem: time step " << params_.dt << " s exceeds t_c/" << params_.dt_safety << " for pair '"
        << worst << "' (collision time t_c = " << tmin << " s"
-       << (params_.model == NormalModel::HertzMindlin ? " at v_ref" : "") << "); use dt <= " << safe
-       << " s";
+       << normal_model_info(params_.model).collision_time_note << "); use dt <= " << safe << " s";
     throw std::invalid_argument(os.str());
   }
 }

@@ -25,7 +25,8 @@
 //
 // The implementation, by topic: system.cpp (construction, per-particle properties),
 // system_insertion.cpp, system_neighbours.cpp (list and history carry-over), system_pairs.cpp
-// (pair forces and their thread split), system_walls.hpp, system_integration.cpp (advance),
+// and system_pair_forces.hpp (pair forces and their thread split), system_walls.hpp,
+// system_integration.cpp (advance; the force loops compiled once per normal model),
 // collision_log.cpp, system_queries.cpp (energies, contacts, diagnostics), system_checkpoint.cpp;
 // the state's structures are in system_state.hpp.
 #pragma once
@@ -149,11 +150,14 @@ class System {
   void build_neighbours();
   bool moved_since_build() const;  // a particle moved more than skin/2, or the list is stale
 
-  // --- pair forces and their thread split (system_pairs.cpp) ---
+  // --- pair forces (system_pair_forces.hpp, per normal model M) and their thread split
+  // (system_pairs.cpp) ---
   // one pair's force (false: none this step)
+  template <class M>
   bool pair_force(int k, long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                   Eigen::Vector3d& fo, Eigen::Vector3d& to);
   // pair forces summed into pair_sums_ (orphaned: called by every thread of advance's region)
+  template <class M>
   void pair_forces(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                    std::size_t tid);
   void partition_pairs(int nth);
@@ -161,20 +165,24 @@ class System {
   void correct_costs_by_timing(int nth);  // ... scaled by each thread's measured time
   void assign_cross_pairs(int nth);       // cross pairs and their slots for the new ranges
 
-  // --- walls (system_walls.hpp) ---
+  // --- walls (system_walls.hpp, per normal model M) ---
+  template <class M>
   void wall_forces(const StepConstants& c, int i, long stepno, double t,
                    std::vector<EndedContact>& ended, double& ratio, Eigen::Vector3d& F,
                    Eigen::Vector3d& T);
 
-  // --- integration (system_integration.cpp) ---
+  // --- integration (system_integration.cpp; the step loop per normal model M) ---
   void advance(long nsteps);  // nsteps velocity-Verlet steps in one OpenMP region
   StepConstants step_constants() const;
   void prepare_run(const StepConstants& c);  // per-thread scratch, pair sums, magnets' moments
+  template <class M>
   void step_loop(const StepConstants& c, long nsteps, bool init, int team, std::size_t tid,
                  long& done);   // one thread's part of advance
   void first_forces(int team);  // the list and split before the first force evaluation
+  template <class M>
   void force_phase(const StepConstants& c, long stepno, double t, bool kick, bool fuse,
                    std::size_t tid);
+  template <class M>
   void finish_particle(const StepConstants& c, int i, long stepno, double t,
                        const Eigen::Vector3d& B_uniform, bool kick, std::size_t tid,
                        std::vector<EndedContact>& ended, double& ratio);

@@ -1,6 +1,8 @@
 // Time integration of a System (velocity Verlet with quaternions, see system.hpp): advance sets
 // up a run, runs every step inside one OpenMP region (step_loop, per thread), and then merges
-// what the threads collected. A step is the pair forces (system_pairs.cpp) and, per particle,
+// what the threads collected. The step loop is a template on the normal contact model, chosen
+// once per run (advance), so the contact laws are inlined into the loops without a test of the
+// model per contact. A step is the pair forces (system_pair_forces.hpp) and, per particle,
 // finish_particle (walls, gravity, magnetic forces, second half kick) fused with the next step's
 // drift (first half kick, positions, orientations). The particle functions are inlined into the
 // loop of force_phase: with the wall function (system_walls.hpp) they are the hot path.
@@ -11,6 +13,7 @@
 
 #include "engine/system.hpp"
 #include "engine/system_detail.hpp"
+#include "engine/system_pair_forces.hpp"
 #include "engine/system_walls.hpp"
 
 namespace maic::dem {
@@ -127,6 +130,7 @@ void System::prepare_run(const StepConstants& c) {
 
 // Particle i's total force and torque at step stepno: pair sums, walls, gravity, magnet-magnet
 // and external field; kick: the second half kick and the finiteness check.
+template <class M>
 [[gnu::always_inline]] inline void System::finish_particle(
     const StepConstants& c, int i, long stepno, double t, const Eigen::Vector3d& B_uniform,
     bool kick, std::size_t tid, std::vector<EndedContact>& ended, double& ratio) {
@@ -135,7 +139,7 @@ void System::prepare_run(const StepConstants& c) {
   Eigen::Vector3d F = pair_sums_.force[i];
   const Eigen::Vector3d Tt = pair_sums_.tangential[i];
   Eigen::Vector3d T = pp.radius[i] * Tt;  // tau = R n x F_t (both members, see contact.hpp)
-  wall_forces(c, i, stepno, t, ended, ratio, F, T);
+  wall_forces<M>(c, i, stepno, t, ended, ratio, F, T);
   F += pp.mass[i] * c.gravity;
   const int mi = pp.magnet_index[i];
   if (mi >= 0) {
@@ -165,6 +169,7 @@ void System::prepare_run(const StepConstants& c) {
 
 // Forces at step stepno (time t) from the pair list; kick: finish the step (second half kick,
 // finiteness check); fuse: then start the next step (first half kick, drift).
+template <class M>
 void System::force_phase(const StepConstants& c, long stepno, double t, bool kick, bool fuse,
                          std::size_t tid) {
   if (c.dipole_pairs) {  // the dipole pairs, row by row (rows shorten with a: dynamic)
@@ -177,14 +182,14 @@ void System::force_phase(const StepConstants& c, long stepno, double t, bool kic
                                         : Eigen::Vector3d::Zero();
   std::vector<EndedContact>& ended = scratch_.ended[tid];
   double& ratio = scratch_.friction_ratio[tid];
-  pair_forces(stepno, t, ended, ratio, tid);
+  pair_forces<M>(stepno, t, ended, ratio, tid);
   // No barrier: the thread goes on with its own particles, whose pair sums are complete
   // (their cross terms were added after the barrier in pair_forces, and no other thread adds
   // to them), and whose drift no other thread reads any more (pairs across ranges were
   // evaluated before that barrier).
   scratch_.moved[tid] = 0;  // every thread read the flags before the barrier in pair_forces
   for (int i = schedule_.range_begin[tid]; i < schedule_.range_begin[tid + 1]; ++i) {
-    finish_particle(c, i, stepno, t, B_uniform, kick, tid, ended, ratio);
+    finish_particle<M>(c, i, stepno, t, B_uniform, kick, tid, ended, ratio);
     if (fuse) drift(c, i, tid);
   }
   scratch_.busy[tid].busy += detail::now_seconds() - scratch_.busy[tid].start;
@@ -213,12 +218,13 @@ void System::first_forces(int team) {
 // new or loaded system), then the first drift, then per step the rebuild when a particle moved
 // too far, the forces and the kick fused with the next drift. Every thread leaves the loop at
 // the same step (the last one, or the first with a non-finite particle).
+template <class M>
 void System::step_loop(const StepConstants& c, long nsteps, bool init, int team, std::size_t tid,
                        long& done) {
   if (init) {
 #pragma omp single
     first_forces(team);
-    force_phase(c, c.first_step, time_, false, false, tid);
+    force_phase<M>(c, c.first_step, time_, false, false, tid);
   }
 #pragma omp for schedule(static)
   for (int i = 0; i < c.n; ++i) drift(c, i, tid);
@@ -233,7 +239,7 @@ void System::step_loop(const StepConstants& c, long nsteps, bool init, int team,
       }
     }
     const bool last = s + 1 == nsteps;
-    force_phase(c, stepno, t, true, !last, tid);
+    force_phase<M>(c, stepno, t, true, !last, tid);
     if (first_nonfinite(c) < c.n || last) {
 #pragma omp single nowait
       done = s + 1;
@@ -252,18 +258,21 @@ void System::advance(long nsteps) {
   // which finishes step s with the second half kick and starts step s+1 with the first half
   // kick and the drift). Flags (rebuild, non-finite) are per thread, written before a barrier and
   // read by every thread after it; ended contacts are kept per thread and merged once at the end.
+  // The normal model is chosen here, once per run, for the whole region (step_loop<M>).
   const int nth = static_cast<int>(c.threads);
   int team = nth;  // the team OpenMP gives (fewer threads when nested, or limited)
+  with_normal_model(params_.model, [&]<class M>(std::type_identity<M>) {
 #pragma omp parallel num_threads(nth)
-  {
-#pragma omp single
     {
-      team = detail::team_size();
-      barrier_.reset(team);
-      if (!init && schedule_.threads != team) partition_pairs(team);
+#pragma omp single
+      {
+        team = detail::team_size();
+        barrier_.reset(team);
+        if (!init && schedule_.threads != team) partition_pairs(team);
+      }
+      step_loop<M>(c, nsteps, init, team, static_cast<std::size_t>(detail::thread_num()), done);
     }
-    step_loop(c, nsteps, init, team, static_cast<std::size_t>(detail::thread_num()), done);
-  }
+  });
   finish_run(c, done);
 }
 

@@ -1,6 +1,7 @@
-// The six box walls of a System: one particle's wall contacts (history, collision record) and
-// van der Waals attraction, added to its force and torque. Included by system_integration.cpp
-// alone, whose particle loop inlines it (it runs for every particle of every step).
+// The six box walls of a System: one particle's wall contacts (history, collision record) for
+// normal model M and van der Waals attraction, added to its force and torque. Included by
+// system_integration.cpp alone, whose particle loop inlines it (it runs for every particle of every
+// step).
 #pragma once
 
 #include "engine/contact_touch.hpp"
@@ -10,6 +11,7 @@ namespace maic::dem {
 
 // Wall w = 2 axis + (1 for the upper wall): x-, x+, y-, y+, z-, z+. Only a particle within reach
 // of a wall (contact or vdW range), or closing a contact, visits them.
+template <class M>
 [[gnu::always_inline]] inline void System::wall_forces(const StepConstants& c, int i, long stepno,
                                                        double t, std::vector<EndedContact>& ended,
                                                        double& ratio, Eigen::Vector3d& F,
@@ -39,7 +41,7 @@ namespace maic::dem {
     if (alpha > 0.0) {
       const Eigen::Vector3d vc =
           -(particles_.velocity[i] + R * particles_.omega[i].cross(nrm));  // wall at rest
-      const ContactResult res = detail::touch(
+      const ContactResult res = detail::touch<M>(
           params_, cw, h, c.collision_log ? &walls_.log[slot] : nullptr, nrm, alpha, vc, t, ratio);
       mask |= static_cast<std::uint8_t>(1u << w);
       F += res.force_i;

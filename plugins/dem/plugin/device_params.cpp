@@ -41,10 +41,6 @@ double volume_ratio(const Params& p) {
   return p.string("scale_mode") == "all" ? s * s * s : s * s;
 }
 
-bool is_walton_braun(const Params& p) {
-  return p.string("contact_model") == "walton_braun";
-}
-
 namespace {
 
 dem::Material wall_material(const Params& p) {
@@ -112,9 +108,9 @@ std::string engine_error_param(const std::string& what) {
 }
 
 void validate_device(const Params& p) {
-  auto species = parse_species(p.value("species"), is_walton_braun(p));
+  auto species = parse_species(p.value("species"), takes_stiffness(p));
   apply_counts(species, p.value("counts"));
-  parse_pairs(p.value("pairs"), species, is_walton_braun(p));
+  parse_pairs(p.value("pairs"), species, takes_stiffness(p));
   const auto given = placed_particles(p, species, device_box(p));
   long inserted = 0;
   for (const auto& s : species) inserted += std::lround(s.count * volume_ratio(p));
@@ -150,7 +146,7 @@ void validate_device(const Params& p) {
 dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts,
                           std::vector<dem::ParticleInit>& placed) {
   dem::Params e;
-  auto species = parse_species(p.value("species"), is_walton_braun(p));
+  auto species = parse_species(p.value("species"), takes_stiffness(p));
   apply_counts(species, p.value("counts"));
   for (const auto& s : species) {
     e.species.push_back(s.species);
@@ -159,7 +155,7 @@ dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts
   e.box_lo = Eigen::Vector3d::Zero();
   e.box_hi = device_box(p);
   placed = placed_particles(p, species, e.box_hi);
-  e.pair_overrides = parse_pairs(p.value("pairs"), species, is_walton_braun(p));
+  e.pair_overrides = parse_pairs(p.value("pairs"), species, takes_stiffness(p));
   e.wall = wall_material(p);  // before the scale below, which covers the walls too
   // stiffness_scale: every modulus and spring of the run, for stiffness studies (issue 8)
   const double k = p.real("stiffness_scale");
@@ -171,7 +167,7 @@ dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts
   e.wall.kn *= k;
   for (dem::PairOverride& o : e.pair_overrides) o.kn *= k;  // NaN stays NaN
   e.gravity = Eigen::Vector3d(0.0, 0.0, -p.real("gravity"));
-  e.model = is_walton_braun(p) ? dem::NormalModel::WaltonBraun : dem::NormalModel::HertzMindlin;
+  e.model = contact_model(p).model;
   e.field = field_params(p, e.box_hi);
   e.dipole_cutoff = p.real("dipole_cutoff") > 0.0 ? p.real("dipole_cutoff")
                                                   : std::numeric_limits<double>::infinity();
@@ -268,8 +264,7 @@ std::vector<ParamSpec> device_param_specs() {
                   "names '<a>-<b>' in either order, walls '<a>-wall'. stiffness: Walton-Braun "
                   "only")
           .def(Value(Value::Map{})),
-      Param::choice("contact_model", {"walton_braun", "hertz_mindlin"},
-                    "Normal contact: Walton-Braun latching springs (thesis) or Hertz-Mindlin")
+      Param::choice("contact_model", contact_model_words(), contact_model_doc())
           .def("walton_braun"),
       Param::real("wall_stiffness", dim::stiffness, "Wall K1 (Walton-Braun)")
           .positive()

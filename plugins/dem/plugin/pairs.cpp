@@ -44,7 +44,7 @@ std::string pair_names(const std::vector<SpeciesSpec>& species) {
 
 std::vector<dem::PairOverride> parse_pairs(const Value& tree,
                                            const std::vector<SpeciesSpec>& species,
-                                           bool walton_braun) {
+                                           bool takes_stiffness) {
   std::vector<dem::PairOverride> out;
   if (tree.is_null()) return out;
   if (!tree.is_map())
@@ -83,7 +83,7 @@ std::vector<dem::PairOverride> parse_pairs(const Value& tree,
             o.friction);
     o.kn = si_field(item, where, "stiffness", dim::stiffness, false, nan);
     if (!std::isnan(o.kn)) {
-      if (!walton_braun)
+      if (!takes_stiffness)
         throw InputError(item.at("stiffness").where(),
                          where +
                              ".stiffness: the Walton-Braun K1; hertz_mindlin takes the "

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/contact.hpp"
 #include "engine/params.hpp"
 #include "maic/format.hpp"
 #include "maic/params.hpp"
@@ -29,8 +30,9 @@ struct SpeciesSpec {
   int count = 0;
 };
 
-// The `species` list (species.cpp). Walton-Braun needs each species' stiffness.
-std::vector<SpeciesSpec> parse_species(const Value& tree, bool walton_braun);
+// The `species` list (species.cpp). takes_stiffness (a model whose springs are a stiffness,
+// Walton-Braun): each species needs its stiffness, else its youngs_modulus.
+std::vector<SpeciesSpec> parse_species(const Value& tree, bool takes_stiffness);
 
 // The `counts` mapping {species name: count} (species.cpp): overrides the counts of the species
 // list, so that a sweep can vary one count without repeating the list.
@@ -46,10 +48,11 @@ struct Placed {
 // The `particles` list (particles.cpp).
 std::vector<Placed> parse_particles(const Value& tree, const std::vector<SpeciesSpec>& species);
 
-// The `pairs` mapping (pairs.cpp): per-pair restitution, friction, Walton-Braun stiffness.
+// The `pairs` mapping (pairs.cpp): per-pair restitution, friction, and stiffness (K1) when the
+// model takes_stiffness.
 std::vector<dem::PairOverride> parse_pairs(const Value& tree,
                                            const std::vector<SpeciesSpec>& species,
-                                           bool walton_braun);
+                                           bool takes_stiffness);
 
 // The `particles_file` CSV (particles_file.cpp): the same fields as the `particles` list, one
 // particle a row; `file` is resolved against the workflow's directory.
@@ -95,7 +98,13 @@ Eigen::Vector3d parse_box(const Value& tree);
 Eigen::Vector3d device_box(const Params& p);
 double volume_ratio(const Params& p);
 
-bool is_walton_braun(const Params& p);
+// contact_model (contact_model.cpp): its words and doc from the engine's list of normal models,
+// the chosen model, and whether its springs are a stiffness K1 [N/m] (Walton-Braun) rather than
+// the materials' moduli.
+std::vector<std::string> contact_model_words();
+std::string contact_model_doc();
+const dem::NormalModelInfo& contact_model(const Params& p);
+bool takes_stiffness(const Params& p);
 
 // Cross-parameter checks of dem.device, run by `maic validate`.
 void validate_device(const Params& p);

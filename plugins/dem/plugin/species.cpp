@@ -33,7 +33,7 @@ void check(bool ok, const Value& item, const std::string& where, const char* key
                                                       " is outside the allowed range " + rule);
 }
 
-std::vector<SpeciesSpec> parse_species(const Value& tree, bool walton_braun) {
+std::vector<SpeciesSpec> parse_species(const Value& tree, bool takes_stiffness) {
   if (!tree.is_list() || tree.as_list().empty())
     throw InputError(tree.where(),
                      "species: expected a non-empty list of {name, count, radius, density, ...}, "
@@ -85,7 +85,7 @@ std::vector<SpeciesSpec> parse_species(const Value& tree, bool walton_braun) {
     check(sp.density > 0 && std::isfinite(sp.density), item, where, "density", "(0, inf) kg/m^3",
           sp.density);
     auto& m = sp.material;
-    m.youngs = si_field(item, where, "youngs_modulus", dim::pressure, !walton_braun, m.youngs);
+    m.youngs = si_field(item, where, "youngs_modulus", dim::pressure, !takes_stiffness, m.youngs);
     check(m.youngs > 0 && std::isfinite(m.youngs), item, where, "youngs_modulus", "(0, inf) Pa",
           m.youngs);
     m.poisson = si_field(item, where, "poisson_ratio", dim::none, false, m.poisson);
@@ -96,8 +96,8 @@ std::vector<SpeciesSpec> parse_species(const Value& tree, bool walton_braun) {
     m.friction = si_field(item, where, "friction", dim::none, false, m.friction);
     check(m.friction >= 0 && std::isfinite(m.friction), item, where, "friction", "[0, inf)",
           m.friction);
-    m.kn = si_field(item, where, "stiffness", dim::stiffness, walton_braun, 0.0);
-    if (walton_braun || item.find("stiffness"))
+    m.kn = si_field(item, where, "stiffness", dim::stiffness, takes_stiffness, 0.0);
+    if (takes_stiffness || item.find("stiffness"))
       check(m.kn > 0 && std::isfinite(m.kn), item, where, "stiffness", "(0, inf) N/m", m.kn);
     sp.dipole = si_field(item, where, "dipole_moment", dim::magnetic_moment, false, 0.0);
     check(sp.dipole >= 0 && std::isfinite(sp.dipole), item, where, "dipole_moment",

@@ -54,7 +54,7 @@ Table collisions_table(const dem::System& sys, const Window& w, const Params& p)
       .add("reduced_mass", "kg", std::move(mr))
       .add("effective_radius", "m", std::move(re));
   const auto& e = sys.params();
-  const bool wb = is_walton_braun(p);
+  const dem::NormalModelInfo& model = dem::normal_model_info(e.model);
   t.meta["contact_model"] = p.string("contact_model");
   t.meta["time_step"] = format_g(e.dt) + " s" +
                         (p.real("time_step") == 0.0 ? " (automatic: collision time / 25)" : "");
@@ -63,12 +63,12 @@ Table collisions_table(const dem::System& sys, const Window& w, const Params& p)
   t.meta["settle"] = format_g(w.t_on) + " s (field off, before t = 0)";
   t.meta["id_2"] = "-1 for a wall";
   for (const auto& s : e.species) {
-    if (wb)
+    if (model.takes_stiffness)
       t.meta["stiffness_" + s.name] = format_g(s.material.kn) + " N/m";
     else
       t.meta["youngs_modulus_" + s.name] = format_g(s.material.youngs) + " Pa";
   }
-  if (wb)
+  if (model.takes_stiffness)
     t.meta["stiffness_wall"] = format_g(e.wall.kn) + " N/m";
   else
     t.meta["youngs_modulus_wall"] = format_g(e.wall.youngs) + " Pa";
@@ -80,7 +80,8 @@ Table collisions_table(const dem::System& sys, const Window& w, const Params& p)
       const dem::PairCoeffs& c = sys.pair_coeffs(a, b);
       std::string v =
           "restitution " + format_g(c.restitution) + ", friction " + format_g(c.friction);
-      v += wb ? ", K1 " + format_g(c.k1) + " N/m" : ", E* " + format_g(c.e_eff) + " Pa";
+      v += ", " + std::string(model.stiffness_label) + " " + format_g(model.stiffness(c)) + " " +
+           std::string(model.stiffness_unit);
       v += ", collision time " + format_g(c.collision_time) + " s";
       t.meta["contact_" + sys.pair_type(a, b)] = v;
     }

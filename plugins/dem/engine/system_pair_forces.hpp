@@ -1,0 +1,117 @@
+// Pair forces of a System for normal model M: one neighbour pair's contact and van der Waals
+// force, and the per-thread pair loop that sums them per particle in one fixed order for any
+// thread count (on the split of system_pairs.cpp). Included by system_integration.cpp alone,
+// whose step loop instantiates it once per model (contact_models.hpp).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/contact_touch.hpp"
+#include "engine/system.hpp"
+#include "engine/system_detail.hpp"
+
+namespace maic::dem {
+
+// One neighbour pair: contact (history, collision record) and vdW. Returns false when the pair
+// exerts no force this step (fo, to untouched).
+template <class M>
+inline bool System::pair_force(int k, long stepno, double t, std::vector<EndedContact>& ended,
+                               double& ratio, Eigen::Vector3d& fo, Eigen::Vector3d& to) {
+  const std::vector<Eigen::Vector3d>& x = particles_.position;
+  const std::vector<Eigen::Vector3d>& v = particles_.velocity;
+  const std::vector<Eigen::Vector3d>& w = particles_.omega;
+  const std::vector<double>& rad = properties_.radius;
+  const int i = pairs_.i[k], j = pairs_.j[k];
+  const Eigen::Vector3d d = x[j] - x[i];
+  const double r2 = d.squaredNorm();
+  const double rs = rad[i] + rad[j];
+  const double rc = rs + vdw_range_;
+  // the history is read for every pair, far ones too: a sequential stream that the hardware
+  // prefetches (a separate "active" byte array, reading only the histories in range, measured
+  // 1.6x slower on the dense 20,000-sphere case)
+  ContactHistory& h = pairs_.history[k];
+  if (!(r2 < rc * rc) && !h.active) return false;
+  fo.setZero();
+  to.setZero();
+  const double r = std::sqrt(r2);
+  const Eigen::Vector3d nrm = d * (1.0 / r);
+  const double alpha = rs - r;
+  const PairCoeffs& c = pair_coeffs(particles_.species[i], particles_.species[j]);
+  const bool logc = params_.collision_log;
+  if (alpha > 0.0) {
+    const Eigen::Vector3d vc =
+        (v[j] - rad[j] * w[j].cross(nrm)) - (v[i] + rad[i] * w[i].cross(nrm));
+    const ContactResult res =
+        detail::touch<M>(params_, c, h, logc ? &pairs_.log[k] : nullptr, nrm, alpha, vc, t, ratio);
+    fo = res.force_i;
+    to = nrm.cross(res.ft);
+  } else if (h.active) {
+    if (logc) {
+      const Eigen::Vector3d vc =
+          (v[j] - rad[j] * w[j].cross(nrm)) - (v[i] + rad[i] * w[i].cross(nrm));
+      end_contact(ended, stepno, t, i, j, -1, pairs_.log[k], vc.dot(nrm), c);
+    }
+    h = ContactHistory{};
+  }
+  if (params_.hamaker > 0.0 && -alpha < params_.vdw_cutoff) {
+    // thesis eq 4.3 (Hamaker 1937): F = A R1 R2 / (6 z^2 (R1 + R2)), attractive [N]
+    const double z = std::max(-alpha, params_.vdw_min_sep);
+    fo += params_.hamaker * c.r_eff / (6.0 * z * z) * nrm;
+  }
+  return true;
+}
+
+// Pair forces summed per particle into pair_sums_ in ONE order for any thread count: the order
+// of a serial loop over the pairs (k ascending) that adds each pair's force to i and subtracts it
+// from j as it goes. Particle j therefore receives its pairs (a, j), a < j, by a, then its own
+// pairs (j, b) by b. Thread t owns the particles of its range and their pairs, and adds directly
+// when both members are its own; a pair whose j belongs to a later thread ("cross") is evaluated
+// first into slots (phase 1), and after a barrier (phase 2) every thread starts its particles'
+// sums with their cross terms (all from smaller k, so first in the serial order too), then walks
+// its pairs in order. One thread: no cross pairs, the serial loop itself.
+template <class M>
+void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
+                         std::size_t tid) {
+  detail::PairSchedule& sched = schedule_;
+  std::vector<Eigen::Vector3d>& sF = pair_sums_.force;
+  std::vector<Eigen::Vector3d>& sT = pair_sums_.tangential;
+  // cross pairs into slots ordered by (j, k): the receiving thread reads them in sequence
+  for (const detail::CrossPair& c : sched.cross_pairs[tid])
+    sched.cross_on[c.slot] = pair_force<M>(c.k, stepno, t, ended, ratio, sched.cross_force[c.slot],
+                                           sched.cross_tangential[c.slot]);
+  barrier_.wait();
+  scratch_.busy[tid].start = detail::now_seconds();
+  const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
+  for (int j = i0; j < i1; ++j) {
+    Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
+    for (int x = sched.cross_begin[j]; x < sched.cross_begin[j + 1]; ++x)
+      if (sched.cross_on[x]) {
+        F -= sched.cross_force[x];
+        T += sched.cross_tangential[x];
+      }
+    sF[j] = F;
+    sT[j] = T;
+  }
+  Eigen::Vector3d fo, to;
+  const detail::CrossPair* cross = sched.cross_pairs[tid].data();  // this thread's, k ascending
+  for (int k = pairs_.own_begin[i0]; k < pairs_.own_begin[i1]; ++k) {
+    const int i = pairs_.i[k], j = pairs_.j[k];
+    if (j >= i1) {  // cross: evaluated before the barrier
+      const int x = (cross++)->slot;
+      if (sched.cross_on[x]) {
+        sF[i] += sched.cross_force[x];
+        sT[i] += sched.cross_tangential[x];
+      }
+      continue;
+    }
+    if (pair_force<M>(k, stepno, t, ended, ratio, fo, to)) {
+      sF[i] += fo;
+      sT[i] += to;
+      sF[j] -= fo;
+      sT[j] += to;
+    }
+  }
+}
+
+}  // namespace maic::dem

@@ -89,33 +89,92 @@ void NeighbourSearch::Grid::build(const std::vector<Eigen::Vector3d>& x,
   }
 }
 
-void NeighbourSearch::find(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& rad,
-                           double extra, std::vector<std::int32_t>& pi,
-                           std::vector<std::int32_t>& pj, std::vector<int>& begin, int nthreads) {
+// Pairs within the grid's members, half stencil: entry e's own cell after e, and the 13 forward
+// cells. (Inlined into the scan: it runs for every member at every rebuild.)
+[[gnu::always_inline]] inline void NeighbourSearch::Grid::scan_same(int e, double extra,
+                                                                    std::vector<std::uint64_t>& out,
+                                                                    std::size_t& cand) const {
+  const std::uint64_t k0 = key[e];
+  const int i = id[e];
+  const double xi = sx[e], yi = sy[e], zi = sz[e], ri = sr[e] + extra;
+  auto test = [&](int f) {
+    ++cand;
+    const double dx = sx[f] - xi, dy = sy[f] - yi, dz = sz[f] - zi;
+    const double rc = ri + sr[f];
+    if (dx * dx + dy * dy + dz * dz < rc * rc) {
+      const int j = id[f];
+      const auto a = static_cast<std::uint64_t>(std::min(i, j)),
+                 b = static_cast<std::uint64_t>(std::max(i, j));
+      out.push_back((a << 32) | b);
+    }
+  };
+  {  // own cell: the entries after e
+    const std::uint32_t b = bucket(k0);
+    for (int f = e + 1; f < start[b + 1]; ++f)
+      if (key[f] == k0) test(f);
+  }
+  for (const Off& o : kHalf) {
+    const std::uint64_t kk = shifted(k0, o.dx, o.dy, o.dz);
+    const std::uint32_t b = bucket(kk);
+    for (int f = start[b]; f < start[b + 1]; ++f)
+      if (key[f] == kk) test(f);
+  }
+}
+
+// Pairs of particle i (centre xi, yi, zi, radius plus extra ri, at p) with this grid's members
+// in the 27 cells around p: a small sphere against the coarse grid of the big ones.
+[[gnu::always_inline]] inline void NeighbourSearch::Grid::scan_around(
+    int i, const Eigen::Vector3d& p, double xi, double yi, double zi, double ri,
+    std::vector<std::uint64_t>& out, std::size_t& cand) const {
+  const std::uint64_t kc = cell_key(p);
+  for (int dz = -1; dz <= 1; ++dz)
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const std::uint64_t kk = shifted(kc, dx, dy, dz);
+        const std::uint32_t b = bucket(kk);
+        for (int f = start[b]; f < start[b + 1]; ++f) {
+          if (key[f] != kk) continue;
+          ++cand;
+          const double ddx = sx[f] - xi, ddy = sy[f] - yi, ddz = sz[f] - zi;
+          const double rc = ri + sr[f];
+          if (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc) {
+            const int j = id[f];
+            const auto a = static_cast<std::uint64_t>(std::min(i, j)),
+                       bb = static_cast<std::uint64_t>(std::max(i, j));
+            out.push_back((a << 32) | bb);
+          }
+        }
+      }
+}
+
+// The bounding box of the finite coordinates (a degenerate axis: [0, 0]) and the radius range.
+NeighbourSearch::Extent NeighbourSearch::extent(const std::vector<Eigen::Vector3d>& x,
+                                                const std::vector<double>& rad) {
   const int n = static_cast<int>(x.size());
-  begin.assign(static_cast<std::size_t>(n) + 1, 0);
-  pi.clear();
-  pj.clear();
-  candidates_ = 0;
-  if (n == 0) return;
-  double rmin = rad[0], rmax = rad[0];
-  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e300), hi = Eigen::Vector3d::Constant(-1e300);
+  Extent b{Eigen::Vector3d::Constant(1e300), Eigen::Vector3d::Constant(-1e300), rad[0], rad[0]};
   for (int i = 0; i < n; ++i) {
-    rmin = std::min(rmin, rad[i]);
-    rmax = std::max(rmax, rad[i]);
+    b.rmin = std::min(b.rmin, rad[i]);
+    b.rmax = std::max(b.rmax, rad[i]);
     for (int d = 0; d < 3; ++d)
       if (std::isfinite(x[i][d])) {
-        lo[d] = std::min(lo[d], x[i][d]);
-        hi[d] = std::max(hi[d], x[i][d]);
+        b.lo[d] = std::min(b.lo[d], x[i][d]);
+        b.hi[d] = std::max(b.hi[d], x[i][d]);
       }
   }
   for (int d = 0; d < 3; ++d)
-    if (!(hi[d] >= lo[d])) lo[d] = hi[d] = 0.0;
+    if (!(b.hi[d] >= b.lo[d])) b.lo[d] = b.hi[d] = 0.0;
+  return b;
+}
+
+// small_ (R <= 2 R_min) and big_ (the rest), each binned in its grid.
+void NeighbourSearch::build_grids(const std::vector<Eigen::Vector3d>& x,
+                                  const std::vector<double>& rad, double extra, const Extent& b) {
+  const int n = static_cast<int>(x.size());
   small_.clear();
   big_.clear();
   double rsmall = 0.0;
   for (int i = 0; i < n; ++i) {
-    if (rad[i] <= 2.0 * rmin) {
+    if (rad[i] <= 2.0 * b.rmin) {
       small_.push_back(i);
       rsmall = std::max(rsmall, rad[i]);
     } else {
@@ -123,45 +182,19 @@ void NeighbourSearch::find(const std::vector<Eigen::Vector3d>& x, const std::vec
     }
   }
   // cells no smaller than the range, and no more than ~2^21 per axis
-  const double span = (hi - lo).maxCoeff();
+  const double span = (b.hi - b.lo).maxCoeff();
   const double cmin = span / (kMaxCells - 4.0);
-  fine_.build(x, rad, small_, std::max({2.0 * rsmall + extra, cmin, 1e-300}), lo);
-  const bool two = !big_.empty();
-  if (two) coarse_.build(x, rad, big_, std::max({2.0 * rmax + extra, cmin, 1e-300}), lo);
+  fine_.build(x, rad, small_, std::max({2.0 * rsmall + extra, cmin, 1e-300}), b.lo);
+  if (!big_.empty())
+    coarse_.build(x, rad, big_, std::max({2.0 * b.rmax + extra, cmin, 1e-300}), b.lo);
+}
 
-  int nth = std::max(1, nthreads);
+// The pairs in range, per thread into found_ (each thread its static share of the grids'
+// entries); returns the number of candidates tested.
+std::size_t NeighbourSearch::scan(const std::vector<Eigen::Vector3d>& x, double extra, int nth) {
   if (static_cast<int>(found_.size()) < nth) found_.resize(nth);
   for (auto& f : found_) f.clear();
-
-  // one grid, half stencil: pairs within the grid's members
-  auto scan_same = [&](const Grid& g, int e, std::vector<std::uint64_t>& out, std::size_t& cand) {
-    const std::uint64_t k0 = g.key[e];
-    const int i = g.id[e];
-    const double xi = g.sx[e], yi = g.sy[e], zi = g.sz[e], ri = g.sr[e] + extra;
-    auto test = [&](int f) {
-      ++cand;
-      const double dx = g.sx[f] - xi, dy = g.sy[f] - yi, dz = g.sz[f] - zi;
-      const double rc = ri + g.sr[f];
-      if (dx * dx + dy * dy + dz * dz < rc * rc) {
-        const int j = g.id[f];
-        const auto a = static_cast<std::uint64_t>(std::min(i, j)),
-                   b = static_cast<std::uint64_t>(std::max(i, j));
-        out.push_back((a << 32) | b);
-      }
-    };
-    {  // own cell: the entries after e
-      const std::uint32_t b = g.bucket(k0);
-      for (int f = e + 1; f < g.start[b + 1]; ++f)
-        if (g.key[f] == k0) test(f);
-    }
-    for (const Off& o : kHalf) {
-      const std::uint64_t kk = shifted(k0, o.dx, o.dy, o.dz);
-      const std::uint32_t b = g.bucket(kk);
-      for (int f = g.start[b]; f < g.start[b + 1]; ++f)
-        if (g.key[f] == kk) test(f);
-    }
-  };
-
+  const bool two = !big_.empty();
   const int nsmall = static_cast<int>(small_.size()), nbig = static_cast<int>(big_.size());
   std::size_t cand_total = 0;
 #pragma omp parallel num_threads(nth) reduction(+ : cand_total)
@@ -170,39 +203,23 @@ void NeighbourSearch::find(const std::vector<Eigen::Vector3d>& x, const std::vec
     std::size_t cand = 0;
 #pragma omp for schedule(static) nowait
     for (int e = 0; e < nsmall; ++e) {
-      scan_same(fine_, e, out, cand);
+      fine_.scan_same(e, extra, out, cand);
       if (two) {  // small–big: the 27 coarse cells around the small sphere
         const int i = fine_.id[e];
-        const double xi = fine_.sx[e], yi = fine_.sy[e], zi = fine_.sz[e], ri = fine_.sr[e] + extra;
-        const std::uint64_t kc = coarse_.cell_key(x[i]);
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx) {
-              const std::uint64_t kk = shifted(kc, dx, dy, dz);
-              const std::uint32_t b = coarse_.bucket(kk);
-              for (int f = coarse_.start[b]; f < coarse_.start[b + 1]; ++f) {
-                if (coarse_.key[f] != kk) continue;
-                ++cand;
-                const double ddx = coarse_.sx[f] - xi, ddy = coarse_.sy[f] - yi,
-                             ddz = coarse_.sz[f] - zi;
-                const double rc = ri + coarse_.sr[f];
-                if (ddx * ddx + ddy * ddy + ddz * ddz < rc * rc) {
-                  const int j = coarse_.id[f];
-                  const auto a = static_cast<std::uint64_t>(std::min(i, j)),
-                             bb = static_cast<std::uint64_t>(std::max(i, j));
-                  out.push_back((a << 32) | bb);
-                }
-              }
-            }
+        coarse_.scan_around(i, x[i], fine_.sx[e], fine_.sy[e], fine_.sz[e], fine_.sr[e] + extra,
+                            out, cand);
       }
     }
 #pragma omp for schedule(static)
-    for (int e = 0; e < nbig; ++e) scan_same(coarse_, e, out, cand);
+    for (int e = 0; e < nbig; ++e) coarse_.scan_same(e, extra, out, cand);
     cand_total += cand;
   }
-  candidates_ = cand_total;
+  return cand_total;
+}
 
-  // CSR by first index (counting sort), then each segment sorted by the second index
+// CSR by first index (counting sort), then each segment sorted by the second index.
+void NeighbourSearch::collect(int n, int nth, std::vector<std::int32_t>& pi,
+                              std::vector<std::int32_t>& pj, std::vector<int>& begin) {
   for (int t = 0; t < nth; ++t)
     for (std::uint64_t k : found_[t]) ++begin[(k >> 32) + 1];
   for (int i = 0; i < n; ++i) begin[i + 1] += begin[i];
@@ -219,6 +236,21 @@ void NeighbourSearch::find(const std::vector<Eigen::Vector3d>& x, const std::vec
     }
   for (int i = 0; i < n; ++i)
     if (begin[i + 1] - begin[i] > 1) std::sort(pj.begin() + begin[i], pj.begin() + begin[i + 1]);
+}
+
+void NeighbourSearch::find(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& rad,
+                           double extra, std::vector<std::int32_t>& pi,
+                           std::vector<std::int32_t>& pj, std::vector<int>& begin, int nthreads) {
+  const int n = static_cast<int>(x.size());
+  begin.assign(static_cast<std::size_t>(n) + 1, 0);
+  pi.clear();
+  pj.clear();
+  candidates_ = 0;
+  if (n == 0) return;
+  build_grids(x, rad, extra, extent(x, rad));
+  const int nth = std::max(1, nthreads);
+  candidates_ = scan(x, extra, nth);
+  collect(n, nth, pi, pj, begin);
 }
 
 }  // namespace maic::dem

@@ -57,7 +57,24 @@ class NeighbourSearch {
     std::uint32_t bucket(std::uint64_t k) const {
       return static_cast<std::uint32_t>((k * 0x9E3779B97F4A7C15ull) >> shift);
     }
+    // the pairs of entry e within the grid (half stencil), and of particle i at p with the
+    // grid's members in the 27 cells around p, as (i << 32 | j) into out; cand counts the tests
+    void scan_same(int e, double extra, std::vector<std::uint64_t>& out, std::size_t& cand) const;
+    void scan_around(int i, const Eigen::Vector3d& p, double xi, double yi, double zi, double ri,
+                     std::vector<std::uint64_t>& out, std::size_t& cand) const;
   };
+  struct Extent {
+    Eigen::Vector3d lo, hi;  // bounding box of the centres [m]
+    double rmin, rmax;       // radius range [m]
+  };
+
+  // the steps of find
+  static Extent extent(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& rad);
+  void build_grids(const std::vector<Eigen::Vector3d>& x, const std::vector<double>& rad,
+                   double extra, const Extent& b);
+  std::size_t scan(const std::vector<Eigen::Vector3d>& x, double extra, int nth);
+  void collect(int n, int nth, std::vector<std::int32_t>& pi, std::vector<std::int32_t>& pj,
+               std::vector<int>& begin);
 
   Grid fine_, coarse_;
   std::vector<int> small_, big_;

@@ -57,8 +57,10 @@ inline void rotate(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
 
 // 0 when every component of a, b, c is finite, else NaN or inf: a non-finite component
 // survives the sums (inf + -inf is NaN) and 0 * (NaN or inf) is NaN. One sum of the three
-// vectors (vectorised) instead of nine products.
-double nonfinite(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
+// vectors (vectorised) instead of nine products. Always inlined: in the step loops compiled per
+// contact model GCC called it, 15 instructions a particle and step (callgrind).
+[[gnu::always_inline]] inline double nonfinite(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                                               const Eigen::Vector3d& c) {
   const Eigen::Vector3d s = a + b + c;
   return 0.0 * (s.x() + s.y() + s.z());
 }

@@ -43,10 +43,6 @@ double volume_ratio(const Params& p) {
   return p.choice("scale_mode", scale_modes()) == ScaleMode::All ? s * s * s : s * s;
 }
 
-bool is_walton_braun(const Params& p) {
-  return p.string("contact_model") == "walton_braun";
-}
-
 namespace {
 
 dem::Material wall_material(const Params& p) {
@@ -100,7 +96,7 @@ std::string engine_error_param(const std::string& what) {
 void validate_device(const Params& p) {
   auto species = parse_species(p.value("species"));
   apply_counts(species, p.value("counts"));
-  parse_pairs(p.value("pairs"), species, is_walton_braun(p));
+  parse_pairs(p.value("pairs"), species, takes_stiffness(p));
   const auto given = placed_particles(p, species, device_box(p));
   long inserted = 0;
   for (const auto& s : species) inserted += std::lround(s.count * volume_ratio(p));
@@ -145,7 +141,7 @@ dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts
   e.box_lo = Eigen::Vector3d::Zero();
   e.box_hi = device_box(p);
   placed = placed_particles(p, species, e.box_hi);
-  e.pair_overrides = parse_pairs(p.value("pairs"), species, is_walton_braun(p));
+  e.pair_overrides = parse_pairs(p.value("pairs"), species, takes_stiffness(p));
   e.wall = wall_material(p);  // before the scale below, which covers the walls too
   // stiffness_scale: every modulus and spring of the run, for stiffness studies (issue 8)
   const double k = p.real("stiffness_scale");
@@ -157,7 +153,7 @@ dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts
   e.wall.kn *= k;
   for (dem::PairOverride& o : e.pair_overrides) o.kn *= k;  // NaN stays NaN
   e.gravity = Eigen::Vector3d(0.0, 0.0, -p.real("gravity"));
-  e.model = is_walton_braun(p) ? dem::NormalModel::WaltonBraun : dem::NormalModel::HertzMindlin;
+  e.model = contact_model(p).model;
   e.field = field_params(p, e.box_hi);
   e.dipole_cutoff = p.real("dipole_cutoff") > 0.0 ? p.real("dipole_cutoff")
                                                   : std::numeric_limits<double>::infinity();
@@ -245,8 +241,7 @@ std::vector<ParamSpec> contact_specs() {
   return Param::section(
       "contact and forces",
       {
-          Param::choice("contact_model", {"walton_braun", "hertz_mindlin"},
-                        "Normal contact: Walton-Braun latching springs (thesis) or Hertz-Mindlin")
+          Param::choice("contact_model", contact_model_words(), contact_model_doc())
               .def("walton_braun"),
           pairs_param(),
           Param::real("wall_stiffness", kind::stiffness, "Wall K1 (Walton-Braun)")

@@ -46,7 +46,7 @@ std::string pair_names(const std::vector<SpeciesSpec>& species) {
 
 std::vector<dem::PairOverride> parse_pairs(const Value& tree,
                                            const std::vector<SpeciesSpec>& species,
-                                           bool walton_braun) {
+                                           bool takes_stiffness) {
   std::vector<dem::PairOverride> out;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (const Record& item : records(pairs_param(), tree)) {
@@ -62,7 +62,7 @@ std::vector<dem::PairOverride> parse_pairs(const Value& tree,
     o.restitution = item.real_or("restitution", nan);
     o.friction = item.real_or("friction", nan);
     o.kn = item.real_or("stiffness", nan);
-    if (!std::isnan(o.kn) && !walton_braun)
+    if (!std::isnan(o.kn) && !takes_stiffness)
       throw InputError(item.where("stiffness"),
                        item.path() +
                            ".stiffness: the Walton-Braun K1; hertz_mindlin takes the species' "

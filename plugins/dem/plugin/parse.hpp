@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/contact.hpp"
 #include "engine/params.hpp"
 #include "maic/format.hpp"
 #include "maic/params.hpp"
@@ -49,10 +50,11 @@ struct Placed {
 // The `particles` list (particles.cpp).
 std::vector<Placed> parse_particles(const Value& tree, const std::vector<SpeciesSpec>& species);
 
-// The `pairs` mapping (pairs.cpp): per-pair restitution, friction, Walton-Braun stiffness.
+// The `pairs` mapping (pairs.cpp): per-pair restitution, friction, and stiffness (K1) when the
+// model takes_stiffness.
 std::vector<dem::PairOverride> parse_pairs(const Value& tree,
                                            const std::vector<SpeciesSpec>& species,
-                                           bool walton_braun);
+                                           bool takes_stiffness);
 
 // The `particles_file` CSV (particles_file.cpp): the same fields as the `particles` list, one
 // particle a row; `file` is resolved against the workflow's directory.
@@ -98,7 +100,14 @@ Eigen::Vector3d parse_box(const Value& tree);
 Eigen::Vector3d device_box(const Params& p);
 double volume_ratio(const Params& p);
 
-bool is_walton_braun(const Params& p);
+// contact_model (contact_model.cpp): its words and doc from the engine's list of normal models,
+// the chosen model, and whether its springs are a stiffness K1 [N/m] (Walton-Braun) rather than
+// the materials' moduli; the words of the models that take a stiffness, and of those that don't.
+std::vector<std::string> contact_model_words();
+std::string contact_model_doc();
+const dem::NormalModelInfo& contact_model(const Params& p);
+bool takes_stiffness(const Params& p);
+std::vector<std::string> contact_model_words(bool stiffness);
 
 // Cross-parameter checks of dem.device, run by `maic validate`.
 void validate_device(const Params& p);

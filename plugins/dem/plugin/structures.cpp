@@ -31,9 +31,10 @@ ParamSpec make_species() {
                      .range(0, 1e7),
                  Param::real("radius", dim::length, "Sphere radius").positive(),
                  Param::real("density", dim::density, "Material density").positive(),
-                 Param::real("youngs_modulus", kind::modulus, "Young's modulus E")
+                 Param::real("youngs_modulus", kind::modulus,
+                             "Young's modulus E of the elastic models")
                      .positive()
-                     .required_when("contact_model", {"hertz_mindlin"}),
+                     .required_when("contact_model", contact_model_words(false)),
                  Param::real("poisson_ratio", dim::none, "Poisson ratio nu (Hertz-Mindlin)")
                      .above(-1)
                      .below(0.5)
@@ -45,10 +46,11 @@ ParamSpec make_species() {
                  Param::real("friction", dim::none, "Coulomb sliding friction mu")
                      .non_negative()
                      .def(0.5),
-                 Param::real("stiffness", kind::stiffness,
-                             "Walton-Braun loading stiffness K1 (thesis eq 4.5)")
+                 Param::real(
+                     "stiffness", kind::stiffness,
+                     "Loading stiffness K1 of the spring models (Walton-Braun, thesis eq 4.5)")
                      .positive()
-                     .required_when("contact_model", {"walton_braun"}),
+                     .required_when("contact_model", contact_model_words(true)),
                  Param::real("dipole_moment", dim::magnetic_moment,
                              "Point-dipole moment (A m^2, or emu); 0: not magnetic")
                      .non_negative()

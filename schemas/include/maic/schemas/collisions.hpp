@@ -1,25 +1,60 @@
 // The `collisions` schema: one row per contact, from first touch to separation. Written by the
 // DEM plugin (or read from another code's log with io.read_csv), read by the impact and coating
-// plugins. It lives here, outside every plugin, so that none depends on another.
+// plugins. It lives here, outside every plugin, so that none depends on another. Its columns are
+// declared once with the row that fills them (maic/table_rows.hpp): a writer adds its own after
+// them.
 #pragma once
 
+#include <string>
+
 #include "maic/table.hpp"
+#include "maic/table_rows.hpp"
 
 namespace maic::schemas {
 
+// One contact (SI).
+struct Collision {
+  std::string pair;
+  double t_start = 0, duration = 0, normal_velocity = 0, max_normal_force = 0, max_overlap = 0,
+         max_tangential_force = 0;
+};
+
+inline const TableRows<Collision>& collision_rows() {
+  static const TableRows<Collision> rows =
+      TableRows<Collision>()
+          .add("pair", "1", "species pair, e.g. host-host, magnet-host, host-wall",
+               &Collision::pair)
+          .add("t_start", "s", "time of first touch", &Collision::t_start)
+          .add("duration", "s", "time from first touch to separation", &Collision::duration)
+          .add("normal_velocity", "m/s", "normal relative speed at impact",
+               &Collision::normal_velocity)
+          .add("max_normal_force", "N", "peak normal contact force", &Collision::max_normal_force)
+          .add("max_overlap", "m", "peak normal overlap", &Collision::max_overlap)
+          .add("max_tangential_force", "N", "peak tangential contact force",
+               &Collision::max_tangential_force);
+  return rows;
+}
+
 inline Schema collisions() {
-  return Schema{
-      "collisions",
-      {
-          {"pair", ColumnType::String, "1", "species pair, e.g. host-host, magnet-host, host-wall"},
-          {"t_start", ColumnType::Float64, "s", "time of first touch"},
-          {"duration", ColumnType::Float64, "s", "time from first touch to separation"},
-          {"normal_velocity", ColumnType::Float64, "m/s", "normal relative speed at impact"},
-          {"max_normal_force", ColumnType::Float64, "N", "peak normal contact force"},
-          {"max_overlap", ColumnType::Float64, "m", "peak normal overlap"},
-          {"max_tangential_force", ColumnType::Float64, "N", "peak tangential contact force"},
-      },
-      "one row per contact from first touch to separation"};
+  return collision_rows().schema("collisions",
+                                 "one row per contact from first touch to separation");
+}
+
+// The two bodies of a contact: columns a log may add (dem.device does), from which Hertz impact
+// rebuilds the peak force (force_from: hertz_impact in impact.guest_host and
+// coating.contact_area_time).
+struct CollisionBodies {
+  double reduced_mass = 0, effective_radius = 0;
+};
+
+inline const TableRows<CollisionBodies>& collision_body_rows() {
+  static const TableRows<CollisionBodies> rows =
+      TableRows<CollisionBodies>()
+          .add("reduced_mass", "kg", "m* = m1 m2/(m1 + m2) (a wall: the particle's mass)",
+               &CollisionBodies::reduced_mass)
+          .add("effective_radius", "m", "R* = R1 R2/(R1 + R2) (a wall: the particle's radius)",
+               &CollisionBodies::effective_radius);
+  return rows;
 }
 
 }  // namespace maic::schemas

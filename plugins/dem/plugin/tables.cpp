@@ -7,10 +7,106 @@
 #include <vector>
 
 #include "engine/diagnostics.hpp"
+#include "maic/schemas/collisions.hpp"
+#include "maic/schemas/granular_state.hpp"
 #include "maic/schemas/meta.hpp"
+#include "maic/table_rows.hpp"
 #include "plugin/parse.hpp"
 
 namespace maic::dem_plugin {
+
+namespace {
+
+// One collisions row: the shared columns, dem.device's own, and the two bodies (SI).
+struct Collision : schemas::Collision, schemas::CollisionBodies {
+  double rebound_velocity = 0;
+  std::int64_t id_1 = 0, id_2 = 0;
+};
+
+const TableRows<Collision>& collision_rows() {
+  static const TableRows<Collision> rows =
+      TableRows<Collision>()
+          .add(schemas::collision_rows())
+          .add("rebound_velocity", "m/s", "separation speed along the normal at the end",
+               &Collision::rebound_velocity)
+          .add("id_1", "1", "first particle", &Collision::id_1)
+          .add("id_2", "1", "second particle, -1 for a wall", &Collision::id_2)
+          .add(schemas::collision_body_rows());
+  return rows;
+}
+
+struct CountRow {
+  std::string pair;
+  std::int64_t count = 0;
+};
+
+const TableRows<CountRow>& count_rows() {
+  static const TableRows<CountRow> rows =
+      TableRows<CountRow>()
+          .add("pair", "1", "species pair", &CountRow::pair)
+          .add("count", "1", "collisions starting in the window", &CountRow::count);
+  return rows;
+}
+
+struct DensityRow {
+  double time = 0;
+  std::string species;
+  std::int64_t cell = 0;
+  double fraction = 0;
+};
+
+const TableRows<DensityRow>& density_rows() {
+  static const TableRows<DensityRow> rows =
+      TableRows<DensityRow>()
+          .add("time", "s", "sample time", &DensityRow::time)
+          .add("species", "1", "species name", &DensityRow::species)
+          .add("cell", "1", "horizontal cell, 0 at the bottom", &DensityRow::cell)
+          .add("fraction", "1", "fraction of the species in the cell", &DensityRow::fraction);
+  return rows;
+}
+
+struct SpeedRow {
+  double time = 0;
+  std::string species;
+  double translational = 0, rotational = 0;
+};
+
+const TableRows<SpeedRow>& speed_rows() {
+  static const TableRows<SpeedRow> rows =
+      TableRows<SpeedRow>()
+          .add("time", "s", "sample time", &SpeedRow::time)
+          .add("species", "1", "species name", &SpeedRow::species)
+          .add("translational", "m/s", "mean |v|", &SpeedRow::translational)
+          .add("rotational", "rad/s", "mean |omega|", &SpeedRow::rotational);
+  return rows;
+}
+
+struct BinRow {
+  double time = 0;
+  std::string species;
+  std::int64_t bin = 0;
+  double v_low = 0, v_high = 0;
+  std::int64_t v_count = 0;
+  double w_low = 0, w_high = 0;
+  std::int64_t w_count = 0;
+};
+
+const TableRows<BinRow>& bin_rows() {
+  static const TableRows<BinRow> rows =
+      TableRows<BinRow>()
+          .add("time", "s", "histogram time", &BinRow::time)
+          .add("species", "1", "species name", &BinRow::species)
+          .add("bin", "1", "bin index, 0 from zero speed", &BinRow::bin)
+          .add("translational_lower", "m/s", "lower edge of the |v| bin", &BinRow::v_low)
+          .add("translational_upper", "m/s", "upper edge (inf: open last bin)", &BinRow::v_high)
+          .add("translational_count", "1", "particles with |v| in the bin", &BinRow::v_count)
+          .add("rotational_lower", "rad/s", "lower edge of the |omega| bin", &BinRow::w_low)
+          .add("rotational_upper", "rad/s", "upper edge (inf: open last bin)", &BinRow::w_high)
+          .add("rotational_count", "1", "particles with |omega| in the bin", &BinRow::w_count);
+  return rows;
+}
+
+}  // namespace
 
 std::string window_text(const Window& w) {
   std::string s = "[";
@@ -22,37 +118,24 @@ std::string window_text(const Window& w) {
 }
 
 Table collisions_table(const dem::System& sys, const Window& w, const Params& p) {
-  std::vector<std::string> pair;
-  std::vector<double> ts, dur, vn, fn, ov, ft, vr, mr, re;
-  std::vector<std::int64_t> id1, id2;
+  std::vector<Collision> rows;
   for (const auto& r : sys.collisions()) {
     if (r.t_start < w.t0 || r.t_start >= w.t1) continue;
-    pair.push_back(r.pair_type);
-    ts.push_back(r.t_start - w.t_on);
-    dur.push_back(r.duration);
-    vn.push_back(r.normal_velocity);
-    fn.push_back(r.max_normal_force);
-    ov.push_back(r.max_overlap);
-    ft.push_back(r.max_tangential_force);
-    vr.push_back(r.rebound_velocity);
-    id1.push_back(r.i);
-    id2.push_back(r.j);
-    mr.push_back(r.reduced_mass);
-    re.push_back(r.effective_radius);
+    Collision& c = rows.emplace_back();
+    c.pair = r.pair_type;
+    c.t_start = r.t_start - w.t_on;
+    c.duration = r.duration;
+    c.normal_velocity = r.normal_velocity;
+    c.max_normal_force = r.max_normal_force;
+    c.max_overlap = r.max_overlap;
+    c.max_tangential_force = r.max_tangential_force;
+    c.rebound_velocity = r.rebound_velocity;
+    c.id_1 = r.i;
+    c.id_2 = r.j;
+    c.reduced_mass = r.reduced_mass;
+    c.effective_radius = r.effective_radius;
   }
-  Table t;
-  t.add("pair", std::move(pair))
-      .add("t_start", "s", std::move(ts))
-      .add("duration", "s", std::move(dur))
-      .add("normal_velocity", "m/s", std::move(vn))
-      .add("max_normal_force", "N", std::move(fn))
-      .add("max_overlap", "m", std::move(ov))
-      .add("max_tangential_force", "N", std::move(ft))
-      .add("rebound_velocity", "m/s", std::move(vr))
-      .add("id_1", "1", std::move(id1))
-      .add("id_2", "1", std::move(id2))
-      .add("reduced_mass", "kg", std::move(mr))
-      .add("effective_radius", "m", std::move(re));
+  Table t = collision_rows().table(rows);
   const auto& e = sys.params();
   const bool wb = is_walton_braun(p);
   t.meta["contact_model"] = p.string("contact_model");
@@ -98,14 +181,9 @@ Table collisions_table(const dem::System& sys, const Window& w, const Params& p)
 }
 
 Table collision_counts_table(const dem::System& sys, const Window& w) {
-  std::vector<std::string> pairs;
-  std::vector<std::int64_t> n;
-  for (const auto& [k, v] : sys.collision_counts(w.t0, w.t1)) {
-    pairs.push_back(k);
-    n.push_back(v);
-  }
-  Table t;
-  t.add("pair", std::move(pairs)).add("count", "1", std::move(n));
+  std::vector<CountRow> rows;
+  for (const auto& [k, v] : sys.collision_counts(w.t0, w.t1)) rows.push_back({k, v});
+  Table t = count_rows().table(rows);
   t.meta["window"] = window_text(w);
   t.meta["settle"] = format_g(w.t_on) + " s (field off, before t = 0)";
   return t;
@@ -113,51 +191,29 @@ Table collision_counts_table(const dem::System& sys, const Window& w) {
 
 Table number_density_table(const std::vector<dem::Species>& species,
                            const std::vector<dem::DiagnosticSample>& samples, int ncells) {
-  std::vector<double> t, f;
-  std::vector<std::string> s;
-  std::vector<std::int64_t> cell;
+  std::vector<DensityRow> rows;
   for (const auto& d : samples)
     for (std::size_t k = 0; k < species.size(); ++k)
-      for (std::size_t c = 0; c < d.number_density[k].size(); ++c) {
-        t.push_back(d.t);
-        s.push_back(species[k].name);
-        cell.push_back(static_cast<std::int64_t>(c));
-        f.push_back(d.number_density[k][c]);
-      }
-  Table dens;
-  dens.add("time", "s", std::move(t))
-      .add("species", std::move(s))
-      .add("cell", "1", std::move(cell))
-      .add("fraction", "1", std::move(f));
+      for (std::size_t c = 0; c < d.number_density[k].size(); ++c)
+        rows.push_back(
+            {d.t, species[k].name, static_cast<std::int64_t>(c), d.number_density[k][c]});
+  Table dens = density_rows().table(rows);
   dens.meta["cells"] = std::to_string(ncells) + " horizontal slabs along z, cell 0 at the bottom";
   return dens;
 }
 
 Table mean_speeds_table(const std::vector<dem::Species>& species,
                         const std::vector<dem::DiagnosticSample>& samples) {
-  std::vector<double> ts, vt, vr;
-  std::vector<std::string> ss;
+  std::vector<SpeedRow> rows;
   for (const auto& d : samples)
-    for (std::size_t k = 0; k < species.size(); ++k) {
-      ts.push_back(d.t);
-      ss.push_back(species[k].name);
-      vt.push_back(d.mean_speed[k]);
-      vr.push_back(d.mean_omega[k]);
-    }
-  Table speeds;
-  speeds.add("time", "s", std::move(ts))
-      .add("species", std::move(ss))
-      .add("translational", "m/s", std::move(vt))
-      .add("rotational", "rad/s", std::move(vr));
-  return speeds;
+    for (std::size_t k = 0; k < species.size(); ++k)
+      rows.push_back({d.t, species[k].name, d.mean_speed[k], d.mean_omega[k]});
+  return speed_rows().table(rows);
 }
 
 Table speed_distributions_table(const std::vector<dem::Species>& species,
                                 const std::vector<SpeedSnapshot>& snaps, int bins, double v_top,
                                 double w_top) {
-  std::vector<double> t, vlo, vhi, wlo, whi;
-  std::vector<std::string> name;
-  std::vector<std::int64_t> bin, vn, wn;
   auto top_of = [&](std::size_t s, bool rot, double given) {
     if (given > 0.0) return given;
     double m = 0.0;
@@ -165,102 +221,51 @@ Table speed_distributions_table(const std::vector<dem::Species>& species,
       for (double x : rot ? sn.w[s] : sn.v[s]) m = std::max(m, x);
     return m > 0.0 ? m : 1.0;
   };
+  std::vector<BinRow> rows;
   for (std::size_t s = 0; s < species.size(); ++s) {
     const double vt = top_of(s, false, v_top), wt = top_of(s, true, w_top);
     for (const auto& sn : snaps) {
       const dem::Histogram hv = dem::histogram(sn.v[s], bins, vt, v_top > 0.0);
       const dem::Histogram hw = dem::histogram(sn.w[s], bins, wt, w_top > 0.0);
-      for (int k = 0; k < bins; ++k) {
-        t.push_back(sn.t);
-        name.push_back(species[s].name);
-        bin.push_back(k);
-        vlo.push_back(hv.edges[k]);
-        vhi.push_back(hv.edges[k + 1]);
-        vn.push_back(hv.counts[k]);
-        wlo.push_back(hw.edges[k]);
-        whi.push_back(hw.edges[k + 1]);
-        wn.push_back(hw.counts[k]);
-      }
+      for (int k = 0; k < bins; ++k)
+        rows.push_back({sn.t, species[s].name, k, hv.edges[k], hv.edges[k + 1], hv.counts[k],
+                        hw.edges[k], hw.edges[k + 1], hw.counts[k]});
     }
   }
-  Table d;
-  d.add("time", "s", std::move(t))
-      .add("species", std::move(name))
-      .add("bin", "1", std::move(bin))
-      .add("translational_lower", "m/s", std::move(vlo))
-      .add("translational_upper", "m/s", std::move(vhi))
-      .add("translational_count", "1", std::move(vn))
-      .add("rotational_lower", "rad/s", std::move(wlo))
-      .add("rotational_upper", "rad/s", std::move(whi))
-      .add("rotational_count", "1", std::move(wn));
+  Table d = bin_rows().table(rows);
   d.meta["bins"] = std::to_string(bins) + " equal bins from 0 per species and time";
   return d;
 }
 
 Table granular_state_table(const std::vector<dem::Species>& species,
                            const dem::GranularStateAverage& avg, const Window& w) {
-  std::vector<std::string> name;
-  std::vector<double> zl, zh, vol, n, phi, T;
-  for (const auto& r : avg.rows()) {
-    name.push_back(species[static_cast<std::size_t>(r.species)].name);
-    zl.push_back(r.z_low);
-    zh.push_back(r.z_high);
-    vol.push_back(r.volume);
-    n.push_back(r.number_density);
-    phi.push_back(r.solid_fraction);
-    T.push_back(r.granular_temperature);
-  }
-  Table t;
-  t.add("species", std::move(name))
-      .add("z_low", "m", std::move(zl))
-      .add("z_high", "m", std::move(zh))
-      .add("volume", "m^3", std::move(vol))
-      .add("number_density", "m^-3", std::move(n))
-      .add("solid_fraction", "1", std::move(phi))
-      .add("granular_temperature", "m^2/s^2", std::move(T));
+  std::vector<schemas::GranularSlab> rows;
+  for (const auto& r : avg.rows())
+    rows.push_back({species[static_cast<std::size_t>(r.species)].name, r.z_low, r.z_high, r.volume,
+                    r.number_density, r.solid_fraction, r.granular_temperature});
+  Table t = schemas::granular_state_rows().table(rows);
   t.meta["window"] = window_text(w);
   t.meta["samples"] = std::to_string(avg.samples());
   return t;
 }
 
 Schema counts_schema() {
-  return Schema{"collision_counts",
-                {{"pair", ColumnType::String, "1", "species pair"},
-                 {"count", ColumnType::Int64, "1", "collisions starting in the window"}},
-                "collisions per pair type in the statistics window"};
+  return count_rows().schema("collision_counts",
+                             "collisions per pair type in the statistics window");
 }
 
 Schema density_schema() {
-  return Schema{"number_density",
-                {{"time", ColumnType::Float64, "s", "sample time"},
-                 {"species", ColumnType::String, "1", "species name"},
-                 {"cell", ColumnType::Int64, "1", "horizontal cell, 0 at the bottom"},
-                 {"fraction", ColumnType::Float64, "1", "fraction of the species in the cell"}},
-                "number density evolution (thesis Figs 4.2-4.6), long format"};
+  return density_rows().schema("number_density",
+                               "number density evolution (thesis Figs 4.2-4.6), long format");
 }
 
 Schema speeds_schema() {
-  return Schema{"mean_speeds",
-                {{"time", ColumnType::Float64, "s", "sample time"},
-                 {"species", ColumnType::String, "1", "species name"},
-                 {"translational", ColumnType::Float64, "m/s", "mean |v|"},
-                 {"rotational", ColumnType::Float64, "rad/s", "mean |omega|"}},
-                "mean speeds (thesis Figs 4.14, 4.20, 4.21)"};
+  return speed_rows().schema("mean_speeds", "mean speeds (thesis Figs 4.14, 4.20, 4.21)");
 }
 
 Schema distributions_schema() {
-  return Schema{
-      "speed_distributions",
-      {{"time", ColumnType::Float64, "s", "histogram time"},
-       {"species", ColumnType::String, "1", "species name"},
-       {"bin", ColumnType::Int64, "1", "bin index, 0 from zero speed"},
-       {"translational_lower", ColumnType::Float64, "m/s", "lower edge of the |v| bin"},
-       {"translational_upper", ColumnType::Float64, "m/s", "upper edge (inf: open last bin)"},
-       {"translational_count", ColumnType::Int64, "1", "particles with |v| in the bin"},
-       {"rotational_lower", ColumnType::Float64, "rad/s", "lower edge of the |omega| bin"},
-       {"rotational_upper", ColumnType::Float64, "rad/s", "upper edge (inf: open last bin)"},
-       {"rotational_count", ColumnType::Int64, "1", "particles with |omega| in the bin"}},
-      "speed histograms per species (thesis Figs 4.22-4.26)"};
+  return bin_rows().schema("speed_distributions",
+                           "speed histograms per species (thesis Figs 4.22-4.26)");
 }
 
 }  // namespace maic::dem_plugin

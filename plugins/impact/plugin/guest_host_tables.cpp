@@ -1,14 +1,16 @@
 // The tables of impact.guest_host: one bonds row per evaluated guest (a selected collision at a
-// coverage level), the summary per level and theory, the histograms, the validity counts.
+// coverage level), the summary per level and theory, the histograms, the validity counts. Each
+// table's columns are declared once, with how its row fills them (maic/table_rows.hpp): the
+// output schemas and the tables come from the same lists.
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <limits>
 #include <map>
 #include <numbers>
 
 #include "maic/errors.hpp"
 #include "maic/schemas/meta.hpp"
+#include "maic/table_rows.hpp"
 #include "maic/validity.hpp"
 #include "plugin/guest_host.hpp"
 #include "plugin/load_sharing.hpp"
@@ -19,147 +21,288 @@ namespace maic::impact_plugin {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::array<const char*, 5> kQuantileNames = {"05", "25", "50", "75", "95"};
 
-// Per-guest results, column-wise.
-struct Evaluated {
-  std::vector<std::int64_t> collision, loaded;
-  std::vector<double> velocity, force, dem_force, coverage, mean_loaded, load, disc, H_p, delta;
-  std::array<std::vector<double>, kTheories> a, Fv;
-  std::array<std::vector<std::int64_t>, kTheories> bonded;
-  std::array<std::size_t, kTheories> finite{}, bonded_count{}, above_R{};
+// One bonds row: a guest at a selected collision and coverage level (its GuestRow), what the
+// collisions table gives it, and what the model makes of it.
+struct BondRow : GuestRow {
+  double velocity = 0;                    // the row's normal_velocity [m/s]
+  double force = 0;                       // the collision's peak force, the DEM's or rebuilt [N]
+  double dem_force = 0;                   // the row's max_normal_force [N]
+  GuestHostModel::Row r{};                // radii, depth, approach, attractions
+  std::array<bool, kTheories> bonded{};   // F[t] > the theory's separation force
+  const GuestHostModel* model = nullptr;  // the pair's constants, the same on every row
+};
+
+const char* theory(int t) {
+  return kTheoryNames[static_cast<std::size_t>(t)];
+}
+
+// The names of the bonds columns per theory: the declaration below and the summary, the
+// histograms and the validity counts, which read the bonds table back, use the same.
+std::string radius_column(int t) {
+  return t == kRp ? "r_p" : std::string("a_") + theory(t);
+}
+std::string attraction_column(int t) {
+  return std::string("F_vdw_") + theory(t);
+}
+std::string bonded_column(int t) {
+  return std::string("bonded_") + theory(t);
+}
+
+void add_guest_columns(TableRows<BondRow>& b) {
+  b.add("collision", "1", "row of the collision in the input table (0-based)", &BondRow::row)
+      .add("normal_velocity", "m/s", "impact velocity of the guest (the row's)", &BondRow::velocity)
+      .add("max_normal_force", "N",
+           "the host-host collision's peak force: the row's, or rebuilt by Hertz impact (meta "
+           "force_from)",
+           &BondRow::force)
+      .add("dem_force", "N", "the row's max_normal_force (the DEM's peak force)",
+           &BondRow::dem_force)
+      .add("coverage", "1",
+           "projected guest coverage of each host surface at which the force is shared",
+           &BondRow::coverage)
+      .add("mean_loaded_guests", "1", "1 + the guests expected in the loaded disc of both surfaces",
+           &BondRow::mean_loaded)
+      .add("loaded_guests", "1", "guests sharing the force (the Poisson draw)", &BondRow::loaded)
+      .add("guest_load", "N", "load P on this guest's contact: max_normal_force / loaded_guests",
+           &BondRow::guest_load)
+      .add("loaded_disc_area", "m^2",
+           "pi rho_l^2, the disc where the gap is narrower than a guest (0: not shared)",
+           &BondRow::disc_area);
+}
+
+void add_contact_columns(TableRows<BondRow>& b) {
+  const auto a = [](int t) { return [t](const BondRow& x) { return x.r.a[t]; }; };
+  b.add(radius_column(kHertz), "m",
+        "Hertz contact radius, a^3 = P R_eff/K (Sneddon's sphere beyond 0.3 R_guest)", a(kHertz))
+      .add(radius_column(kDmt), "m",
+           "DMT contact radius, a^3 = R_eff (P + 2 pi w R_eff)/K (sphere beyond 0.3 R_guest)",
+           a(kDmt))
+      .add(radius_column(kJkr), "m",
+           "JKR contact radius (thesis eq 4.44; Maugis 1995's sphere beyond 0.3 R_guest)", a(kJkr))
+      .add(radius_column(kMd), "m",
+           "Maugis-Dugdale contact radius, load-stable branch (sphere beyond 0.3 R_guest)", a(kMd))
+      .add(radius_column(kMp), "m",
+           "Maugis-Pollock fully plastic radius, pi a^2 H = P + 2 pi w R_eff", a(kMp))
+      .add(radius_column(kRp), "m", "Rogers-Reed radius of the plastic zone at the row's velocity",
+           a(kRp))
+      .add("H_p", "m", "Rogers-Reed depth of permanent deformation",
+           [](const BondRow& x) { return x.r.H_p; })
+      .add("delta_dmt", "m",
+           "DMT/Hertz approach a_dmt^2/R_eff (thesis eq 4.43, Fig 4.34; Sneddon's beyond 0.3 R)",
+           [](const BondRow& x) { return x.r.delta_dmt; })
+      .add(radius_column(kAuto), "m",
+           "the contact as the materials allow it: the larger of a_md and a_mp", a(kAuto));
+}
+
+void add_force_columns(TableRows<BondRow>& b) {
+  b.add("F_vdw", "N", "vdW force of the undeformed spheres (eq 4.46)",
+        [](const BondRow& x) { return x.model->F_vdw(); });
+  for (int t = 0; t < kTheories; ++t)
+    b.add(attraction_column(t), "N",
+          std::string("F_vdw plus the eq 4.47 term with the ") + theory(t) + " radius",
+          [t](const BondRow& x) { return x.r.F[t]; });
+  b.add("F_sep_dmt", "N", "DMT separation force 2 pi w R_eff",
+        [](const BondRow& x) { return x.model->F_sep_dmt(); })
+      .add("F_sep_jkr", "N", "JKR separation force 1.5 pi w R_eff",
+           [](const BondRow& x) { return x.model->F_sep_jkr(); })
+      .add("F_sep_md", "N", "Maugis-Dugdale separation force",
+           [](const BondRow& x) { return x.model->F_sep_md(); })
+      .add("tabor", "1", "Tabor parameter mu (z0 = vdw_separation)",
+           [](const BondRow& x) { return x.model->tabor(); })
+      .add("regime", "1", "adhesion regime of mu (Johnson-Greenwood map)",
+           [](const BondRow& x) -> const std::string& { return x.model->regime(); });
+  for (int t = 0; t < kTheories; ++t)
+    b.add(bonded_column(t), "1",
+          "1 when F_vdw_" + std::string(theory(t)) +
+              " exceeds its separation force (meta bonded_rule)",
+          [t](const BondRow& x) { return x.bonded[t]; });
+}
+
+const TableRows<BondRow>& bond_rows() {
+  static const TableRows<BondRow> rows = [] {
+    TableRows<BondRow> b;
+    add_guest_columns(b);
+    add_contact_columns(b);
+    add_force_columns(b);
+    return b;
+  }();
+  return rows;
+}
+
+// One summary row per (coverage level, theory).
+struct SummaryRow {
+  double coverage = 0;
+  std::string theory, separation_theory;
+  double F_sep = 0;
+  std::int64_t collisions = 0, bonded = 0;
+  double fraction_bonded = 0;
+  std::array<double, kQuantileNames.size()> a_q{}, F_q{};
+};
+
+const TableRows<SummaryRow>& summary_rows() {
+  static const TableRows<SummaryRow> rows = [] {
+    TableRows<SummaryRow> s;
+    s.add("coverage", "1", "the coverage level (see bonds)", &SummaryRow::coverage)
+        .add("theory", "1", "hertz, dmt, jkr, md, mp or rp (Rogers-Reed r_p)", &SummaryRow::theory)
+        .add("separation_theory", "1", "whose separation force it is compared with",
+             &SummaryRow::separation_theory)
+        .add("F_sep", "N", "that separation force", &SummaryRow::F_sep)
+        .add("collisions", "1", "selected collisions", &SummaryRow::collisions)
+        .add("bonded", "1", "collisions with bonded_<theory> = 1", &SummaryRow::bonded)
+        .add("fraction_bonded", "1", "bonded / collisions", &SummaryRow::fraction_bonded);
+    for (std::size_t q = 0; q < kQuantileNames.size(); ++q)
+      s.add(std::string("a_q") + kQuantileNames[q], "m",
+            std::string(kQuantileNames[q]) + " % quantile of the contact radius",
+            [q](const SummaryRow& x) { return x.a_q[q]; });
+    for (std::size_t q = 0; q < kQuantileNames.size(); ++q)
+      s.add(std::string("F_vdw_q") + kQuantileNames[q], "N",
+            std::string(kQuantileNames[q]) + " % quantile of the attraction",
+            [q](const SummaryRow& x) { return x.F_q[q]; });
+    return s;
+  }();
+  return rows;
+}
+
+struct HistogramRow {
+  std::string theory, quantity, unit;
+  double bin_low = 0, bin_high = 0;
+  std::int64_t count = 0;
+};
+
+const TableRows<HistogramRow>& histogram_rows() {
+  static const TableRows<HistogramRow> rows =
+      TableRows<HistogramRow>()
+          .add("theory", "1", "hertz, dmt, jkr, md, mp or rp", &HistogramRow::theory)
+          .add("quantity", "1", "contact_radius, attraction, depth or overlap",
+               &HistogramRow::quantity)
+          .add("unit", "1", "SI unit of bin_low and bin_high (m or N)", &HistogramRow::unit)
+          .add("bin_low", "1", "lower bin edge, in `unit` (0 for the zeros)",
+               &HistogramRow::bin_low)
+          .add("bin_high", "1", "upper bin edge, in `unit` (0 for the zeros)",
+               &HistogramRow::bin_high)
+          .add("count", "1", "collisions in the bin", &HistogramRow::count);
+  return rows;
+}
+
+// What the meta and the warnings count over the guests.
+struct Counts {
+  std::array<std::size_t, kTheories> finite{};
   std::size_t rp_invalid = 0, negative_root = 0, plastic = 0, host_disc_wider = 0;
+};
+
+// The bonds table, written row by row (a million guests do not fit twice), and its counts.
+struct Evaluated {
+  Table bonds;
+  Counts counts;
 };
 
 std::optional<Evaluated> evaluate(const GuestHostModel& model, const SelectedCollisions& sel,
                                   const std::vector<GuestRow>& guests,
                                   const std::function<bool(double)>& keep_going) {
   const std::size_t n = guests.size();
-  const double R1 = model.input().guest_radius;
   Evaluated e;
-  e.collision.resize(n), e.loaded.resize(n);
-  for (auto* v : {&e.velocity, &e.force, &e.dem_force, &e.coverage, &e.mean_loaded, &e.load,
-                  &e.disc, &e.H_p, &e.delta})
-    v->resize(n);
+  Counts& c = e.counts;
+  TableRows<BondRow>::Writer bonds = bond_rows().writer(n);
   std::array<double, kTheories> F_sep;
-  for (int t = 0; t < kTheories; ++t) {
-    e.a[t].resize(n), e.Fv[t].resize(n), e.bonded[t].resize(n);
-    F_sep[t] = model.separation_force(static_cast<Theory>(t));
-  }
+  for (int t = 0; t < kTheories; ++t) F_sep[t] = model.separation_force(static_cast<Theory>(t));
   constexpr std::size_t kBlock = 1 << 14;
+  BondRow b;
+  b.model = &model;
   for (std::size_t i = 0; i < n; ++i) {
     if (i % kBlock == 0 && keep_going && !keep_going(static_cast<double>(i) / n))
       return std::nullopt;
-    const GuestRow& g = guests[i];
-    const GuestHostModel::Row r = model.evaluate(g.guest_load, (*sel.velocity)[g.row]);
-    e.collision[i] = static_cast<std::int64_t>(g.row);
-    e.velocity[i] = (*sel.velocity)[g.row];
-    e.force[i] = (*sel.force)[g.row];
-    e.dem_force[i] = (*sel.dem_force)[g.row];
-    e.coverage[i] = g.coverage;
-    e.mean_loaded[i] = g.mean_loaded;
-    e.loaded[i] = g.loaded;
-    e.load[i] = g.guest_load;
-    e.disc[i] = g.disc_area;
-    e.host_disc_wider += g.host_disc_wider;
-    e.H_p[i] = r.H_p;
-    e.delta[i] = r.delta_dmt;
+    static_cast<GuestRow&>(b) = guests[i];
+    b.velocity = (*sel.velocity)[b.row];
+    b.force = (*sel.force)[b.row];
+    b.dem_force = (*sel.dem_force)[b.row];
+    b.r = model.evaluate(b.guest_load, b.velocity);
+    c.host_disc_wider += b.host_disc_wider;
     for (int t = 0; t < kTheories; ++t) {
-      e.a[t][i] = r.a[t];
-      e.Fv[t][i] = r.F[t];
-      const bool b = r.F[t] > F_sep[t];
-      e.bonded[t][i] = b;
-      e.bonded_count[t] += b;
-      e.finite[t] += r.finite[t];
-      e.above_R[t] += !(r.a[t] < R1);
+      b.bonded[t] = b.r.F[t] > F_sep[t];
+      c.finite[t] += b.r.finite[t];
     }
     // The host yields when the elastic (Hertz) mean pressure exceeds the hardness: the elastic
     // radii are then too small and the plastic one (mp, and auto) applies.
-    const double a_h = r.a[kHertz];
-    e.plastic += a_h > 0 && g.guest_load / (std::numbers::pi * a_h * a_h) > model.hardness();
-    e.rp_invalid += !r.rp_valid;
-    e.negative_root += r.thesis_negative_root;
+    const double a_h = b.r.a[kHertz];
+    c.plastic += a_h > 0 && b.guest_load / (std::numbers::pi * a_h * a_h) > model.hardness();
+    c.rp_invalid += !b.r.rp_valid;
+    c.negative_root += b.r.thesis_negative_root;
+    bonds.add(b);
   }
+  e.bonds = std::move(bonds).table();
   return e;
 }
 
-// One summary row per (coverage level, theory). Radii except r_p are non-decreasing in the
-// guest's load, attractions in the radius, so their quantiles follow from the load's.
-Table summary_table(const GuestHostModel& model, const Evaluated& e) {
-  std::map<double, std::vector<std::size_t>> by_level;
-  for (std::size_t i = 0; i < e.coverage.size(); ++i) by_level[e.coverage[i]].push_back(i);
-  if (by_level.empty()) by_level[0.0] = {};
+// The summary rows of one coverage level (idx: its rows of the bonds table). Radii except r_p
+// are non-decreasing in the guest's load, attractions in the radius, so their quantiles follow
+// from the load's.
+void add_level(const GuestHostModel& model, const Table& bonds, double theta,
+               const std::vector<std::size_t>& idx, std::vector<SummaryRow>& out) {
   const std::vector<double> probs = {0.05, 0.25, 0.50, 0.75, 0.95};
-  std::vector<std::string> theory, sep_theory;
-  std::vector<double> level, sep, fraction;
-  std::vector<std::int64_t> count, nbonded;
-  std::array<std::vector<double>, 5> aq, Fq;
-  for (const auto& [theta, idx] : by_level) {
-    std::vector<double> P, rp;
-    for (std::size_t i : idx) P.push_back(e.load[i]), rp.push_back(e.a[kRp][i]);
-    const auto P_points = quantile_points(P, probs);
-    const auto rp_points = quantile_points(rp, probs);
-    for (int t = 0; t < kTheories; ++t) {
-      std::size_t b = 0;
-      for (std::size_t i : idx) b += e.bonded[t][i] != 0;
-      level.push_back(theta);
-      theory.emplace_back(kTheoryNames[t]);
-      sep_theory.emplace_back(model.separation_theory(static_cast<Theory>(t)));
-      sep.push_back(model.separation_force(static_cast<Theory>(t)));
-      count.push_back(static_cast<std::int64_t>(idx.size()));
-      nbonded.push_back(static_cast<std::int64_t>(b));
-      fraction.push_back(idx.empty() ? kNaN : static_cast<double>(b) / idx.size());
-      for (std::size_t q = 0; q < probs.size(); ++q) {
-        if (idx.empty()) {
-          aq[q].push_back(kNaN), Fq[q].push_back(kNaN);
-          continue;
-        }
-        QuantilePoint qa = rp_points[q];
-        if (t != kRp)
-          qa = {model.evaluate(P_points[q].lo, 0).a[t], model.evaluate(P_points[q].hi, 0).a[t],
-                P_points[q].frac};
-        const QuantilePoint qF{model.attraction(qa.lo), model.attraction(qa.hi), qa.frac};
-        aq[q].push_back(qa.value());
-        Fq[q].push_back(qF.value());
+  const auto& load = bonds.f64("guest_load");
+  const auto& r_p = bonds.f64(radius_column(kRp));
+  std::vector<double> P, rp;
+  for (std::size_t i : idx) P.push_back(load[i]), rp.push_back(r_p[i]);
+  const auto P_points = quantile_points(P, probs);
+  const auto rp_points = quantile_points(rp, probs);
+  for (int t = 0; t < kTheories; ++t) {
+    const auto& bonded = bonds.i64(bonded_column(t));
+    std::size_t b = 0;
+    for (std::size_t i : idx) b += bonded[i] != 0;
+    SummaryRow& s = out.emplace_back();
+    s.coverage = theta;
+    s.theory = theory(t);
+    s.separation_theory = model.separation_theory(static_cast<Theory>(t));
+    s.F_sep = model.separation_force(static_cast<Theory>(t));
+    s.collisions = static_cast<std::int64_t>(idx.size());
+    s.bonded = static_cast<std::int64_t>(b);
+    s.fraction_bonded = idx.empty() ? kNaN : static_cast<double>(b) / idx.size();
+    for (std::size_t q = 0; q < probs.size(); ++q) {
+      if (idx.empty()) {
+        s.a_q[q] = s.F_q[q] = kNaN;
+        continue;
       }
+      QuantilePoint qa = rp_points[q];
+      if (t != kRp)
+        qa = {model.evaluate(P_points[q].lo, 0).a[t], model.evaluate(P_points[q].hi, 0).a[t],
+              P_points[q].frac};
+      const QuantilePoint qF{model.attraction(qa.lo), model.attraction(qa.hi), qa.frac};
+      s.a_q[q] = qa.value();
+      s.F_q[q] = qF.value();
     }
   }
-  Table s;
-  s.add("coverage", "1", std::move(level));
-  s.add("theory", std::move(theory)).add("separation_theory", std::move(sep_theory));
-  s.add("F_sep", "N", std::move(sep)).add("collisions", "1", std::move(count));
-  s.add("bonded", "1", std::move(nbonded)).add("fraction_bonded", "1", std::move(fraction));
-  const char* qn[] = {"05", "25", "50", "75", "95"};
-  for (int q = 0; q < 5; ++q) s.add(std::string("a_q") + qn[q], "m", std::move(aq[q]));
-  for (int q = 0; q < 5; ++q) s.add(std::string("F_vdw_q") + qn[q], "N", std::move(Fq[q]));
+}
+
+Table summary_table(const GuestHostModel& model, const Table& bonds) {
+  const auto& coverage = bonds.f64("coverage");
+  std::map<double, std::vector<std::size_t>> by_level;
+  for (std::size_t i = 0; i < coverage.size(); ++i) by_level[coverage[i]].push_back(i);
+  if (by_level.empty()) by_level[0.0] = {};
+  std::vector<SummaryRow> out;
+  for (const auto& [theta, idx] : by_level) add_level(model, bonds, theta, idx, out);
+  Table s = summary_rows().table(out);
   s.meta["bonded_rule"] = kBondedRule;
   s.meta["quantiles"] = "linear interpolation between order statistics (type 7)";
   return s;
 }
 
-Table histogram_table(const Evaluated& e, int bins_per_decade) {
-  std::vector<std::string> h_theory, h_quantity, h_unit;
-  std::vector<double> h_low, h_high;
-  std::vector<std::int64_t> h_count;
-  auto histogram = [&](const char* th, const char* quantity, const char* unit,
-                       const std::vector<double>& x) {
-    const LogHistogram h = log_histogram(x, bins_per_decade);
-    auto row = [&](double lo, double hi, std::int64_t c) {
-      h_theory.emplace_back(th), h_quantity.emplace_back(quantity), h_unit.emplace_back(unit);
-      h_low.push_back(lo), h_high.push_back(hi), h_count.push_back(c);
-    };
-    if (h.zeros) row(0, 0, h.zeros);
-    for (std::size_t i = 0; i < h.count.size(); ++i) row(h.low[i], h.high[i], h.count[i]);
+Table histogram_table(const Table& bonds, int bins_per_decade) {
+  std::vector<HistogramRow> out;
+  auto histogram = [&](int t, const char* quantity, const char* unit, const std::string& column) {
+    const LogHistogram h = log_histogram(bonds.f64(column), bins_per_decade);
+    if (h.zeros) out.push_back({theory(t), quantity, unit, 0, 0, h.zeros});
+    for (std::size_t i = 0; i < h.count.size(); ++i)
+      out.push_back({theory(t), quantity, unit, h.low[i], h.high[i], h.count[i]});
   };
   for (int t = 0; t < kTheories; ++t) {
-    histogram(kTheoryNames[t], "contact_radius", "m", e.a[t]);
-    if (t == kRp) histogram(kTheoryNames[t], "depth", "m", e.H_p);
-    if (t == kDmt) histogram(kTheoryNames[t], "overlap", "m", e.delta);
-    histogram(kTheoryNames[t], "attraction", "N", e.Fv[t]);
+    histogram(t, "contact_radius", "m", radius_column(t));
+    if (t == kRp) histogram(t, "depth", "m", "H_p");
+    if (t == kDmt) histogram(t, "overlap", "m", "delta_dmt");
+    histogram(t, "attraction", "N", attraction_column(t));
   }
-  Table h;
-  h.add("theory", std::move(h_theory)).add("quantity", std::move(h_quantity));
-  h.add("unit", std::move(h_unit)).add("bin_low", "1", std::move(h_low));
-  h.add("bin_high", "1", std::move(h_high)).add("count", "1", std::move(h_count));
+  Table h = histogram_rows().table(out);
   h.meta["bins_per_decade"] = std::to_string(bins_per_decade);
   h.meta["levels"] = "every coverage level together (the bonds table has them apart)";
   h.meta["figures"] =
@@ -168,83 +311,34 @@ Table histogram_table(const Evaluated& e, int bins_per_decade) {
   return h;
 }
 
-std::string fmt3(double x) {
-  char f[32];
-  std::snprintf(f, sizeof f, "%.3g", x);
-  return f;
+// Validity (maic/validity.hpp) of the contact solution applied: the parabolic theories up to
+// a = 0.3 R_guest, the sphere solutions beyond (maic/contact/finite_strain.hpp), which exist
+// for a < R_guest; Maugis-Pollock's plastic radius below the guest radius; Rogers-Reed's depth
+// H_p below the guest radius (r_p^2 = 2 R H_p).
+struct Validity {
+  ValidRange applied;
+  std::string outside, finite;  // per theory, for the meta
+  std::size_t outside_max = 0;
+};
+
+Validity validity(const Table& bonds, const Counts& c, double R1) {
+  Validity v{{0.0, R1, "m",
+              "parabolic contact below 0.3 R_guest, the sphere solution (Sneddon 1965, Maugis "
+              "1995) up to R_guest"}};
+  for (int t : {kHertz, kDmt, kJkr, kMd, kMp, kAuto}) {
+    const OutOfRange o = count_out_of_range(v.applied, bonds.f64(radius_column(t)));
+    if (t != kMp && c.finite[t])
+      v.finite +=
+          std::string(v.finite.empty() ? "" : ", ") + theory(t) + " " + std::to_string(c.finite[t]);
+    if (o.outside() == 0) continue;
+    v.outside_max = std::max(v.outside_max, o.outside());
+    v.outside += std::string(v.outside.empty() ? "" : ", ") + theory(t) + " " +
+                 std::to_string(o.outside()) + " (farthest " + format_g(o.worst_above, 3) + "x)";
+  }
+  return v;
 }
 
-}  // namespace
-
-std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
-                                                 const SelectedCollisions& selected,
-                                                 const std::vector<GuestRow>& guests,
-                                                 const std::function<bool(double)>& keep_going) {
-  const std::size_t n = guests.size();
-  double P_lo = std::numeric_limits<double>::infinity(), P_hi = 0;
-  for (const GuestRow& g : guests)
-    P_lo = std::min(P_lo, g.guest_load), P_hi = std::max(P_hi, g.guest_load);
-  const GuestHostModel model(in, n ? P_lo : 0, n ? P_hi : 0, n);
-  auto evaluated = evaluate(model, selected, guests, keep_going);
-  if (!evaluated) return std::nullopt;
-  Evaluated& e = *evaluated;
-  const double R1 = in.guest_radius;
-
-  GuestHostTables out;
-  out.summary = summary_table(model, e);
-  out.histograms = histogram_table(e, in.bins_per_decade);
-
-  // Validity (maic/validity.hpp) of the contact solution applied: the parabolic theories up to
-  // a = 0.3 R_guest, the sphere solutions beyond (maic/contact/finite_strain.hpp), which exist
-  // for a < R_guest; Maugis-Pollock's plastic radius below the guest radius; Rogers-Reed's depth
-  // H_p below the guest radius (r_p^2 = 2 R H_p).
-  const ValidRange applied{0.0, R1, "m",
-                           "parabolic contact below 0.3 R_guest, the sphere solution (Sneddon "
-                           "1965, Maugis 1995) up to R_guest"};
-  std::string outside, finite;
-  std::size_t outside_max = 0;
-  for (int t : {kHertz, kDmt, kJkr, kMd, kMp, kAuto}) {
-    const OutOfRange o = count_out_of_range(applied, e.a[t]);
-    if (t != kMp && e.finite[t])
-      finite += std::string(finite.empty() ? "" : ", ") + kTheoryNames[t] + " " +
-                std::to_string(e.finite[t]);
-    if (o.outside() == 0) continue;
-    outside_max = std::max(outside_max, o.outside());
-    outside += std::string(outside.empty() ? "" : ", ") + kTheoryNames[t] + " " +
-               std::to_string(o.outside()) + " (farthest " + fmt3(o.worst_above) + "x)";
-  }
-
-  Table& b = out.bonds;
-  b.add("collision", "1", std::move(e.collision));
-  b.add("normal_velocity", "m/s", std::move(e.velocity));
-  b.add("max_normal_force", "N", std::move(e.force));
-  b.add("dem_force", "N", std::move(e.dem_force));
-  b.add("coverage", "1", std::move(e.coverage));
-  b.add("mean_loaded_guests", "1", std::move(e.mean_loaded));
-  b.add("loaded_guests", "1", std::move(e.loaded));
-  b.add("guest_load", "N", std::move(e.load));
-  b.add("loaded_disc_area", "m^2", std::move(e.disc));
-  for (int t : {kHertz, kDmt, kJkr, kMd, kMp})
-    b.add(std::string("a_") + kTheoryNames[t], "m", std::vector<double>(e.a[t]));
-  b.add("r_p", "m", std::vector<double>(e.a[kRp]));
-  b.add("H_p", "m", std::move(e.H_p));
-  b.add("delta_dmt", "m", std::move(e.delta));
-  b.add("a_auto", "m", std::vector<double>(e.a[kAuto]));
-  b.add("F_vdw", "N", std::vector<double>(n, model.F_vdw()));
-  for (int t = 0; t < kTheories; ++t)
-    b.add(std::string("F_vdw_") + kTheoryNames[t], "N", std::move(e.Fv[t]));
-  b.add("F_sep_dmt", "N", std::vector<double>(n, model.F_sep_dmt()));
-  b.add("F_sep_jkr", "N", std::vector<double>(n, model.F_sep_jkr()));
-  b.add("F_sep_md", "N", std::vector<double>(n, model.F_sep_md()));
-  b.add("tabor", "1", std::vector<double>(n, model.tabor()));
-  b.add("regime", std::vector<std::string>(n, model.regime()));
-  for (int t = 0; t < kTheories; ++t)
-    b.add(std::string("bonded_") + kTheoryNames[t], "1", std::move(e.bonded[t]));
-
-  for (int t : {kHertz, kDmt, kJkr, kMd, kMp})
-    set_valid_range(b, std::string("a_") + kTheoryNames[t], applied);
-  set_valid_range(b, "a_auto", applied);
-  set_valid_range(b, "H_p", {0.0, R1, "m", "Rogers-Reed: H_p below the guest radius"});
+void set_bonds_meta(Table& b, const GuestHostInput& in, const GuestHostModel& model) {
   auto& m = b.meta;
   m["guest"] = in.guest.name;
   m["host"] = in.host.name;
@@ -272,42 +366,92 @@ std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
   m["F_sep_md"] = format_g(model.F_sep_md(), 10);
   m["bonded_rule"] = kBondedRule;
   m["a_md_method"] = model.md_method();
-  m["guests_evaluated"] = std::to_string(n);
-  m["collisions_selected"] = std::to_string(selected.rows.size());
   m["contact_solution"] =
       "parabolic (Hertz, DMT, JKR, Maugis-Dugdale) while a <= 0.3 R_guest; beyond, the exact "
       "sphere: Sneddon 1965's rigid sphere on a half-space, with the JKR edge term (Maugis 1995), "
       "the DMT force, or the Maugis-Dugdale adhesive load at the same radius";
-  m["finite_strain_rows"] = finite.empty() ? "none" : finite;
-  m["contact_radius_outside_applied_range"] = outside.empty() ? "none" : outside;
-  m["host_yields_rows"] = std::to_string(e.plastic) + " of " + std::to_string(n) +
-                          " (Hertz mean pressure above the hardness H = 3 Y)";
-  m["host_disc_wider_rows"] = std::to_string(e.host_disc_wider);
-  m["rp_H_p_above_guest_radius"] = std::to_string(e.rp_invalid);
+}
 
-  if (selected.rows.empty())
-    out.warnings.push_back("no collision of the selected pairs in the input table");
-  if (outside_max > 0)
-    out.warnings.push_back("up to " + std::to_string(outside_max) + " of " + std::to_string(n) +
-                           " guest contacts reach the guest radius (" + outside +
-                           "): beyond every contact solution (docs/errata.md I41)");
-  if (e.plastic > 0)
-    out.warnings.push_back(
-        std::to_string(e.plastic) + " of " + std::to_string(n) +
-        " guest contacts have an elastic mean pressure above the hardness H = " +
-        format_g(model.hardness()) +
-        " Pa: the host yields there, the elastic radii (hertz, dmt, jkr, md) are too small and "
-        "the plastic one applies (mp; auto takes the larger)");
-  if (e.rp_invalid > 0)
-    out.warnings.push_back("Rogers-Reed: H_p >= guest radius in " + std::to_string(e.rp_invalid) +
-                           " of " + std::to_string(n) +
-                           " guests; r_p^2 = 2 R H_p has no meaning there (docs/errata.md I28)");
-  if (e.negative_root > 0)
-    out.warnings.push_back("thesis formulas: " + std::to_string(e.negative_root) +
-                           " guests below psi = " + format_g(model.psi()) +
-                           " m/s got the thesis's squared negative root, a nonzero r_p for an "
-                           "elastic impact (docs/errata.md I16)");
-  if (!model.md_warning().empty()) out.warnings.push_back(model.md_warning());
+// The counts of the rows, in the meta.
+void set_counts_meta(Table& b, const Counts& c, const Validity& v, std::size_t selected) {
+  const std::size_t n = b.rows();
+  auto& m = b.meta;
+  m["guests_evaluated"] = std::to_string(n);
+  m["collisions_selected"] = std::to_string(selected);
+  m["finite_strain_rows"] = v.finite.empty() ? "none" : v.finite;
+  m["contact_radius_outside_applied_range"] = v.outside.empty() ? "none" : v.outside;
+  m["host_yields_rows"] = std::to_string(c.plastic) + " of " + std::to_string(n) +
+                          " (Hertz mean pressure above the hardness H = 3 Y)";
+  m["host_disc_wider_rows"] = std::to_string(c.host_disc_wider);
+  m["rp_H_p_above_guest_radius"] = std::to_string(c.rp_invalid);
+}
+
+std::vector<std::string> warnings(const GuestHostModel& model, const Counts& c, std::size_t rows,
+                                  const Validity& v, std::size_t selected) {
+  const std::string n = std::to_string(rows);
+  std::vector<std::string> out;
+  if (selected == 0) out.push_back("no collision of the selected pairs in the input table");
+  if (v.outside_max > 0)
+    out.push_back("up to " + std::to_string(v.outside_max) + " of " + n +
+                  " guest contacts reach the guest radius (" + v.outside +
+                  "): beyond every contact solution (docs/errata.md I41)");
+  if (c.plastic > 0)
+    out.push_back(std::to_string(c.plastic) + " of " + n +
+                  " guest contacts have an elastic mean pressure above the hardness H = " +
+                  format_g(model.hardness()) +
+                  " Pa: the host yields there, the elastic radii (hertz, dmt, jkr, md) are too "
+                  "small and the plastic one applies (mp; auto takes the larger)");
+  if (c.rp_invalid > 0)
+    out.push_back("Rogers-Reed: H_p >= guest radius in " + std::to_string(c.rp_invalid) + " of " +
+                  n + " guests; r_p^2 = 2 R H_p has no meaning there (docs/errata.md I28)");
+  if (c.negative_root > 0)
+    out.push_back("thesis formulas: " + std::to_string(c.negative_root) +
+                  " guests below psi = " + format_g(model.psi()) +
+                  " m/s got the thesis's squared negative root, a nonzero r_p for an elastic "
+                  "impact (docs/errata.md I16)");
+  if (!model.md_warning().empty()) out.push_back(model.md_warning());
+  return out;
+}
+
+}  // namespace
+
+Schema bonds_schema() {
+  return bond_rows().schema("impact_bonds", "one row per selected collision: a guest on the host");
+}
+
+Schema bond_summary_schema() {
+  return summary_rows().schema("impact_bond_summary",
+                               "one row per coverage level and contact theory");
+}
+
+Schema histograms_schema() {
+  return histogram_rows().schema(
+      "impact_histograms",
+      "long format, log-spaced bins (edges 10^(k/bins_per_decade)); zeros in a [0, 0] bin");
+}
+
+std::optional<GuestHostTables> guest_host_tables(const GuestHostInput& in,
+                                                 const SelectedCollisions& selected,
+                                                 const std::vector<GuestRow>& guests,
+                                                 const std::function<bool(double)>& keep_going) {
+  const std::size_t n = guests.size();
+  double P_lo = std::numeric_limits<double>::infinity(), P_hi = 0;
+  for (const GuestRow& g : guests)
+    P_lo = std::min(P_lo, g.guest_load), P_hi = std::max(P_hi, g.guest_load);
+  const GuestHostModel model(in, n ? P_lo : 0, n ? P_hi : 0, n);
+  auto e = evaluate(model, selected, guests, keep_going);
+  if (!e) return std::nullopt;
+  GuestHostTables out;
+  Table& b = out.bonds = std::move(e->bonds);
+  const Validity v = validity(b, e->counts, in.guest_radius);
+  out.summary = summary_table(model, b);
+  out.histograms = histogram_table(b, in.bins_per_decade);
+  out.warnings = warnings(model, e->counts, n, v, selected.rows.size());
+  for (int t : {kHertz, kDmt, kJkr, kMd, kMp, kAuto})
+    set_valid_range(b, radius_column(t), v.applied);
+  set_valid_range(b, "H_p", {0.0, in.guest_radius, "m", "Rogers-Reed: H_p below the guest radius"});
+  set_bonds_meta(b, in, model);
+  set_counts_meta(b, e->counts, v, selected.rows.size());
   return out;
 }
 

@@ -1,13 +1,17 @@
 // coating.contact_area_time: thesis sec. 4.4.1. Every formula is an engine call
 // (engine/contact_area.hpp); this file reads the window, sums the patches and builds the tables.
 #include <cmath>
+#include <map>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <vector>
 
 #include "engine/contact_area.hpp"
-#include "maic/contact/elastic.hpp"
-#include "maic/contact/hertz_impact.hpp"
+#include "maic/contact/impact_forces.hpp"
 #include "maic/schemas/collisions.hpp"
+#include "maic/table_rows.hpp"
 #include "plugin/collision_window.hpp"
 #include "plugin/common.hpp"
 #include "plugin/components.hpp"
@@ -16,25 +20,64 @@ namespace maic::coating_plugin {
 
 namespace {
 
-Schema terms_schema() {
-  return Schema{
-      "coating_area_terms",
-      {
-          {"count", ColumnType::String, "1", "once (thesis) or both (each patch on two hosts)"},
-          {"collisions", ColumnType::Int64, "1", "host-host collisions in the window"},
-          {"total_patch_area", ColumnType::Float64, "m^2",
-           "sum of pi a^2 over them (a: thesis eq 4.42)"},
-          {"mean_patch_radius", ColumnType::Float64, "m", "sqrt(mean pi a^2 / pi)"},
-          {"host_surface", ColumnType::Float64, "m^2", "hosts * pi D^2"},
-          {"window", ColumnType::Float64, "s", "length of the collision window"},
-          {"coating_time", ColumnType::Float64, "s",
-           "window * host_surface / (surfaces per patch * total_patch_area)"},
-          {"coverage_at_coating_time", ColumnType::Float64, "1",
-           "covered fraction then, if patches overlap at random: 1 - 1/e"},
-          {"time_to_90", ColumnType::Float64, "s", "time to 90 % coverage under random overlap"},
-          {"time_to_99", ColumnType::Float64, "s", "time to 99 % coverage under random overlap"},
-      },
-      "one row per way of counting the patches"};
+// One row per way of counting the patches.
+struct TermsRow {
+  std::string count;
+  std::int64_t collisions = 0;
+  double total_patch_area = 0, mean_patch_radius = 0, host_surface = 0, window = 0,
+         coating_time = 0, coverage_at_coating_time = 0, time_to_90 = 0, time_to_99 = 0;
+};
+
+const TableRows<TermsRow>& terms_rows() {
+  static const TableRows<TermsRow> rows =
+      TableRows<TermsRow>()
+          .add("count", "1", "once (thesis) or both (each patch on two hosts)", &TermsRow::count)
+          .add("collisions", "1", "host-host collisions in the window", &TermsRow::collisions)
+          .add("total_patch_area", "m^2", "sum of pi a^2 over them (a: thesis eq 4.42)",
+               &TermsRow::total_patch_area)
+          .add("mean_patch_radius", "m", "sqrt(mean pi a^2 / pi)", &TermsRow::mean_patch_radius)
+          .add("host_surface", "m^2", "hosts * pi D^2", &TermsRow::host_surface)
+          .add("window", "s", "length of the collision window", &TermsRow::window)
+          .add("coating_time", "s",
+               "window * host_surface / (surfaces per patch * total_patch_area)",
+               &TermsRow::coating_time)
+          .add("coverage_at_coating_time", "1",
+               "covered fraction then, if patches overlap at random: 1 - 1/e",
+               &TermsRow::coverage_at_coating_time)
+          .add("time_to_90", "s", "time to 90 % coverage under random overlap",
+               &TermsRow::time_to_90)
+          .add("time_to_99", "s", "time to 99 % coverage under random overlap",
+               &TermsRow::time_to_99);
+  return rows;
+}
+
+// The peak force of each host-host collision of the window: the DEM's, or rebuilt by Hertz
+// impact with the real host modulus (issue 8: independent of the DEM's spring stiffness, ERRATA
+// I40), and the E* of the rebuilding (none for the DEM's).
+struct PeakForces {
+  std::vector<double> force;     // per row of the table [N]
+  std::optional<double> e_star;  // [Pa]
+};
+
+PeakForces peak_forces(const RunContext& ctx, const Table& collisions, const CollisionWindow& w) {
+  const auto& dem_force = collisions.f64("max_normal_force");
+  for (std::size_t r : w.rows)
+    if (!(dem_force[r] >= 0) || !std::isfinite(dem_force[r]))
+      throw Error("input 'collisions': max_normal_force[" + std::to_string(r) + "] = " +
+                  format_short(dem_force[r]) + " N is outside the allowed range [0, inf) N");
+  if (ctx.string("force_from") != "hertz_impact") return {dem_force, std::nullopt};
+  const schemas::HertzImpactColumns c = schemas::hertz_impact_columns(collisions);
+  // both bodies are hosts: the pair's E* is 1 / (2 (1 - nu^2) / E)
+  const std::string& host = ctx.string("host_species");
+  const std::map<std::string, contact::ElasticMaterial> species = {
+      {host, {host, ctx.real("host_youngs_modulus"), ctx.real("host_poisson_ratio")}}};
+  try {
+    contact::RebuiltForces f = contact::hertz_impact_forces(
+        {c.pair, c.normal_velocity, c.reduced_mass, c.effective_radius}, w.rows, species);
+    return {std::move(f.force), f.moduli.front().e_star};
+  } catch (const std::invalid_argument& e) {
+    throw Error(std::string("input 'collisions': ") + e.what());
+  }
 }
 
 void run(RunContext& ctx) {
@@ -43,37 +86,12 @@ void run(RunContext& ctx) {
   const double E = ctx.real("host_youngs_modulus"), nu = ctx.real("host_poisson_ratio");
   const double D = 2 * w.host_radius;
   const auto& dem_force = collisions.f64("max_normal_force");
-  // the peak force of each collision: the DEM's, or rebuilt by Hertz impact with the real host
-  // modulus (issue 8: independent of the DEM's spring stiffness, ERRATA I40)
-  const bool rebuild = ctx.string("force_from") == "hertz_impact";
-  if (rebuild)
-    for (const char* col : {"normal_velocity", "reduced_mass", "effective_radius"})
-      if (!collisions.has(col) || collisions.column(col).type() != ColumnType::Float64)
-        throw Error(std::string("input 'collisions': force_from: hertz_impact needs the column ") +
-                    col + " (float64, SI; dem.device writes it), or set force_from: dem");
-  // E* of two host spheres, 1 / (2 (1 - nu^2) / E)
-  const double e_star = contact::reduced_modulus(E, nu, E, nu);
+  const PeakForces peak = peak_forces(ctx, collisions, w);
   double total = 0, mean_dem = 0, mean_used = 0;
   for (std::size_t r : w.rows) {
-    if (!(dem_force[r] >= 0) || !std::isfinite(dem_force[r]))
-      throw Error("input 'collisions': max_normal_force[" + std::to_string(r) + "] = " +
-                  format_short(dem_force[r]) + " N is outside the allowed range [0, inf) N");
-    double F = dem_force[r];
-    if (rebuild) {
-      const double v = collisions.f64("normal_velocity")[r];
-      const double m = collisions.f64("reduced_mass")[r], R = collisions.f64("effective_radius")[r];
-      if (!(v >= 0 && std::isfinite(v)) || !(m > 0 && std::isfinite(m)) ||
-          !(R > 0 && std::isfinite(R)))
-        throw Error("input 'collisions': row " + std::to_string(r) + ": normal_velocity " +
-                    format_short(v) + " m/s, reduced_mass " + format_short(m) +
-                    " kg, effective_radius " + format_short(R) +
-                    " m must be finite, >= 0, > 0, > 0");
-      // Johnson (1985) eqs 11.22-11.24: F_max of the real-material impact [N]
-      F = contact::hertz_impact(v, m, R, e_star).force;
-    }
     mean_dem += dem_force[r];
-    mean_used += F;
-    total += coating::host_host_patch_area(F, E, nu, D);
+    mean_used += peak.force[r];
+    total += coating::host_host_patch_area(peak.force[r], E, nu, D);
   }
   if (!(total > 0))
     throw Error("input 'collisions': the " + std::to_string(w.rows.size()) + " " + w.pair +
@@ -81,45 +99,29 @@ void run(RunContext& ctx) {
                 "infinite");
 
   const coating::PatchCount chosen = patch_count(ctx.params());
-  std::vector<std::string> count;
-  std::vector<std::int64_t> n;
-  std::vector<double> area, radius, surface, window, t, cov, t90, t99;
+  const double nrows = static_cast<double>(w.rows.size());
+  std::vector<TermsRow> rows;
   double chosen_time = 0;
   for (auto c : {coating::PatchCount::kOnce, coating::PatchCount::kBoth}) {
     const double tc = coating::area_coating_time(total, w.window, w.hosts, D, c);
     if (c == chosen) chosen_time = tc;
-    count.push_back(c == coating::PatchCount::kOnce ? "once" : "both");
-    n.push_back(static_cast<std::int64_t>(w.rows.size()));
-    area.push_back(total);
-    radius.push_back(std::sqrt(total / static_cast<double>(w.rows.size()) / std::numbers::pi));
-    surface.push_back(static_cast<double>(w.hosts) * std::numbers::pi * D * D);
-    window.push_back(w.window);
-    t.push_back(tc);
-    cov.push_back(coating::random_overlap_coverage(1.0));
-    t90.push_back(coating::time_to_coverage(0.90, tc));
-    t99.push_back(coating::time_to_coverage(0.99, tc));
+    rows.push_back({c == coating::PatchCount::kOnce ? "once" : "both",
+                    static_cast<std::int64_t>(w.rows.size()), total,
+                    std::sqrt(total / nrows / std::numbers::pi),
+                    static_cast<double>(w.hosts) * std::numbers::pi * D * D, w.window, tc,
+                    coating::random_overlap_coverage(1.0), coating::time_to_coverage(0.90, tc),
+                    coating::time_to_coverage(0.99, tc)});
   }
-  Table terms;
-  terms.add("count", count)
-      .add("collisions", "1", n)
-      .add("total_patch_area", "m^2", area)
-      .add("mean_patch_radius", "m", radius)
-      .add("host_surface", "m^2", surface)
-      .add("window", "s", window)
-      .add("coating_time", "s", t)
-      .add("coverage_at_coating_time", "1", cov)
-      .add("time_to_90", "s", t90)
-      .add("time_to_99", "s", t99);
+  Table terms = terms_rows().table(rows);
   terms.meta["inputs"] = describe(w, collisions.rows());
   terms.meta["default_count"] = ctx.params().string("patch_count");
   terms.meta["default_count_reason"] = kPatchCountReason;
-  const double nrows = static_cast<double>(w.rows.size());
   terms.meta["force_from"] = ctx.string("force_from");
   terms.meta["force"] =
-      rebuild ? "each collision's peak force rebuilt from normal_velocity, reduced_mass and "
-                "effective_radius by Hertz impact with E* " +
-                    format_short(e_star) + " Pa (Johnson 1985, eqs 11.22-11.24)"
-              : "max_normal_force of the collisions table, as the DEM computed it";
+      peak.e_star ? "each collision's peak force rebuilt from normal_velocity, reduced_mass "
+                    "and effective_radius by Hertz impact with E* " +
+                        format_short(*peak.e_star) + " Pa (Johnson 1985, eqs 11.22-11.24)"
+                  : "max_normal_force of the collisions table, as the DEM computed it";
   terms.meta["mean_dem_force"] = format_short(mean_dem / nrows);
   terms.meta["mean_force_used"] = format_short(mean_used / nrows);
   ctx.set_output("coating_time", Scalar{chosen_time, "s"});
@@ -153,7 +155,10 @@ Component contact_area_time() {
                           "reduced_mass, effective_radius for hertz_impact); meta window_duration, "
                           "count_<host>, host_radius when present")};
   c.outputs = {Port::scalar("coating_time", dim::time, "With the patch_count chosen"),
-               Port::table("terms", terms_schema(), "Both counts and the random-overlap times")};
+               Port::table("terms",
+                           terms_rows().schema("coating_area_terms",
+                                               "one row per way of counting the patches"),
+                           "Both counts and the random-overlap times")};
   c.run = run;
   return c;
 }

@@ -1,10 +1,10 @@
-// The real-material load of each DEM collision (issue 8; ERRATA I40, I41). A DEM with springs
-// softer than the real material (chosen for a longer time step) gives peak forces that scale as
-// the square root of its stiffness, so impact.guest_host can instead rebuild each collision's
-// peak force from its impact speed by Hertz impact theory with the colliding species' real
-// moduli (maic::contact::hertz_impact, Johnson 1985 sec. 11.4), which does not depend on the
-// DEM's stiffness at all. The collision's reduced mass and effective radius come from the
-// table's columns (dem.device writes them).
+// The real-material load of each DEM collision (issue 8; ERRATA I40, I41): impact.guest_host can
+// rebuild each collision's peak force from its impact speed by Hertz impact theory with the
+// colliding species' real moduli instead of taking the DEM's, whose softened springs make it
+// scale as the square root of their stiffness. The rebuilding is maic::contact's
+// (maic/contact/impact_forces.hpp, shared with coating.contact_area_time), the columns it reads
+// are checked by the collisions schema (maic/schemas/collisions.hpp); this adds the species'
+// materials, the means and the moduli for the bonds table's meta, and maic errors.
 #pragma once
 
 #include <map>

@@ -6,7 +6,9 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "maic/errors.hpp"
 #include "maic/table.hpp"
 #include "maic/table_rows.hpp"
 
@@ -55,6 +57,26 @@ inline const TableRows<CollisionBodies>& collision_body_rows() {
           .add("effective_radius", "m", "R* = R1 R2/(R1 + R2) (a wall: the particle's radius)",
                &CollisionBodies::effective_radius);
   return rows;
+}
+
+// The columns Hertz impact reads from a collisions table.
+struct HertzImpactColumns {
+  const std::vector<std::string>& pair;
+  const std::vector<double>& normal_velocity;
+  const std::vector<double>& reduced_mass;
+  const std::vector<double>& effective_radius;
+};
+
+// Throws maic::Error naming the input, the first column missing (or not float64) and what to do.
+inline HertzImpactColumns hertz_impact_columns(const Table& t) {
+  auto need = [&t](const char* name, const char* unit) -> const std::vector<double>& {
+    if (!t.has(name) || t.column(name).type() != ColumnType::Float64)
+      throw Error(std::string("input 'collisions': force_from: hertz_impact needs the column ") +
+                  name + " (float64, " + unit + "; dem.device writes it), or set force_from: dem");
+    return t.f64(name);
+  };
+  return {t.str("pair"), need("normal_velocity", "m/s"), need("reduced_mass", "kg"),
+          need("effective_radius", "m")};
 }
 
 }  // namespace maic::schemas

@@ -14,6 +14,7 @@
 #include "maic/contact/elastic.hpp"
 #include "maic/schemas/collisions.hpp"
 #include "maic/schemas/granular_state.hpp"
+#include "maic/table_rows.hpp"
 #include "maic/validity.hpp"
 #include "plugin/collision_window.hpp"
 #include "plugin/common.hpp"
@@ -23,24 +24,36 @@ namespace maic::coating_plugin {
 
 namespace {
 
-Schema terms_schema() {
-  return Schema{
-      "coating_kinetic_terms",
-      {
-          {"source", ColumnType::String, "1", "granular_state input or parameters"},
-          {"slabs", ColumnType::Int64, "1", "slabs with hosts"},
-          {"solid_fraction", ColumnType::Float64, "1", "host-weighted mean of all species"},
-          {"granular_temperature", ColumnType::Float64, "m^2/s^2", "host-weighted mean"},
-          {"g0", ColumnType::Float64, "1", "Carnahan-Starling contact value at that fraction"},
-          {"collision_frequency", ColumnType::Float64, "1/s", "host-host collisions per host"},
-          {"host_host_rate", ColumnType::Float64, "1/s", "host-host collisions per second"},
-          {"mean_patch_area", ColumnType::Float64, "m^2", "<pi a^2> of Maxwellian Hertz impacts"},
-          {"coating_time", ColumnType::Float64, "s", "host_surface / (k rate <pi a^2>)"},
-          {"dem_host_host", ColumnType::Int64, "1", "host-host rows of the collisions (-1: none)"},
-          {"kinetic_host_host", ColumnType::Float64, "1", "rate * window: the kinetic count"},
-          {"dem_over_kinetic", ColumnType::Float64, "1", "dem_host_host / kinetic_host_host"},
-      },
-      "one row"};
+// The one row: the rate, the patch and the DEM check.
+struct TermsRow {
+  std::string source;
+  std::int64_t slabs = 0;
+  double solid_fraction = 0, granular_temperature = 0, g0 = 0, collision_frequency = 0,
+         host_host_rate = 0, mean_patch_area = 0, coating_time = 0;
+  std::int64_t dem_host_host = 0;
+  double kinetic_host_host = 0, dem_over_kinetic = 0;
+};
+
+const TableRows<TermsRow>& terms_rows() {
+  using T = TermsRow;
+  static const TableRows<T> rows =
+      TableRows<T>()
+          .add("source", "1", "granular_state input or parameters", &T::source)
+          .add("slabs", "1", "slabs with hosts", &T::slabs)
+          .add("solid_fraction", "1", "host-weighted mean of all species", &T::solid_fraction)
+          .add("granular_temperature", "m^2/s^2", "host-weighted mean", &T::granular_temperature)
+          .add("g0", "1", "Carnahan-Starling contact value at that fraction", &T::g0)
+          .add("collision_frequency", "1/s", "host-host collisions per host",
+               &T::collision_frequency)
+          .add("host_host_rate", "1/s", "host-host collisions per second", &T::host_host_rate)
+          .add("mean_patch_area", "m^2", "<pi a^2> of Maxwellian Hertz impacts",
+               &T::mean_patch_area)
+          .add("coating_time", "s", "host_surface / (k rate <pi a^2>)", &T::coating_time)
+          .add("dem_host_host", "1", "host-host rows of the collisions (-1: none)",
+               &T::dem_host_host)
+          .add("kinetic_host_host", "1", "rate * window: the kinetic count", &T::kinetic_host_host)
+          .add("dem_over_kinetic", "1", "dem_host_host / kinetic_host_host", &T::dem_over_kinetic);
+  return rows;
 }
 
 struct Bed {
@@ -146,19 +159,10 @@ void run(RunContext& ctx) {
 
   const std::int64_t dem = w ? static_cast<std::int64_t>(w->rows.size()) : -1;
   const double expected = w ? total_rate * w->window : NAN;
-  Table terms;
-  terms.add("source", std::vector<std::string>{bed.source})
-      .add("slabs", "1", std::vector<std::int64_t>{static_cast<std::int64_t>(bed.slabs.size())})
-      .add("solid_fraction", "1", std::vector<double>{phi_mean})
-      .add("granular_temperature", "m^2/s^2", std::vector<double>{T_mean})
-      .add("g0", "1", std::vector<double>{coating::carnahan_starling_g0(phi_mean)})
-      .add("collision_frequency", "1/s", std::vector<double>{per_host})
-      .add("host_host_rate", "1/s", std::vector<double>{total_rate})
-      .add("mean_patch_area", "m^2", std::vector<double>{area})
-      .add("coating_time", "s", std::vector<double>{t})
-      .add("dem_host_host", "1", std::vector<std::int64_t>{dem})
-      .add("kinetic_host_host", "1", std::vector<double>{expected})
-      .add("dem_over_kinetic", "1", std::vector<double>{w ? dem / expected : NAN});
+  Table terms =
+      terms_rows().table({{bed.source, static_cast<std::int64_t>(bed.slabs.size()), phi_mean,
+                           T_mean, coating::carnahan_starling_g0(phi_mean), per_host, total_rate,
+                           area, t, dem, expected, w ? dem / expected : NAN}});
   if (w) terms.meta["inputs"] = describe(*w, ctx.table("collisions").rows());
   terms.meta["patch_count"] = p.string("patch_count");
   ctx.set_output("coating_time", Scalar{t, "s"});
@@ -204,7 +208,8 @@ Component kinetic_time() {
   c.inputs[0].is_optional = true;
   c.inputs[1].is_optional = true;
   c.outputs = {Port::scalar("coating_time", dim::time, "Kinetic-theory coating time"),
-               Port::table("terms", terms_schema(), "The rate, the patch and the DEM check")};
+               Port::table("terms", terms_rows().schema("coating_kinetic_terms", "one row"),
+                           "The rate, the patch and the DEM check")};
   c.run = run;
   return c;
 }

@@ -13,6 +13,7 @@
 #include "engine/transfer.hpp"
 #include "maic/schemas/collisions.hpp"
 #include "maic/schemas/critical_velocity.hpp"
+#include "maic/table_rows.hpp"
 #include "maic/validity.hpp"
 #include "plugin/collision_window.hpp"
 #include "plugin/common.hpp"
@@ -23,37 +24,48 @@ namespace maic::coating_plugin {
 
 namespace {
 
-Schema quality_schema() {
-  return Schema{"coating_quality",
-                {
-                    {"t", ColumnType::Float64, "s", "process time"},
-                    {"Q", ColumnType::Float64, "1", "coating quality with N (thesis eq 4.50)"},
-                    {"N", ColumnType::Float64, "1", "guest sites per host used for Q"},
-                    {"P_t", ColumnType::Float64, "1", "transfer probability per collision"},
-                    {"gamma_t", ColumnType::Float64, "1/s", "host-host collisions per host per s"},
-                    {"Q_hex", ColumnType::Float64, "1", "Q with N = N_hex (the slowest)"},
-                    {"Q_rnd", ColumnType::Float64, "1", "Q with N = N_rnd (the fastest)"},
-                },
-                "one row per requested time"};
+// One row per requested time.
+struct QualityRow {
+  double t = 0, Q = 0, N = 0, P_t = 0, gamma_t = 0, Q_hex = 0, Q_rnd = 0;
+};
+
+const TableRows<QualityRow>& quality_rows() {
+  static const TableRows<QualityRow> rows =
+      TableRows<QualityRow>()
+          .add("t", "s", "process time", &QualityRow::t)
+          .add("Q", "1", "coating quality with N (thesis eq 4.50)", &QualityRow::Q)
+          .add("N", "1", "guest sites per host used for Q", &QualityRow::N)
+          .add("P_t", "1", "transfer probability per collision", &QualityRow::P_t)
+          .add("gamma_t", "1/s", "host-host collisions per host per s", &QualityRow::gamma_t)
+          .add("Q_hex", "1", "Q with N = N_hex (the slowest)", &QualityRow::Q_hex)
+          .add("Q_rnd", "1", "Q with N = N_rnd (the fastest)", &QualityRow::Q_rnd);
+  return rows;
 }
 
-Schema transfer_schema() {
-  return Schema{
-      "coating_transfer",
-      {
-          {"mode", ColumnType::String, "1", "model (bonds + v_crit) or constant"},
-          {"theory", ColumnType::String, "1", "bonded_<theory> column used (model)"},
-          {"collisions", ColumnType::Int64, "1", "rows of the bonds table (model)"},
-          {"bonded", ColumnType::Int64, "1", "of which bonded by the adhesion model"},
-          {"too_fast", ColumnType::Float64, "1", "bonded but expected faster than v_crit"},
-          {"transferred", ColumnType::Float64, "1", "bonded and expected to stick"},
-          {"P_t", ColumnType::Float64, "1", "transfer probability"},
-          {"v_crit_min", ColumnType::Float64, "m/s", "lowest critical velocity used (NaN: none)"},
-          {"v_crit_max", ColumnType::Float64, "m/s", "highest critical velocity used"},
-          {"N_hex", ColumnType::Float64, "1", "hexagonal guest sites (eq 4.48)"},
-          {"N_rnd", ColumnType::Float64, "1", "random guest sites (eq 4.49)"},
-      },
-      "one row: how P_t and N were obtained"};
+// The one row: how P_t and N were obtained.
+struct TransferRow {
+  std::string mode, theory;
+  std::int64_t collisions = 0, bonded = 0;
+  double too_fast = 0, transferred = 0, P_t = 0, v_crit_min = 0, v_crit_max = 0, N_hex = 0,
+         N_rnd = 0;
+};
+
+const TableRows<TransferRow>& transfer_rows() {
+  static const TableRows<TransferRow> rows =
+      TableRows<TransferRow>()
+          .add("mode", "1", "model (bonds + v_crit) or constant", &TransferRow::mode)
+          .add("theory", "1", "bonded_<theory> column used (model)", &TransferRow::theory)
+          .add("collisions", "1", "rows of the bonds table (model)", &TransferRow::collisions)
+          .add("bonded", "1", "of which bonded by the adhesion model", &TransferRow::bonded)
+          .add("too_fast", "1", "bonded but expected faster than v_crit", &TransferRow::too_fast)
+          .add("transferred", "1", "bonded and expected to stick", &TransferRow::transferred)
+          .add("P_t", "1", "transfer probability", &TransferRow::P_t)
+          .add("v_crit_min", "m/s", "lowest critical velocity used (NaN: none)",
+               &TransferRow::v_crit_min)
+          .add("v_crit_max", "m/s", "highest critical velocity used", &TransferRow::v_crit_max)
+          .add("N_hex", "1", "hexagonal guest sites (eq 4.48)", &TransferRow::N_hex)
+          .add("N_rnd", "1", "random guest sites (eq 4.49)", &TransferRow::N_rnd);
+  return rows;
 }
 
 struct TransferResult {
@@ -127,42 +139,22 @@ void run(RunContext& ctx) {
   const TransferResult tr = transfer(ctx);
   const double P = tr.t.probability;
 
-  std::vector<double> t = time_list(ctx.value("times"), "times");
-  std::vector<double> Q, Ns, Ps, gs, Qh, Qr;
-  for (double ti : t) {
-    Q.push_back(coating::alonso_quality(P, gamma, ti, N));
-    Ns.push_back(N);
-    Ps.push_back(P);
-    gs.push_back(gamma);
-    Qh.push_back(coating::alonso_quality(P, gamma, ti, hex));
-    Qr.push_back(coating::alonso_quality(P, gamma, ti, rnd));
-  }
-  Table quality;
-  quality.add("t", "s", t)
-      .add("Q", "1", Q)
-      .add("N", "1", Ns)
-      .add("P_t", "1", Ps)
-      .add("gamma_t", "1/s", gs)
-      .add("Q_hex", "1", Qh)
-      .add("Q_rnd", "1", Qr);
+  std::vector<QualityRow> rows;
+  for (double ti : time_list(ctx.value("times"), "times"))
+    rows.push_back({ti, coating::alonso_quality(P, gamma, ti, N), N, P, gamma,
+                    coating::alonso_quality(P, gamma, ti, hex),
+                    coating::alonso_quality(P, gamma, ti, rnd)});
+  Table quality = quality_rows().table(rows);
   quality.meta["inputs"] = describe(w, collisions.rows());
   quality.meta["gamma_t"] =
       "2 n_hh / (hosts * window): collisions per host per second (docs/errata.md I38)";
   quality.meta["sites"] =
       sites + " (N_hex " + format_short(hex) + ", N_rnd " + format_short(rnd) + ")";
 
-  Table info;
-  info.add("mode", std::vector<std::string>{tr.mode})
-      .add("theory", std::vector<std::string>{tr.theory})
-      .add("collisions", "1", std::vector<std::int64_t>{static_cast<std::int64_t>(tr.t.collisions)})
-      .add("bonded", "1", std::vector<std::int64_t>{static_cast<std::int64_t>(tr.t.bonded)})
-      .add("too_fast", "1", std::vector<double>{tr.t.too_fast})
-      .add("transferred", "1", std::vector<double>{tr.t.transferred})
-      .add("P_t", "1", std::vector<double>{P})
-      .add("v_crit_min", "m/s", std::vector<double>{tr.vmin})
-      .add("v_crit_max", "m/s", std::vector<double>{tr.vmax})
-      .add("N_hex", "1", std::vector<double>{hex})
-      .add("N_rnd", "1", std::vector<double>{rnd});
+  Table info =
+      transfer_rows().table({{tr.mode, tr.theory, static_cast<std::int64_t>(tr.t.collisions),
+                              static_cast<std::int64_t>(tr.t.bonded), tr.t.too_fast,
+                              tr.t.transferred, P, tr.vmin, tr.vmax, hex, rnd}});
   for (const auto& [q, msg] : tr.ranges) info.meta["out_of_range:" + q] = msg;
   info.meta["rule"] =
       "model: a bonds row transfers when bonded_<theory> = 1, weighted by the fraction of the "
@@ -244,8 +236,13 @@ Component alonso_quality() {
   };
   c.inputs[1].is_optional = true;
   c.inputs[2].is_optional = true;
-  c.outputs = {Port::table("quality", quality_schema(), "Q at each requested time"),
-               Port::table("transfer", transfer_schema(), "How P_t and N were obtained")};
+  c.outputs = {
+      Port::table("quality", quality_rows().schema("coating_quality", "one row per requested time"),
+                  "Q at each requested time"),
+      Port::table(
+          "transfer",
+          transfer_rows().schema("coating_transfer", "one row: how P_t and N were obtained"),
+          "How P_t and N were obtained")};
   c.validate = validate;
   c.advise = advise;
   c.run = run;

@@ -28,7 +28,9 @@ namespace {
 using namespace maic;
 using md_plugin::adhesion_table;
 using md_plugin::critical_velocity_table;
+using md_plugin::history_schema;
 using md_plugin::history_table;
+using md_plugin::outcome_schema;
 using md_plugin::outcome_table;
 using md_plugin::runs_table;
 
@@ -308,32 +310,6 @@ void run_collision(RunContext& ctx) {
   ctx.set_output("history", std::move(hist));
   ctx.set_output("outcome", std::move(out));
   ctx.set_output("adhesion", std::move(adh));
-}
-
-Schema history_schema() {
-  return Schema{"md_history",
-                {{"time", ColumnType::Float64, "s", ""},
-                 {"separation", ColumnType::Float64, "m", ""},
-                 {"relative_velocity", ColumnType::Float64, "m/s", ""},
-                 {"temperature_1", ColumnType::Float64, "K", ""},
-                 {"temperature_2", ColumnType::Float64, "K", ""},
-                 {"potential_energy", ColumnType::Float64, "J", ""},
-                 {"kinetic_energy", ColumnType::Float64, "J", ""},
-                 {"total_energy", ColumnType::Float64, "J", ""},
-                 {"exchanged", ColumnType::Int64, "1", ""},
-                 {"neck_diameter", ColumnType::Float64, "m", ""}},
-                "observables of a two-particle collision"};
-}
-
-Schema outcome_schema() {
-  return Schema{"md_outcome",
-                {{"outcome", ColumnType::String, "1", ""},
-                 {"final_relative_velocity", ColumnType::Float64, "m/s", ""},
-                 {"restitution", ColumnType::Float64, "1", ""},
-                 {"contact_time", ColumnType::Float64, "s", ""},
-                 {"evaporated", ColumnType::Int64, "1", ""},
-                 {"diameter", ColumnType::Float64, "m", ""}},
-                "outcome of a two-particle collision"};
 }
 
 Component collision() {

@@ -7,6 +7,9 @@
 #include <sstream>
 #include <vector>
 
+#include "maic/schemas/critical_velocity.hpp"
+#include "maic/table_rows.hpp"
+
 namespace maic::md_plugin {
 
 using K = md::Units::Kind;
@@ -37,40 +40,88 @@ std::string outcome_criterion() {
          "the cutoff) are counted separately and never decide the outcome";
 }
 
+namespace {
+
+// |V2 - V1| [the observation's units]
+double speed(const md::Observation& o) {
+  return std::sqrt(o.vrel[0] * o.vrel[0] + o.vrel[1] * o.vrel[1] + o.vrel[2] * o.vrel[2]);
+}
+
+// The columns of the history, from an observation in SI (md::to_si).
+const TableRows<md::Observation>& history_rows() {
+  using O = md::Observation;
+  static const TableRows<O> rows =
+      TableRows<O>()
+          .add("time", "s", "sample time", &O::time)
+          .add("separation", "m", "|R2 - R1| of the centres of mass", &O::distance)
+          .add("relative_velocity", "m/s", "|V2 - V1|", speed)
+          .add("temperature_1", "K", "2 KE_int/(3N - 3) k_B of particle 1",
+               [](const O& o) { return o.temperature[0]; })
+          .add("temperature_2", "K", "the same of particle 2",
+               [](const O& o) { return o.temperature[1]; })
+          .add("potential_energy", "J", "LJ energy of the pair", &O::potential)
+          .add("kinetic_energy", "J", "kinetic energy of the pair", &O::kinetic)
+          .add("total_energy", "J", "potential + kinetic", &O::total)
+          .add("exchanged", "1",
+               "atoms with most of their 1.5-sigma neighbours in the other particle", &O::exchanged)
+          .add("neck_diameter", "m", "twice the contact atoms' largest distance from the neck axis",
+               &O::neck_diameter)
+          .add("force_x", "N", "x force on particle 1 from particle 2 (> 0: attraction)",
+               [](const O& o) { return o.force12[0]; })
+          .add("relative_velocity_x", "m/s", "V2x - V1x (initially -velocity)",
+               [](const O& o) { return o.vrel[0]; })
+          .add("evaporated", "1", "atoms with no atom within the cutoff", &O::evaporated);
+  return rows;
+}
+
+struct OutcomeRow {
+  std::string outcome;
+  double final_relative_velocity = 0, restitution = 0, contact_time = 0;
+  std::int64_t evaporated = 0;
+  double diameter = 0, final_relative_velocity_x = 0, diameter_2 = 0;
+  std::int64_t steps = 0, approach_steps = 0, extensions = 0;
+  std::string reason;
+};
+
+const TableRows<OutcomeRow>& outcome_rows() {
+  using O = OutcomeRow;
+  static const TableRows<O> rows =
+      TableRows<O>()
+          .add("outcome", "1", "stick, bounce, pass, fragment, undecided or no_contact",
+               &O::outcome)
+          .add("final_relative_velocity", "m/s", "|V2 - V1| at the last sample",
+               &O::final_relative_velocity)
+          .add("restitution", "1", "its ratio to the initial |V2 - V1| (NaN from rest)",
+               &O::restitution)
+          .add("contact_time", "s", "first to last sample with the particles connected",
+               &O::contact_time)
+          .add("evaporated", "1", "evaporated atoms at the last sample", &O::evaporated)
+          .add("diameter", "m", "particle 1's D = 2 R_max + sigma", &O::diameter)
+          .add("final_relative_velocity_x", "m/s", "V2x - V1x at the last sample",
+               &O::final_relative_velocity_x)
+          .add("diameter_2", "m", "particle 2's D", &O::diameter_2)
+          .add("steps", "1", "steps run", &O::steps)
+          .add("approach_steps", "1", "free-flight steps before the judged run", &O::approach_steps)
+          .add("extensions", "1", "extensions of the run", &O::extensions)
+          .add("reason", "1", "why the outcome was decided", &O::reason);
+  return rows;
+}
+
+}  // namespace
+
+Schema history_schema() {
+  return history_rows().schema("md_history", "observables of a two-particle collision");
+}
+
+Schema outcome_schema() {
+  return outcome_rows().schema("md_outcome", "outcome of a two-particle collision");
+}
+
 Table history_table(const md::CollisionResult& r, const md::Units& u) {
-  const std::size_t n = r.observations.size();
-  std::vector<double> t(n), s(n), v(n), vx(n), t1(n), t2(n), pe(n), ke(n), te(n), neck(n), fx(n);
-  std::vector<std::int64_t> ex(n), ev(n);
-  for (std::size_t k = 0; k < n; ++k) {
-    const md::Observation o = md::to_si(r.observations[k], u);
-    t[k] = o.time;
-    s[k] = o.distance;
-    v[k] = std::sqrt(o.vrel[0] * o.vrel[0] + o.vrel[1] * o.vrel[1] + o.vrel[2] * o.vrel[2]);
-    vx[k] = o.vrel[0];
-    t1[k] = o.temperature[0];
-    t2[k] = o.temperature[1];
-    pe[k] = o.potential;
-    ke[k] = o.kinetic;
-    te[k] = o.total;
-    ex[k] = o.exchanged;
-    neck[k] = o.neck_diameter;
-    fx[k] = o.force12[0];
-    ev[k] = o.evaporated;
-  }
-  Table tab;
-  tab.add("time", "s", t)
-      .add("separation", "m", s)
-      .add("relative_velocity", "m/s", v)
-      .add("temperature_1", "K", t1)
-      .add("temperature_2", "K", t2)
-      .add("potential_energy", "J", pe)
-      .add("kinetic_energy", "J", ke)
-      .add("total_energy", "J", te)
-      .add("exchanged", "1", ex)
-      .add("neck_diameter", "m", neck)
-      .add("force_x", "N", fx)
-      .add("relative_velocity_x", "m/s", vx)
-      .add("evaporated", "1", ev);
+  std::vector<md::Observation> rows;
+  rows.reserve(r.observations.size());
+  for (const md::Observation& o : r.observations) rows.push_back(md::to_si(o, u));
+  Table tab = history_rows().table(rows);
   tab.meta["columns"] =
       "separation: |R2 - R1| of the centres of mass; relative_velocity: |V2 - V1|; "
       "relative_velocity_x: V2x - V1x (initially -velocity); force_x: x component of the LJ force "
@@ -82,9 +133,6 @@ Table history_table(const md::CollisionResult& r, const md::Units& u) {
 }
 
 Table outcome_table(const md::CollisionResult& r, const md::PairSystem& sys, const md::Units& u) {
-  const auto speed = [](const md::Observation& o) {
-    return std::sqrt(o.vrel[0] * o.vrel[0] + o.vrel[1] * o.vrel[1] + o.vrel[2] * o.vrel[2]);
-  };
   const md::Observation& first = r.observations.front();
   const md::Observation& last = r.observations.back();
   const double v0 = speed(first), v1 = speed(last);
@@ -95,21 +143,11 @@ Table outcome_table(const md::CollisionResult& r, const md::PairSystem& sys, con
       t_off = o.time;
     }
   const double contact = t_on < 0 ? 0.0 : t_off - t_on;
-  Table tab;
-  tab.add("outcome", std::vector<std::string>{md::to_string(r.outcome)})
-      .add("final_relative_velocity", "m/s", std::vector<double>{u.to_si(v1, K::Velocity)})
-      .add("restitution", "1",
-           std::vector<double>{v0 > 0 ? v1 / v0 : std::numeric_limits<double>::quiet_NaN()})
-      .add("contact_time", "s", std::vector<double>{u.to_si(contact, K::Time)})
-      .add("evaporated", "1", std::vector<std::int64_t>{last.evaporated})
-      .add("diameter", "m", std::vector<double>{u.to_si(sys.d1, K::Length)})
-      .add("final_relative_velocity_x", "m/s",
-           std::vector<double>{u.to_si(last.vrel[0], K::Velocity)})
-      .add("diameter_2", "m", std::vector<double>{u.to_si(sys.d2, K::Length)})
-      .add("steps", "1", std::vector<std::int64_t>{r.steps})
-      .add("approach_steps", "1", std::vector<std::int64_t>{r.approach_steps})
-      .add("extensions", "1", std::vector<std::int64_t>{r.extensions})
-      .add("reason", std::vector<std::string>{r.reason});
+  Table tab = outcome_rows().table(
+      {{md::to_string(r.outcome), u.to_si(v1, K::Velocity),
+        v0 > 0 ? v1 / v0 : std::numeric_limits<double>::quiet_NaN(), u.to_si(contact, K::Time),
+        last.evaporated, u.to_si(sys.d1, K::Length), u.to_si(last.vrel[0], K::Velocity),
+        u.to_si(sys.d2, K::Length), r.steps, r.approach_steps, r.extensions, r.reason}});
   tab.meta["criterion"] = outcome_criterion();
   tab.meta["columns"] =
       "final_relative_velocity: |V2 - V1| at the last sample; restitution: its ratio to the "
@@ -174,6 +212,25 @@ Table adhesion_table(const md::CollisionResult& r, long window_steps, const md::
   return tab;
 }
 
+namespace {
+
+// md.critical_velocity's row: the shared columns, then the seeds' spread and the runs.
+struct CriticalRow : schemas::CriticalVelocity {
+  double v_spread = 0;
+  std::int64_t runs = 0;
+};
+
+const TableRows<CriticalRow>& critical_rows() {
+  static const TableRows<CriticalRow> rows =
+      TableRows<CriticalRow>()
+          .add(schemas::critical_velocity_rows())
+          .add("v_spread", "m/s", "max - min of the seeds' v_crit", &CriticalRow::v_spread)
+          .add("runs", "1", "collision runs, all seeds", &CriticalRow::runs);
+  return rows;
+}
+
+}  // namespace
+
 Table critical_velocity_table(const md::CriticalVelocityResult& r,
                               const md::CriticalVelocitySpec& s, double offset, double angle) {
   double lo = 1e300, hi = 0.0;
@@ -193,17 +250,10 @@ Table critical_velocity_table(const md::CriticalVelocityResult& r,
       if (e.v_nonstick_si > 0) hi = hi > 0 ? std::min(hi, e.v_nonstick_si) : e.v_nonstick_si;
     }
   }
-  Table tab;
-  tab.add("epsilon", "J", std::vector<double>{s.units.epsilon})
-      .add("molecules", "1", std::vector<std::int64_t>{s.molecules})
-      .add("diameter", "m", std::vector<double>{r.diameter_si})
-      .add("offset", "1", std::vector<double>{offset})
-      .add("angle", "1", std::vector<double>{angle})
-      .add("v_crit", "m/s", std::vector<double>{v_crit})
-      .add("v_stick", "m/s", std::vector<double>{lo})
-      .add("v_nonstick", "m/s", std::vector<double>{hi})
-      .add("v_spread", "m/s", std::vector<double>{r.max_si - r.min_si})
-      .add("runs", "1", std::vector<std::int64_t>{r.runs});
+  Table tab = critical_rows().table(
+      {{{s.units.epsilon, s.molecules, r.diameter_si, offset, angle, v_crit, lo, hi},
+        r.max_si - r.min_si,
+        r.runs}});
   tab.meta["schema"] = "critical_velocity";
   tab.meta["columns"] =
       "v_crit: mean over the bracketed seeds of each seed's bisection midpoint; v_stick: the "

@@ -10,13 +10,14 @@
 namespace maic::md_plugin {
 
 // history: one row per regular sample (time, separation, relative_velocity, temperature_1,
-// temperature_2, potential_energy, kinetic_energy, total_energy, exchanged, neck_diameter, plus
-// force_x, relative_velocity_x, evaporated).
+// temperature_2, potential_energy, kinetic_energy, total_energy, exchanged, neck_diameter,
+// force_x, relative_velocity_x, evaporated); the schema and the table from one list of columns.
+Schema history_schema();
 Table history_table(const md::CollisionResult& r, const md::Units& u);
 
 // outcome: one row (outcome, final_relative_velocity, restitution, contact_time, evaporated,
-// diameter, plus final_relative_velocity_x, diameter_2, steps, approach_steps, extensions,
-// reason).
+// diameter, final_relative_velocity_x, diameter_2, steps, approach_steps, extensions, reason).
+Schema outcome_schema();
 Table outcome_table(const md::CollisionResult& r, const md::PairSystem& sys, const md::Units& u);
 
 // adhesion: one row, the measured neck (last sample, mean over the last window_steps) next to

@@ -66,10 +66,12 @@ void BM_GuestHost(benchmark::State& state) {
   const auto n = static_cast<std::size_t>(state.range(0));
   // Built once: copying a million-row table (with its strings) is not the component's cost.
   const std::map<std::string, maic::Datum> inputs = {{"collisions", synthetic_collisions(n)}};
-  // The synthetic forces are the loads: the table has no reduced_mass or effective_radius for the
-  // default force_from: hertz_impact.
+  // The synthetic forces are the loads (the table has no reduced_mass or effective_radius for the
+  // default force_from: hertz_impact), each on one guest: 10^6 guests, not one per collision at
+  // each of the default load sharing's 17 coverage levels.
   const maic::Value::Map params = {{"formulas", state.range(1) ? "thesis" : "corrected"},
-                                   {"force_from", "dem"}};
+                                   {"force_from", "dem"},
+                                   {"load_sharing", "single"}};
   std::size_t rows = 0;
   for (auto _ : state) {
     auto out = maic::invoke(guest_host(), params, inputs);

@@ -71,10 +71,7 @@ void check_record(const ParamSpec& spec, const Value& v, const std::string& path
     if (fv && !fv->is_null()) {
       check_value(f, *fv, path + "." + f.name, context);
     } else if (required_now(f, context)) {
-      const std::string when = f.required()
-                                   ? ""
-                                   : fmt::format(", required when {} is {}", f.required_when_param,
-                                                 f.required_when_word);
+      const std::string when = f.required() ? "" : ", required " + condition_text(f);
       throw InputError(v.where(), fmt::format("{}: missing key '{}' ({}{}): {}", path, f.name,
                                               field_summary(f), when, f.doc));
     }

@@ -60,8 +60,14 @@ struct Outcome {
 };
 
 // The node's params from YAML text, resolved as `maic validate` resolves them.
-Outcome resolve(const std::string& yaml) {
+// One instance: a Record keeps a reference to its declaration.
+const Component& the_component() {
   static const Component c = component();
+  return c;
+}
+
+Outcome resolve(const std::string& yaml) {
+  const Component& c = the_component();
   Outcome o;
   const Value given = parse_yaml_text(yaml, "wf.yaml");
   o.params = resolve_params(c, given.as_map(), given.where(), o.diag);
@@ -80,7 +86,7 @@ TEST(Structures, AValidListIsReadInSiWithTheDeclaredDefaults) {
       "{name: b, count: 0, radius: 2 mm, restitution: 0.5, stiffness: 1 kN/m}]\n"
       "pairs: {a-b: {friction: 0.2}, a-a: {}}\n");
   ASSERT_TRUE(o.diag.ok()) << o.first_error();
-  const ParamSpec& spec = component().params[1];
+  const ParamSpec& spec = the_component().params[1];
   const std::vector<Record> items = records(spec, o.params.value("species"));
   ASSERT_EQ(items.size(), 2u);
   EXPECT_EQ(items[0].path(), "species[0]");
@@ -89,14 +95,14 @@ TEST(Structures, AValidListIsReadInSiWithTheDeclaredDefaults) {
   EXPECT_FALSE(items[0].has("restitution"));
   EXPECT_DOUBLE_EQ(items[1].real("stiffness"), 1000.0);
   EXPECT_EQ(items[1].integer("count"), 0);
-  const std::vector<Record> pairs = records(component().params[2], o.params.value("pairs"));
+  const std::vector<Record> pairs = records(the_component().params[2], o.params.value("pairs"));
   ASSERT_EQ(pairs.size(), 2u);
   EXPECT_EQ(pairs[0].key(), "a-b");
   EXPECT_EQ(pairs[1].path(), "pairs.a-a");
   EXPECT_DOUBLE_EQ(pairs[0].real_or("friction", 7.0), 0.2);
   EXPECT_DOUBLE_EQ(pairs[1].real_or("friction", 7.0), 7.0);  // optional, absent: the fallback
   EXPECT_THROW(pairs[1].real("friction"), std::logic_error);
-  const Record box(component().params[3], o.params.value("box"), "box");
+  const Record box(the_component().params[3], o.params.value("box"), "box");
   EXPECT_DOUBLE_EQ(box.real("x"), 0.01);  // the default record
   EXPECT_EQ(o.params.choice("model", models()), Model::Springs);
   EXPECT_THROW(items[0].real("mass"), std::logic_error);  // not declared: a programming error

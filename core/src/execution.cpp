@@ -215,7 +215,7 @@ Execution::TaskResult Execution::run_or_reuse(Task& task) {
   res.error = std::move(o.error);
   if (!res.error.empty()) return res;
   res.outputs.insert(o.outputs.begin(), o.outputs.end());
-  if (cacheable) {  // the warnings of the run travel with the entry
+  if (cacheable && cache_.enabled()) {  // the warnings of the run travel with the entry
     h5::DatumMap entry = res.outputs;
     if (!res.warnings.empty()) entry[kWarningsEntry] = Table().add("warning", res.warnings);
     if (std::string why = cache_.store(task.key, entry); !why.empty()) {

@@ -207,9 +207,10 @@ TEST(Run, RerunReusesTheCacheAndAnEditRerunsOnlyDescendants) {
   EXPECT_NE(fourth.out.find("[total] done"), std::string::npos);
   EXPECT_NE(fourth.out.find("[doubled] done"), std::string::npos);
 
-  // --no-cache runs everything.
+  // --no-cache runs everything, and says nothing of outputs it was asked not to store.
   Result fifth = maic(cmd + " --no-cache");
   EXPECT_EQ(fifth.out.find("reused"), std::string::npos) << fifth.out;
+  EXPECT_EQ(fifth.out.find("not stored in the cache"), std::string::npos) << fifth.out;
 }
 
 TEST(Run, ConcurrentNodesShareTheThreadBudget) {

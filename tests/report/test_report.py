@@ -297,7 +297,7 @@ def step_page(a):
         check(shown.get(node, []) == distinct_warnings(node, ws),
               f"{node}: warnings on the page {shown.get(node)} != the file's, each distinct one "
               f"once: {distinct_warnings(node, ws)}")
-    # the swept nodes' instances repeat a warning (the cache is off): shown once, counted
+    # the swept nodes' instances repeat a warning: shown once, counted
     check(any("(× 2)" in w for ws in shown.values() for w in ws),
           f"no repeated warning shown with its count: {shown}")
     _check_seeds(root, node_seeds)

@@ -39,7 +39,14 @@ TEST(ImpactForces, EachSelectedRowIsAHertzImpactWithItsPairsModulus) {
   ASSERT_EQ(f.force.size(), 4u);
   const double e_hh = reduced_modulus(3.3e9, 0.5, 3.3e9, 0.5);
   const double e_mh = reduced_modulus(160e9, 0.24, 3.3e9, 0.5);
+  // by hand, independent of the library: 1/E* = 2 (1 - 0.5^2) / 3.3 GPa (a (1 - nu) slip gives
+  // 3.3 GPa); Johnson (1985) eqs 11.22-11.23: delta = (15 m v^2 / (16 E* sqrt R))^(2/5),
+  // F = 4/3 E* sqrt(R) delta^(3/2)
+  EXPECT_DOUBLE_EQ(e_hh, 2.2e9);
+  const double delta = std::pow(15.0 * 2e-9 * 0.01 / (16.0 * 2.2e9 * std::sqrt(5e-5)), 0.4);
+  const double f0 = 4.0 / 3.0 * 2.2e9 * std::sqrt(5e-5) * std::pow(delta, 1.5);
   EXPECT_EQ(f.force[0], hertz_impact(0.1, 2e-9, 5e-5, e_hh).force);
+  EXPECT_NEAR(f.force[0], f0, 1e-12 * f0);
   EXPECT_EQ(f.force[1], hertz_impact(0.3, 3e-9, 8e-5, e_mh).force);
   EXPECT_EQ(f.force[2], hertz_impact(0.2, 2e-9, 5e-5, e_hh).force);
   EXPECT_EQ(f.force[3], 0.0);  // not selected: no material needed

@@ -3,7 +3,8 @@
 //   maic_bench_md spheres R SHIFT NSTEPS   two fcc(0.8442) spheres of radius R lattice units,
 //                                          centres SHIFT apart, sphere 2 at vx = -0.5
 //   maic_bench_md bulk N NSTEPS            periodic N^3-cell fcc(0.8442) block, T* = 3.0
-// Threads: OMP_NUM_THREADS. Prints one line: atoms steps seconds us/atom-step builds dE/E.
+// Threads: OMP_NUM_THREADS. Kernel: MAIC_MD_KERNEL = auto (default) | atom | cluster | avx2
+// (core.hpp). Prints one line: atoms steps seconds us/atom-step builds pairs kernel dE/E.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   const double basis[4][3] = {{0, 0, 0}, {0, .5, .5}, {.5, 0, .5}, {.5, .5, 0}};
   std::vector<double> pos, vel;
   MDParams md;
+  if (const char* k = std::getenv("MAIC_MD_KERNEL")) md.kernel = parse_kernel(k);
   long nsteps = 0;
   if (mode == "spheres" && argc >= 5) {
     const double R = std::atof(argv[2]);
@@ -75,11 +77,12 @@ int main(int argc, char** argv) {
   sim.run(nsteps);
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double e1 = sim.potential_energy() + sim.kinetic_energy();
-  const double pairs = static_cast<double>(sim.neighbor_list().pair_count());
+  const double pairs = static_cast<double>(sim.pairs_evaluated());
   std::printf(
       "atoms %d steps %ld threads %d seconds %.4f us_per_atom_step %.4f builds %ld "
-      "neighbors_per_atom %.2f dE/E %.2e\n",
+      "pairs_per_atom %.2f kernel %s dE/E %.2e\n",
       sim.size(), nsteps, sim.threads(), sec, 1e6 * sec / (double(sim.size()) * nsteps),
-      sim.list_builds() - b0, 2.0 * pairs / sim.size(), (e1 - e0) / std::abs(e0));
+      sim.list_builds() - b0, pairs / sim.size(), maic::md::kernel_name(sim.kernel()),
+      (e1 - e0) / std::abs(e0));
   return 0;
 }

@@ -230,35 +230,29 @@ void observe_pairs(const Simulation& sim, int n1, BondGraph& g, Observation& o) 
   const double rc2 = sim.lj().rc2;
   // the cross pairs' force as the integrator sees it (core.hpp, "Cross interaction")
   const double e12 = sim.params().split == n1 ? sim.params().epsilon_12 : 1.0;
-  const NeighborList& nl = sim.neighbor_list();
-  for (const auto& c : nl.chunks())
-    for (int i = c.i0; i < c.i1; ++i)
-      for (int k = c.start[i - c.i0]; k < c.start[i - c.i0 + 1]; ++k) {
-        const std::uint32_t code = c.nbr[k];
-        const int j = static_cast<int>(code & NeighborList::kIndexMask);
-        const double* sh = nl.shift(static_cast<int>(code >> NeighborList::kImageShift));
-        const double d[3] = {x[3 * i] - x[3 * j] - sh[0], x[3 * i + 1] - x[3 * j + 1] - sh[1],
-                             x[3 * i + 2] - x[3 * j + 2] - sh[2]};
-        const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-        if (r2 >= rc2) continue;
-        g.has_rc[i] = g.has_rc[j] = 1;
-        const bool cross = (i < n1) != (j < n1);
-        if (cross) {
-          const double sr2 = 1.0 / r2, sr6 = sr2 * sr2 * sr2;
-          const double fr = e12 * 24.0 * sr6 * (2.0 * sr6 - 1.0) * sr2;
-          const double sign = i < n1 ? 1.0 : -1.0;  // force on the particle-1 atom
-          for (int q = 0; q < 3; ++q) o.force12[q] += sign * fr * d[q];
-        }
-        if (r2 >= kBond2) continue;
-        if (cross) {
-          ++g.other[i], ++g.other[j];
-          g.contact[i] = g.contact[j] = 1;
-        } else {
-          ++g.same[i], ++g.same[j];
-        }
-        const int a = find(g.parent, i), b = find(g.parent, j);
-        if (a != b) g.parent[std::max(a, b)] = std::min(a, b);
-      }
+  sim.for_each_pair([&](int i, int j, const double* sh) {
+    const double d[3] = {x[3 * i] - x[3 * j] - sh[0], x[3 * i + 1] - x[3 * j + 1] - sh[1],
+                         x[3 * i + 2] - x[3 * j + 2] - sh[2]};
+    const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (r2 >= rc2) return;
+    g.has_rc[i] = g.has_rc[j] = 1;
+    const bool cross = (i < n1) != (j < n1);
+    if (cross) {
+      const double sr2 = 1.0 / r2, sr6 = sr2 * sr2 * sr2;
+      const double fr = e12 * 24.0 * sr6 * (2.0 * sr6 - 1.0) * sr2;
+      const double sign = i < n1 ? 1.0 : -1.0;  // force on the particle-1 atom
+      for (int q = 0; q < 3; ++q) o.force12[q] += sign * fr * d[q];
+    }
+    if (r2 >= kBond2) return;
+    if (cross) {
+      ++g.other[i], ++g.other[j];
+      g.contact[i] = g.contact[j] = 1;
+    } else {
+      ++g.same[i], ++g.same[j];
+    }
+    const int a = find(g.parent, i), b = find(g.parent, j);
+    if (a != b) g.parent[std::max(a, b)] = std::min(a, b);
+  });
 }
 
 // Exchanged and evaporated atoms, the main clusters, whether they are one, and the lost atoms.

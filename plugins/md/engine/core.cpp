@@ -74,8 +74,11 @@ Simulation::Simulation(std::vector<double> pos, std::vector<double> vel, const M
     throw std::invalid_argument("md: split must lie in [0, number of atoms]");
   nthreads_ = p_.threads > 0 ? p_.threads : max_threads();
   nthreads_ = std::max(1, std::min(nthreads_, std::max(1, n_ / 64)));
+  kernel_ = resolve_kernel(p_);
   force_.assign(pos_.size(), 0.0);
-  if (nthreads_ > 1) buffers_.assign(nthreads_, std::vector<double>(pos_.size(), 0.0));
+  if (nthreads_ > 1 && kernel_ == Kernel::Atom)
+    buffers_.assign(nthreads_, std::vector<double>(pos_.size(), 0.0));
+  if (kernel_ != Kernel::Atom) cbuf_.resize(nthreads_);
   partial_.assign(nthreads_, {});
   compute_forces();
 }
@@ -114,9 +117,14 @@ void Simulation::rebuild_list() {
     }
     x0[k] = x[k];
   }
-  list_.build(pos_.data(), n_, p_.box, p_.cutoff + p_.skin, nthreads_);
   ++builds_;
   list_valid_ = true;
+  if (kernel_ != Kernel::Atom) {
+    clusters_.build(pos_.data(), n_, p_.box, p_.cutoff + p_.skin, cross() ? p_.split : 0, nthreads_,
+                    kernel_ == Kernel::Avx2 ? tile_within_avx2 : tile_within_scalar);
+    return;
+  }
+  list_.build(pos_.data(), n_, p_.box, p_.cutoff + p_.skin, nthreads_);
   if (nthreads_ > 1) {
     // Blocks of kBlock atoms that each thread's half list writes to (its own atoms and their
     // neighbours): only these are zeroed and summed in the force reduction.
@@ -134,13 +142,23 @@ void Simulation::rebuild_list() {
   }
 }
 
+bool Simulation::cross() const {
+  return p_.split > 0 && p_.split < n_ && p_.epsilon_12 != 1.0;
+}
+
 void Simulation::compute_forces() {
   if (!list_valid_) rebuild_list();
-  const bool cross = p_.split > 0 && p_.split < n_ && p_.epsilon_12 != 1.0;
+  if (kernel_ != Kernel::Atom) {
+    clusters_.gather(pos_.data(), nthreads_);
+    cluster_pass(false, true);
+    terms_valid_ = false;
+    return;
+  }
   if (p_.box.periodic)
-    cross ? force_kernel<true, true>() : force_kernel<true, false>();
+    cross() ? force_kernel<true, true>() : force_kernel<true, false>();
   else
-    cross ? force_kernel<false, true>() : force_kernel<false, false>();
+    cross() ? force_kernel<false, true>() : force_kernel<false, false>();
+  terms_valid_ = true;
 }
 
 template <bool Periodic, bool Cross>
@@ -270,7 +288,7 @@ double Simulation::kinetic_energy() const {
 double Simulation::pressure() const {
   if (!p_.box.periodic) return 0.0;
   const double V = p_.box.length * p_.box.length * p_.box.length;
-  return (2.0 * kinetic_energy() + terms_.virial) / (3.0 * V);
+  return (2.0 * kinetic_energy() + virial()) / (3.0 * V);
 }
 
 }  // namespace maic::md

@@ -39,9 +39,25 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
+#include "engine/cluster_list.hpp"
+
 namespace maic::md {
+
+// The pair-force path (docs/design/md_simd_plan.md; all give the same physics to round-off):
+//   atom:    the atom half list below, scalar (any CPU);
+//   cluster: the cluster-pair list (cluster_list.hpp) with the portable scalar tile kernel;
+//   avx2:    the cluster-pair list with the AVX2 + FMA kernel (x86-64 CPUs with AVX2 and FMA);
+//   auto:    avx2 where the CPU has it, else atom; also atom for periodic boxes shorter than
+//            3 (rc + skin) (the cluster search wants each column imaged at most once).
+// Results are bit-reproducible for a given kernel and thread count; kernels differ in the
+// summation order, so their bits differ (forces agree to ~1e-12 relative).
+enum class Kernel { Auto, Atom, Cluster, Avx2 };
+Kernel parse_kernel(const std::string& name);  // "auto", "atom", "cluster", "avx2"
+const char* kernel_name(Kernel k);
+bool cpu_has_avx2();  // the AVX2 kernels are built and this CPU has AVX2 and FMA
 
 struct Box {
   bool periodic = false;  // false: open (clusters in vacuum); true: periodic cube
@@ -59,7 +75,12 @@ struct MDParams {
   // epsilon_12 phi. split = 0 or epsilon_12 = 1: one species, plain LJ.
   int split = 0;
   double epsilon_12 = 1.0;  // [epsilon], >= 0
+  Kernel kernel = Kernel::Auto;
 };
+
+// The kernel a Simulation with these parameters runs (Auto resolved; throws when the kernel
+// asked for cannot run here).
+Kernel resolve_kernel(const MDParams& p);
 
 // Pair energy and force/r for the truncated-shifted LJ potential (reduced units).
 struct LJ {
@@ -127,10 +148,12 @@ class Simulation {
   void run(long nsteps);
   void step(double dt);
 
-  // Forces and energies for the current positions (also recomputed by each step).
+  // Forces for the current positions (also recomputed by each step). The energy and virial are
+  // computed with them on the atom path, and on the cluster paths when first asked for (one
+  // extra pass with the energy kernel; a step's force pass skips them).
   void compute_forces();
-  double potential_energy() const { return terms_.potential; }
-  double virial() const { return terms_.virial; }
+  double potential_energy() const { return terms().potential; }
+  double virial() const { return terms().virial; }
   double kinetic_energy() const;  // sum v^2/2 [epsilon]
   // Pressure of a periodic box: P = (2 KE + W) / (3 V) [epsilon/sigma^3]
   double pressure() const;
@@ -143,15 +166,24 @@ class Simulation {
   // After changing positions from outside: forces and list are recomputed.
   void positions_changed();
 
-  const NeighborList& neighbor_list() const { return list_; }
+  Kernel kernel() const { return kernel_; }
+  // Calls fn(i, j, shift) for every listed pair (each once; the list holds every pair within
+  // rc, and more): d = x_i - x_j - shift is its separation [sigma].
+  template <class Fn>
+  void for_each_pair(Fn&& fn) const;
+  // Atom pairs the force kernel evaluates per step: listed pairs (atom), 16 per tile (cluster).
+  std::size_t pairs_evaluated() const;
   long list_builds() const { return builds_; }
   long steps_done() const { return steps_; }
 
  private:
   void rebuild_list();
   bool need_rebuild() const;
+  bool cross() const;  // a cross interaction epsilon_12 != 1 is in effect
   template <bool Periodic, bool Cross>
   void force_kernel();
+  void cluster_pass(bool energy, bool store_forces) const;
+  const EnergyTerms& terms() const;
 
   MDParams p_;
   LJ lj_;
@@ -160,11 +192,27 @@ class Simulation {
   std::vector<std::vector<double>> buffers_;  // per-thread force buffers (T > 1)
   static constexpr int kBlock = 64;           // atoms per block of the force reduction
   std::vector<std::vector<char>> touched_;    // per thread: blocks its list writes to (T > 1)
-  std::vector<EnergyTerms> partial_;
-  EnergyTerms terms_;
-  NeighborList list_;
+  mutable std::vector<EnergyTerms> partial_;
+  mutable EnergyTerms terms_;
+  mutable bool terms_valid_ = false;
+  Kernel kernel_ = Kernel::Atom;
+  NeighborList list_;                         // atom kernel
+  ClusterList clusters_;                      // cluster kernels
+  mutable std::vector<AlignedDoubles> cbuf_;  // per thread: packed cluster forces
   long builds_ = 0, steps_ = 0;
   bool list_valid_ = false;
 };
+
+template <class Fn>
+void Simulation::for_each_pair(Fn&& fn) const {
+  if (kernel_ != Kernel::Atom) return clusters_.for_each_pair(fn);
+  for (const auto& c : list_.chunks())
+    for (int i = c.i0; i < c.i1; ++i)
+      for (int k = c.start[i - c.i0]; k < c.start[i - c.i0 + 1]; ++k) {
+        const std::uint32_t code = c.nbr[k];
+        fn(i, static_cast<int>(code & NeighborList::kIndexMask),
+           list_.shift(static_cast<int>(code >> NeighborList::kImageShift)));
+      }
+}
 
 }  // namespace maic::md

@@ -105,7 +105,9 @@ void run_collision(RunContext& ctx) {
 Component collision_component() {
   Component c;
   c.name = "md.collision";
-  c.version = "2";  // 2: adhesion output, contact-time-aware run length
+  // 2: adhesion output, contact-time-aware run length; 3: the kernel parameter (cluster-pair
+  // AVX2 kernel by default: other round-off)
+  c.version = "3";
   c.doc =
       "NVE Lennard-Jones collision of two equilibrated FCC nanoparticles (thesis ch. 2): "
       "observables over time and the outcome stick/bounce/pass/fragment";

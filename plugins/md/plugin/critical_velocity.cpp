@@ -300,8 +300,9 @@ void run_critical(RunContext& ctx) {
 Component critical_velocity_component() {
   Component c;
   c.name = "md.critical_velocity";
-  // 3: undecided runs are no bracket end; the Thornton-Ning law columns
-  c.version = "3";  // 2: seeds output, contact-time-aware run length
+  // 2: seeds output, contact-time-aware run length; 3: undecided runs are no bracket end, the
+  // Thornton-Ning law columns; 4: the kernel parameter (cluster-pair AVX2 kernel by default)
+  c.version = "4";
   c.doc =
       "Critical sticking velocity of two LJ nanoparticles: bisection on the impact speed per "
       "equilibration seed, mean and spread over the seeds";

@@ -10,6 +10,25 @@
 
 namespace maic::md_plugin {
 
+namespace {
+
+const Choices<md::Kernel>& kernels() {
+  static const Choices<md::Kernel> c{{"auto", md::Kernel::Auto},
+                                     {"atom", md::Kernel::Atom},
+                                     {"cluster", md::Kernel::Cluster},
+                                     {"avx2", md::Kernel::Avx2}};
+  return c;
+}
+
+void check_kernel(const Params& p) {
+  if (p.choice("kernel", kernels()) == md::Kernel::Avx2 && !md::cpu_has_avx2())
+    throw InputError(p.value("kernel").where(),
+                     "kernel: avx2 needs an x86-64 CPU with AVX2 and FMA, which this machine "
+                     "lacks; allowed here: auto, atom, cluster");
+}
+
+}  // namespace
+
 std::vector<ParamSpec> common_params() {
   return {
       Param::real("epsilon", dim::energy, "LJ binding energy (thesis Table 2.1, argon)")
@@ -90,6 +109,14 @@ std::vector<ParamSpec> common_params() {
                   "one material")
           .range(0.01, 1)
           .optional(),
+      Param::choice(
+          "kernel", kernels(),
+          "Pair-force kernel (docs/performance.md, \"MD force kernels\"): avx2 (cluster-pair "
+          "lists, AVX2 + FMA), cluster (the same lists, portable scalar code), atom "
+          "(the atom Verlet list), auto (avx2 where the CPU has it, else atom). The "
+          "physics is the same; the bits differ between kernels (summation order), "
+          "and the kernel run is in each table's meta")
+          .def("auto"),
   };
 }
 
@@ -102,6 +129,7 @@ double epsilon_12(const Params& p) {
 }  // namespace
 
 void check_common(const Params& p) {
+  check_kernel(p);
   const std::int64_t n2 = p.integer("molecules_2");
   if (n2 != 0 && n2 < 13)
     throw InputError(p.value("molecules_2").where(),
@@ -135,6 +163,7 @@ md::MDParams md_params(const Params& p, int threads) {
   m.dt = p.real("dt_tau");
   m.threads = std::max(1, threads);
   m.epsilon_12 = epsilon_12(p);
+  m.kernel = p.choice("kernel", kernels());
   return m;
 }
 
@@ -191,6 +220,7 @@ void set_meta(Table& t, const Params& p, const md::Units& u, const md::MDParams&
   t.meta["dt"] = format_short(m.dt) + " tau = " + format_short(m.dt * u.time()) + " s";
   t.meta["target_ke"] = format_short(p.real("target_ke")) + " epsilon per molecule";
   t.meta["diameter_definition"] = "D = 2 R_max + sigma, R_max of the FCC lattice sites";
+  t.meta["kernel"] = md::kernel_name(md::resolve_kernel(m));
   if (p.has("epsilon_12"))
     t.meta["epsilon_12"] = format_short(m.epsilon_12) +
                            " epsilon between molecules of different particles (epsilon within "

@@ -19,7 +19,8 @@ inline constexpr std::uint64_t kSecondParticle = 0x9E3779B97F4A7C15ull;
 // The material, particles, placement, run length and equilibration parameters of both
 // components, in this order (their order is part of each component's declaration).
 std::vector<ParamSpec> common_params();
-// The checks both components' validate hooks make: molecules_2, window_steps, sample_every.
+// The checks both components' validate hooks make: kernel (avx2 on a CPU without it),
+// molecules_2, window_steps, sample_every.
 void check_common(const Params& p);
 // Throws when the offset keeps every pair of molecules beyond the cutoff.
 void check_reach(const Params& p);

@@ -1,0 +1,156 @@
+// The tile search of cluster_list.hpp: for each i-cluster, the columns within rlist in x-y,
+// in each the contiguous run of clusters whose z-range is within rlist (a column's clusters
+// are sorted on z, so their bounding boxes' z-bounds increase), kept when the bounding boxes
+// are closer than rlist and at least one atom pair is (GROMACS's CPU list rule).
+#include <algorithm>
+#include <cmath>
+
+#include "engine/cluster_grid.hpp"
+#include "engine/cluster_list.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace maic::md {
+
+namespace {
+
+constexpr int kZeroShift = 13;  // the shift code of (0, 0, 0)
+
+struct Candidate {  // a j-cluster under a shift, before the grouping into entries
+  int code, cj;
+  bool operator<(const Candidate& o) const { return code != o.code ? code < o.code : cj < o.cj; }
+};
+
+// The gap between [lo, hi] and [lo2, hi2] along one axis (0 where they overlap).
+double gap(double lo, double hi, double lo2, double hi2) {
+  return std::max(0.0, std::max(lo2 - hi, lo - hi2));
+}
+
+struct TileScratch {
+  std::vector<ClusterEntry> entries;
+  std::vector<int> jc;
+};
+
+}  // namespace
+
+void ClusterList::find_tiles_of(int ci, const Grid& g, double rlist, std::vector<ClusterEntry>& out,
+                                std::vector<int>& jout) const {
+  thread_local std::vector<Candidate> cand;
+  cand.clear();
+  const double rl2 = rlist * rlist;
+  const double* bi = &bbox_[6 * ci];
+  const Column& home = columns_[col_of_[ci]];
+  for (int dy = -g.reach; dy <= g.reach; ++dy)
+    for (int dx = -g.reach; dx <= g.reach; ++dx) {
+      int cx = home.cx + dx, cy = home.cy + dy, sx = 0, sy = 0;
+      if (g.periodic) {
+        sx = cx < 0 ? -1 : (cx >= g.m ? 1 : 0);
+        sy = cy < 0 ? -1 : (cy >= g.m ? 1 : 0);
+        cx -= sx * g.m, cy -= sy * g.m;
+      } else if (cx < 0 || cy < 0) {
+        continue;
+      }
+      const int col = g.periodic ? dense_col_[static_cast<std::size_t>(cy) * g.m + cx]
+                                 : find_column(g.key(cx, cy));
+      // Columns are numbered in cluster order: one before ci's holds only the other half.
+      if (col < 0 || columns_[col].c1 <= ci) continue;
+      const double Sx = sx * g.L, Sy = sy * g.L;
+      const double x0 = g.lo[0] + cx * g.a + Sx, y0 = g.lo[1] + cy * g.a + Sy;
+      const double gx = gap(bi[0], bi[3], x0, x0 + g.a), gy = gap(bi[1], bi[4], y0, y0 + g.a);
+      if (gx * gx + gy * gy >= rl2) continue;
+      const Column& c = columns_[col];
+      for (int sz = g.periodic ? -1 : 0; sz <= (g.periodic ? 1 : 0); ++sz) {
+        const double Sz = sz * g.L, zl = bi[2] - rlist - Sz, zh = bi[5] + rlist - Sz;
+        if (g.periodic && (zh < 0.0 || zl >= g.L)) continue;
+        const int code = (sx + 1) + 3 * (sy + 1) + 9 * (sz + 1);
+        const double s[3] = {Sx, Sy, Sz};
+        int k = first_reaching(c, zl);
+        for (; k < c.c1 && bbox_[6 * k + 2] <= zh; ++k) {
+          if (k < ci || (k == ci && code < kZeroShift)) continue;  // the other half
+          const double* bj = &bbox_[6 * k];
+          double d2 = 0.0;
+          for (int d = 0; d < 3; ++d) {
+            const double e = gap(bi[d], bi[3 + d], bj[d] + s[d], bj[3 + d] + s[d]);
+            d2 += e * e;
+          }
+          if (d2 >= rl2) continue;
+          if (!tile_test_(xq_.data(), ci, k, s, rl2)) continue;
+          cand.push_back({code, k});
+        }
+      }
+    }
+  std::sort(cand.begin(), cand.end());
+  for (std::size_t a = 0; a < cand.size();) {
+    std::size_t b = a;
+    while (b < cand.size() && cand[b].code == cand[a].code) jout.push_back(cand[b++].cj);
+    const int j1 = static_cast<int>(jout.size()), j0 = j1 - static_cast<int>(b - a);
+    out.push_back({ci, cand[a].code, j0, j1, cand[a].code == kZeroShift && cand[a].cj == ci});
+    a = b;
+  }
+}
+
+// The first cluster of column c whose z-range reaches zl (its top >= zl), by a binary search
+// without branches (the tops increase along a column; the outcome of each halving is
+// unpredictable, so a conditional move beats a jump).
+int ClusterList::first_reaching(const Column& c, double zl) const {
+  int base = c.c0, n = c.c1 - c.c0;
+  while (n > 1) {
+    const int half = n / 2;
+    base = bbox_[6 * (base + half) + 5] < zl ? base + half : base;
+    n -= half;
+  }
+  return base + (bbox_[6 * base + 5] < zl ? 1 : 0);
+}
+
+int ClusterList::find_column(std::uint64_t key) const {
+  const auto it = std::lower_bound(columns_.begin(), columns_.end(), key,
+                                   [](const Column& c, std::uint64_t k) { return c.key < k; });
+  return it != columns_.end() && it->key == key ? static_cast<int>(it - columns_.begin()) : -1;
+}
+
+// Each thread searches a contiguous range of i-clusters into its own scratch; the ranges are
+// joined in order, so the list does not depend on the thread count.
+void ClusterList::find_tiles(const Grid& g, double rlist, int nthreads) {
+  if (g.periodic) {
+    dense_col_.assign(static_cast<std::size_t>(g.m) * g.m, -1);
+    for (std::size_t c = 0; c < columns_.size(); ++c)
+      dense_col_[columns_[c].key] = static_cast<int>(c);
+  }
+  nthreads = std::max(1, std::min(nthreads, nclusters_));
+  std::vector<TileScratch> part(nthreads);
+#pragma omp parallel for num_threads(nthreads) schedule(static, 1)
+  for (int t = 0; t < nthreads; ++t) {
+    const int c0 = static_cast<int>(static_cast<long>(nclusters_) * t / nthreads);
+    const int c1 = static_cast<int>(static_cast<long>(nclusters_) * (t + 1) / nthreads);
+    for (int ci = c0; ci < c1; ++ci) find_tiles_of(ci, g, rlist, part[t].entries, part[t].jc);
+  }
+  entries_.clear();
+  jc_.clear();
+  for (const TileScratch& p : part) {
+    const int off = static_cast<int>(jc_.size());
+    for (ClusterEntry e : p.entries) {
+      e.j0 += off, e.j1 += off;
+      entries_.push_back(e);
+    }
+    jc_.insert(jc_.end(), p.jc.begin(), p.jc.end());
+  }
+}
+
+// Kernel work ranges of about equal cost (a tile each j-cluster, plus one per entry for its
+// set-up and reduction).
+void ClusterList::split_ranges(int nranges) {
+  nranges = std::max(1, nranges);
+  const long total = static_cast<long>(jc_.size() + entries_.size());
+  ranges_.assign(nranges + 1, static_cast<int>(entries_.size()));
+  ranges_[0] = 0;
+  long acc = 0;
+  int t = 1;
+  for (std::size_t e = 0; e < entries_.size() && t < nranges; ++e) {
+    acc += 1 + entries_[e].j1 - entries_[e].j0;
+    while (t < nranges && acc * nranges >= total * t) ranges_[t++] = static_cast<int>(e) + 1;
+  }
+}
+
+}  // namespace maic::md

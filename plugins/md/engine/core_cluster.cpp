@@ -1,0 +1,143 @@
+// Simulation's cluster-pair paths (core.hpp "Kernel"; cluster_list.hpp, cluster_kernel.hpp): the
+// kernel choice, the force pass over the tiles and its reduction into atom order, the energy
+// computed on demand.
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
+
+#include "engine/core.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace maic::md {
+
+Kernel parse_kernel(const std::string& name) {
+  if (name == "auto") return Kernel::Auto;
+  if (name == "atom") return Kernel::Atom;
+  if (name == "cluster") return Kernel::Cluster;
+  if (name == "avx2") return Kernel::Avx2;
+  throw std::invalid_argument("md: unknown kernel '" + name +
+                              "'; allowed: auto, atom, cluster, avx2");
+}
+
+const char* kernel_name(Kernel k) {
+  switch (k) {
+    case Kernel::Auto:
+      return "auto";
+    case Kernel::Atom:
+      return "atom";
+    case Kernel::Cluster:
+      return "cluster";
+    case Kernel::Avx2:
+      return "avx2";
+  }
+  return "?";
+}
+
+bool cpu_has_avx2() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  return avx2_kernels_built() && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
+}
+
+Kernel resolve_kernel(const MDParams& p) {
+  // The cluster search images each column at most once per axis (cluster_list.cpp).
+  const bool box_ok = !p.box.periodic || p.box.length >= 3.0 * (p.cutoff + p.skin);
+  switch (p.kernel) {
+    case Kernel::Auto:
+      return box_ok && cpu_has_avx2() ? Kernel::Avx2 : Kernel::Atom;
+    case Kernel::Atom:
+      return Kernel::Atom;
+    case Kernel::Cluster:
+    case Kernel::Avx2:
+      if (!box_ok)
+        throw std::invalid_argument(
+            "md: the cluster kernels need a periodic box of at least 3 (cutoff + skin); use "
+            "kernel atom");
+      if (p.kernel == Kernel::Avx2 && !cpu_has_avx2())
+        throw std::invalid_argument(
+            "md: kernel avx2 needs an x86-64 CPU with AVX2 and FMA, which this one lacks; "
+            "allowed here: auto, atom, cluster");
+      return p.kernel;
+  }
+  return Kernel::Atom;
+}
+
+// One pass of the tile kernel: each thread's range of entries into its own packed buffer, then
+// (store_forces) each atom's force summed over the buffers in thread order 0..T-1.
+void Simulation::cluster_pass(bool energy, bool store_forces) const {
+  const bool avx2 = kernel_ == Kernel::Avx2;
+  const ClusterKernel kern = energy ? (avx2 ? cluster_energy_avx2 : cluster_energy_scalar)
+                                    : (avx2 ? cluster_forces_avx2 : cluster_forces_scalar);
+  const ClusterList& cl = clusters_;
+  const int T = nthreads_;
+  const std::size_t nq = 12 * static_cast<std::size_t>(cl.clusters());
+  for (auto& b : cbuf_) b.resize(nq);
+  const bool cross_on = cross();
+  double* out = const_cast<double*>(force_.data());  // store_forces: only from compute_forces
+#pragma omp parallel num_threads(T)
+  {
+#ifdef _OPENMP
+    const int t = omp_get_thread_num();
+#else
+    const int t = 0;
+#endif
+    double* f = cbuf_[t].data();
+    std::fill(f, f + nq, 0.0);
+    ClusterKernelArgs a;
+    a.entries = cl.entries().data();
+    a.e0 = cl.ranges()[t];
+    a.e1 = cl.ranges()[t + 1];
+    a.jc = cl.j_clusters().data();
+    a.xq = cl.coords();
+    a.side = cl.sides();
+    a.shifts = cl.shift(0);
+    a.f = f;
+    a.rc2 = lj_.rc2;
+    a.eshift = lj_.eshift;
+    a.e12 = p_.epsilon_12;
+    a.cross = cross_on;
+    kern(a);
+    partial_[t] = {a.pe, a.vir};
+    if (store_forces) {
+#pragma omp barrier
+      const int ns = cl.slots();
+      const int* perm = cl.perm();
+#pragma omp for schedule(static)
+      for (int s = 0; s < ns; ++s) {
+        const int at = perm[s];
+        if (at < 0) continue;
+        const std::size_t k = 12 * static_cast<std::size_t>(s / kClusterSize) + s % kClusterSize;
+        for (int d = 0; d < 3; ++d) {
+          double sum = cbuf_[0][k + 4 * d];
+          for (int u = 1; u < T; ++u) sum += cbuf_[u][k + 4 * d];
+          out[3 * static_cast<std::size_t>(at) + d] = sum;
+        }
+      }
+    }
+  }
+}
+
+const EnergyTerms& Simulation::terms() const {
+  if (!terms_valid_) {
+    cluster_pass(true, false);
+    terms_ = {};
+    for (const auto& e : partial_) {
+      terms_.potential += e.potential;
+      terms_.virial += e.virial;
+    }
+    terms_valid_ = true;
+  }
+  return terms_;
+}
+
+std::size_t Simulation::pairs_evaluated() const {
+  if (kernel_ == Kernel::Atom) return list_.pair_count();
+  return kClusterSize * kClusterSize * clusters_.tiles();
+}
+
+}  // namespace maic::md

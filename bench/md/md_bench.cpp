@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <random>
 #include <string>
 #include <vector>
@@ -28,6 +29,8 @@ int main(int argc, char** argv) {
   std::vector<double> pos, vel;
   MDParams md;
   if (const char* k = std::getenv("MAIC_MD_KERNEL")) md.kernel = parse_kernel(k);
+  if (const char* s = std::getenv("MAIC_MD_OUTER_SKIN")) md.outer_skin = std::atof(s);
+  if (const char* s = std::getenv("MAIC_MD_SKIN")) md.skin = std::atof(s);
   long nsteps = 0;
   if (mode == "spheres" && argc >= 5) {
     const double R = std::atof(argv[2]);
@@ -73,16 +76,25 @@ int main(int argc, char** argv) {
   Simulation sim(pos, vel, md);
   const double e0 = sim.potential_energy() + sim.kinetic_energy();
   const long b0 = sim.list_builds();
+  // CPU time of the process too (all threads): on a shared machine it excludes the time other
+  // jobs held the cores, so A/B comparisons of one-thread runs are steadier than by wall time.
+  const auto cpu = [] {
+    timespec ts{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+  };
+  const double c0 = cpu();
   const auto t0 = std::chrono::steady_clock::now();
   sim.run(nsteps);
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double csec = cpu() - c0;
   const double e1 = sim.potential_energy() + sim.kinetic_energy();
   const double pairs = static_cast<double>(sim.pairs_evaluated());
   std::printf(
       "atoms %d steps %ld threads %d seconds %.4f us_per_atom_step %.4f builds %ld "
-      "pairs_per_atom %.2f kernel %s dE/E %.2e\n",
+      "prunes %ld cpu_us_per_atom_step %.4f pairs_per_atom %.2f kernel %s dE/E %.2e\n",
       sim.size(), nsteps, sim.threads(), sec, 1e6 * sec / (double(sim.size()) * nsteps),
-      sim.list_builds() - b0, pairs / sim.size(), maic::md::kernel_name(sim.kernel()),
-      (e1 - e0) / std::abs(e0));
+      sim.list_builds() - b0, sim.list_prunes(), 1e6 * csec / (double(sim.size()) * nsteps),
+      pairs / sim.size(), maic::md::kernel_name(sim.kernel()), (e1 - e0) / std::abs(e0));
   return 0;
 }

@@ -149,6 +149,9 @@ TEST_P(Kernels, ListStaysExactOverManyRebuilds) {
   Simulation sim(pp, v, params(2, L));
   sim.run(300);
   EXPECT_GT(sim.list_builds(), 5);
+  if (GetParam() != Kernel::Atom) {
+    EXPECT_GT(sim.list_prunes(), sim.list_builds());  // the pruned list was exercised
+  }
   const Brute bp = brute_force(sim.positions(), 2.5, L);
   EXPECT_NEAR(sim.potential_energy(), bp.e, 1e-9 * std::abs(bp.e));
   for (std::size_t k = 0; k < pp.size(); ++k)

@@ -224,6 +224,9 @@ TEST(MdPlugin, SlowHeadOnSticksWithSiTables) {
   EXPECT_GT(r.f64("contact_time")[0], 0.0);
   EXPECT_NE(r.meta.at("cutoff").find("2.5 sigma"), std::string::npos);
   EXPECT_NE(r.meta.at("units").find("tau"), std::string::npos);
+  // kernel auto: the AVX2 cluster kernel where the CPU has it, else the atom list
+  EXPECT_TRUE(r.meta.at("kernel") == "avx2" || r.meta.at("kernel") == "atom")
+      << r.meta.at("kernel");
   // trajectory: frames at steps 0, 500, ..., each N + 2 lines
   std::ifstream xyz(dir / "md.collision.xyz");  // <instance name>.xyz
   ASSERT_TRUE(xyz) << (dir / "md.collision.xyz");
@@ -232,6 +235,28 @@ TEST(MdPlugin, SlowHeadOnSticksWithSiTables) {
   EXPECT_EQ(lines % 112, 0);
   EXPECT_GE(lines / 112, 13);
   fs::remove_all(dir);
+}
+
+// The kernels (parameter kernel) sum the same pairs in other orders: the same collision gives the
+// same outcome and equal observables to round-off grown over the run (a short, cold contact).
+TEST(MdPlugin, EveryKernelGivesTheSameCollision) {
+  maic::InvokeOptions o;
+  o.threads = 1;
+  std::vector<std::string> names = {"atom", "cluster", "auto"};  // auto: avx2 or atom
+  std::vector<Table> outcome;
+  for (const auto& k : names) {
+    auto out = run("md.collision", tiny({{"velocity", "20 m/s"}, {"kernel", k}}), o);
+    outcome.push_back(std::get<Table>(out.at("outcome")));
+    if (k != "auto") {
+      EXPECT_EQ(outcome.back().meta.at("kernel"), k);
+    }
+  }
+  for (std::size_t i = 1; i < outcome.size(); ++i) {
+    EXPECT_EQ(outcome[i].str("outcome").at(0), outcome[0].str("outcome").at(0)) << names[i];
+    EXPECT_NEAR(outcome[i].f64("contact_time")[0], outcome[0].f64("contact_time")[0],
+                1e-3 * outcome[0].f64("contact_time")[0])
+        << names[i];
+  }
 }
 
 TEST(MdPlugin, CriticalVelocityTableFitsTheSharedSchema) {

@@ -46,6 +46,15 @@ using TileTest = bool (*)(const double* xq, int ci, int cj, const double* shift,
 bool tile_within_scalar(const double* xq, int ci, int cj, const double* shift, double rl2);
 bool tile_within_avx2(const double* xq, int ci, int cj, const double* shift, double rl2);
 
+// The pruning of one entry: writes to out the j-clusters of jc[0..n) whose tile with ci (under
+// the shift) has an atom pair closer than sqrt(rl2), in order; returns how many.
+using EntryPrune = int (*)(const double* xq, int ci, const int* jc, int n, const double* shift,
+                           double rl2, int* out);
+int prune_entry_scalar(const double* xq, int ci, const int* jc, int n, const double* shift,
+                       double rl2, int* out);
+int prune_entry_avx2(const double* xq, int ci, const int* jc, int n, const double* shift,
+                     double rl2, int* out);
+
 // Portable scalar kernels (any CPU): the same tiles, one pair at a time.
 void cluster_forces_scalar(ClusterKernelArgs& a);
 void cluster_energy_scalar(ClusterKernelArgs& a);

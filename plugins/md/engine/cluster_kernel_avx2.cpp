@@ -161,6 +161,35 @@ void cluster_energy_avx2(ClusterKernelArgs& a) {
   a.cross ? entries<true, true>(a) : entries<true, false>(a);
 }
 
+// The i-cluster broadcast once for the entry; each j-cluster's tile test as above, appended
+// without a branch (its outcome is unpredictable: a jump would be mispredicted half the time).
+int prune_entry_avx2(const double* xq, int ci, const int* jc, int n, const double* s, double rl2,
+                     int* out) {
+  const double* xi = xq + 12 * ci;
+  __m256d ix[4], iy[4], iz[4];
+  for (int p = 0; p < kClusterSize; ++p) {
+    ix[p] = _mm256_set1_pd(xi[p] - s[0]);
+    iy[p] = _mm256_set1_pd(xi[4 + p] - s[1]);
+    iz[p] = _mm256_set1_pd(xi[8 + p] - s[2]);
+  }
+  const __m256d lim = _mm256_set1_pd(rl2);
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    const double* xj = xq + 12 * jc[k];
+    const __m256d jx = _mm256_load_pd(xj), jy = _mm256_load_pd(xj + 4), jz = _mm256_load_pd(xj + 8);
+    __m256d r2min = lim;
+    for (int p = 0; p < kClusterSize; ++p) {
+      const __m256d dx = _mm256_sub_pd(ix[p], jx), dy = _mm256_sub_pd(iy[p], jy),
+                    dz = _mm256_sub_pd(iz[p], jz);
+      r2min = _mm256_min_pd(
+          r2min, _mm256_fmadd_pd(dz, dz, _mm256_fmadd_pd(dy, dy, _mm256_mul_pd(dx, dx))));
+    }
+    out[m] = jc[k];
+    m += _mm256_movemask_pd(_mm256_cmp_pd(r2min, lim, _CMP_LT_OQ)) != 0 ? 1 : 0;
+  }
+  return m;
+}
+
 }  // namespace maic::md
 
 #else  // not an x86-64 build with AVX2 flags: the kernels are absent (never selected)
@@ -171,6 +200,10 @@ bool avx2_kernels_built() {
 }
 bool tile_within_avx2(const double* xq, int ci, int cj, const double* s, double rl2) {
   return tile_within_scalar(xq, ci, cj, s, rl2);
+}
+int prune_entry_avx2(const double* xq, int ci, const int* jc, int n, const double* s, double rl2,
+                     int* out) {
+  return prune_entry_scalar(xq, ci, jc, n, s, rl2, out);
 }
 void cluster_forces_avx2(ClusterKernelArgs& a) {
   cluster_forces_scalar(a);

@@ -67,6 +67,16 @@ bool tile_within_scalar(const double* xq, int ci, int cj, const double* s, doubl
   return m < rl2;
 }
 
+int prune_entry_scalar(const double* xq, int ci, const int* jc, int n, const double* s, double rl2,
+                       int* out) {
+  int m = 0;
+  for (int k = 0; k < n; ++k) {
+    out[m] = jc[k];
+    m += tile_within_scalar(xq, ci, jc[k], s, rl2) ? 1 : 0;
+  }
+  return m;
+}
+
 void cluster_forces_scalar(ClusterKernelArgs& a) {
   entries<false>(a);
 }

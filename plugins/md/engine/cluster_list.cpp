@@ -34,22 +34,12 @@ double open_density(const double* pos, int n) {
   return n / (8.0 * static_cast<double>(std::max<std::ptrdiff_t>(1, cells)));
 }
 
-struct Member {  // an atom's place in the sort: column, then z, then id (a total order)
-  std::uint64_t key;
-  double z;
-  int id;
-  bool operator<(const Member& o) const {
-    if (key != o.key) return key < o.key;
-    if (z != o.z) return z < o.z;
-    return id < o.id;
-  }
-};
-
 }  // namespace
 
 void ClusterList::build(const double* pos, int n, const Box& box, double rlist, int split,
-                        int nthreads, TileTest test) {
+                        int nthreads, TileTest test, EntryPrune prune) {
   tile_test_ = test;
+  entry_prune_ = prune;
   Grid g;
   g.periodic = box.periodic;
   const double rho =
@@ -78,42 +68,75 @@ void ClusterList::build(const double* pos, int n, const Box& box, double rlist, 
       shifts_[3 * s + 1] = (s / 3 % 3 - 1) * g.L;
       shifts_[3 * s + 2] = (s / 9 - 1) * g.L;
     }
-  sort_into_columns(pos, n, g, split);
+  sort_into_columns(pos, n, g, split, nthreads);
   find_tiles(g, rlist, nthreads);
-  split_ranges(nthreads);
 }
 
-void ClusterList::sort_into_columns(const double* pos, int n, const Grid& g, int split) {
-  std::vector<Member> order(n);
-  for (int i = 0; i < n; ++i)
-    order[i] = {g.key(g.cell(pos[3 * i], 0), g.cell(pos[3 * i + 1], 1)), pos[3 * i + 2], i};
-  std::sort(order.begin(), order.end());
-  columns_.clear();
-  perm_.clear();
-  for (int a0 = 0; a0 < n;) {
-    int a1 = a0;
-    while (a1 < n && order[a1].key == order[a0].key) ++a1;
-    const int cx = g.cell(pos[3 * order[a0].id], 0), cy = g.cell(pos[3 * order[a0].id + 1], 1);
-    const int c0 = static_cast<int>(perm_.size()) / kSize;
-    for (int k = a0; k < a1; ++k) perm_.push_back(order[k].id);
-    while (perm_.size() % kSize) perm_.push_back(-1);
-    columns_.push_back({order[a0].key, c0, static_cast<int>(perm_.size()) / kSize, cx, cy});
-    a0 = a1;
+// The steps are parallel where they are O(n) (keys, per-column sorts, packing) and serial only
+// for the counting sort, which keeps the atoms of a column in id order before the z-sort.
+void ClusterList::sort_into_columns(const double* pos, int n, const Grid& g, int split,
+                                    int nthreads) {
+  std::vector<std::uint64_t> key(n);
+#pragma omp parallel for num_threads(nthreads) schedule(static)
+  for (int i = 0; i < n; ++i) key[i] = g.key(g.cell(pos[3 * i], 0), g.cell(pos[3 * i + 1], 1));
+  // the occupied columns in key order, and each atom's column
+  std::vector<std::uint64_t> keys;
+  std::vector<int> col(n);
+  if (g.periodic) {
+    std::vector<int> index(static_cast<std::size_t>(g.m) * g.m, -1);
+    for (int i = 0; i < n; ++i) index[key[i]] = 0;
+    for (std::size_t k = 0; k < index.size(); ++k)
+      if (index[k] == 0) index[k] = static_cast<int>(keys.size()), keys.push_back(k);
+    for (int i = 0; i < n; ++i) col[i] = index[key[i]];
+  } else {
+    keys = key;
+    std::sort(keys.begin(), keys.end());
+    keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+#pragma omp parallel for num_threads(nthreads) schedule(static)
+    for (int i = 0; i < n; ++i)
+      col[i] = static_cast<int>(std::lower_bound(keys.begin(), keys.end(), key[i]) - keys.begin());
   }
-  nclusters_ = static_cast<int>(perm_.size()) / kSize;
-  xq_.assign(12 * static_cast<std::size_t>(nclusters_), 0.0);
-  side_.assign(perm_.size(), 0.0);
-  bbox_.assign(6 * static_cast<std::size_t>(nclusters_), 0.0);
-  col_of_.assign(nclusters_, 0);
-  for (std::size_t c = 0; c < columns_.size(); ++c)
-    for (int k = columns_[c].c0; k < columns_[c].c1; ++k) col_of_[k] = static_cast<int>(c);
-  for (int s = 0; s < slots(); ++s) {
-    const int at = perm_[s], c = s / kSize, p = s % kSize;
-    for (int d = 0; d < 3; ++d)
-      xq_[12 * c + 4 * d + p] = at >= 0 ? pos[3 * at + d] : kFillerOrigin - kFillerStep * s;
-    side_[s] = at >= split ? 1.0 : 0.0;
+  const int nc = static_cast<int>(keys.size());
+  std::vector<int> count(nc, 0);
+  for (int i = 0; i < n; ++i) ++count[col[i]];
+  columns_.resize(nc);
+  int c0 = 0;
+  for (int c = 0; c < nc; ++c) {
+    const std::uint64_t k = keys[c];
+    const int cx = g.periodic ? static_cast<int>(k % g.m) : static_cast<int>(k & 0xffffffffu);
+    const int cy = g.periodic ? static_cast<int>(k / g.m) : static_cast<int>(k >> 32);
+    const int c1 = c0 + (count[c] + kSize - 1) / kSize;
+    columns_[c] = {k, c0, c1, cx, cy};
+    c0 = c1;
   }
-  for (int c = 0; c < nclusters_; ++c) {
+  nclusters_ = c0;
+  perm_.assign(static_cast<std::size_t>(kSize) * nclusters_, -1);
+  std::fill(count.begin(), count.end(), 0);
+  for (int i = 0; i < n; ++i) perm_[kSize * columns_[col[i]].c0 + count[col[i]]++] = i;
+  xq_.resize(12 * static_cast<std::size_t>(nclusters_));
+  side_.resize(perm_.size());
+  bbox_.resize(6 * static_cast<std::size_t>(nclusters_));
+  col_of_.resize(nclusters_);
+#pragma omp parallel for num_threads(nthreads) schedule(dynamic, 16)
+  for (int c = 0; c < nc; ++c) {
+    int* first = perm_.data() + kSize * columns_[c].c0;
+    std::sort(first, first + count[c], [pos](int a, int b) {
+      return pos[3 * a + 2] != pos[3 * b + 2] ? pos[3 * a + 2] < pos[3 * b + 2] : a < b;
+    });
+    pack_column(pos, c, split);
+  }
+}
+
+// The packed coordinates, sides and bounding boxes of column c's clusters.
+void ClusterList::pack_column(const double* pos, int col, int split) {
+  for (int c = columns_[col].c0; c < columns_[col].c1; ++c) {
+    col_of_[c] = col;
+    for (int p = 0; p < kSize; ++p) {
+      const int s = kSize * c + p, at = perm_[s];
+      for (int d = 0; d < 3; ++d)
+        xq_[12 * c + 4 * d + p] = at >= 0 ? pos[3 * at + d] : kFillerOrigin - kFillerStep * s;
+      side_[s] = at >= split ? 1.0 : 0.0;
+    }
     double* b = &bbox_[6 * c];
     for (int d = 0; d < 3; ++d) b[d] = b[3 + d] = xq_[12 * c + 4 * d];  // slot 0 is never a filler
     for (int p = 1; p < kSize; ++p)

@@ -17,6 +17,13 @@
 // exact as the atom list: with rebuilds when an atom has moved by skin/2, every pair within rc
 // is in a tile.
 //
+// Dynamic pruning (GROMACS's scheme, manual "Pair list buffering"): the search above runs at an
+// outer radius rc + outer skin and is repeated only when an atom has moved by half that skin;
+// in between, prune() keeps the outer tiles that have an atom pair within the inner radius
+// rc + skin (with the current positions), repeated when an atom has moved by half the inner
+// skin since. A pair within rc is then always in an inner tile, so the kernels see every
+// interacting pair while evaluating fewer tiles, and the costly search runs less often.
+//
 // Layout: cluster c owns slots 4c..4c+3; its coordinates are stored packed as
 // x0 x1 x2 x3 y0 .. y3 z0 .. z3 (12 doubles, 96 bytes) so the kernel loads a j-cluster's x, y
 // and z as one 4-wide vector each, and its forces are stored the same way.
@@ -54,15 +61,18 @@ class ClusterList {
  public:
   static constexpr int kSize = kClusterSize;
 
-  // Sorts the atoms into clusters and builds the tiles closer than rlist. pos is flat xyz in
+  // Sorts the atoms into clusters and builds the (outer) tiles closer than rlist; prune() must
+  // follow before the kernels run. pos is flat xyz in
   // atom order (periodic: wrapped into [0, L)); split: atoms [0, split) are side 0, the rest
   // side 1 (the cross interaction of core.hpp). nthreads: the build's threads and the number
   // of the kernel's work ranges; the list itself does not depend on it.
-  // test: the atom-level tile test of the kernel family in use.
+  // test, prune: the atom-level tile tests of the kernel family in use.
   void build(const double* pos, int n, const Box& box, double rlist, int split, int nthreads,
-             TileTest test);
+             TileTest test, EntryPrune prune);
   // Copies the atom positions into the packed cluster coordinates (each force evaluation).
   void gather(const double* pos, int nthreads);
+  // The inner list: the outer tiles with an atom pair closer than rlist_in now (after gather).
+  void prune(double rlist_in, int nthreads);
 
   int clusters() const { return nclusters_; }
   int slots() const { return nclusters_ * kSize; }
@@ -74,7 +84,8 @@ class ClusterList {
   const std::vector<int>& j_clusters() const { return jc_; }
   // Work range t of the kernel: entries [range[t], range[t + 1]).
   const std::vector<int>& ranges() const { return ranges_; }
-  std::size_t tiles() const { return jc_.size(); }
+  std::size_t tiles() const { return jc_.size(); }  // inner
+  std::size_t outer_tiles() const { return outer_jc_.size(); }
 
   // Calls fn(i, j, shift) for every atom pair of every tile, each pair once (also those
   // beyond rc: callers filter by distance). d = x_i - x_j - shift is the pair's separation.
@@ -100,13 +111,20 @@ class ClusterList {
     int cx, cy;
   };
   struct Grid;
-  void sort_into_columns(const double* pos, int n, const Grid& g, int split);
+  void sort_into_columns(const double* pos, int n, const Grid& g, int split, int nthreads);
+  void pack_column(const double* pos, int col, int split);
   void find_tiles(const Grid& g, double rlist, int nthreads);
   void find_tiles_of(int ci, const Grid& g, double rlist, std::vector<ClusterEntry>& out,
                      std::vector<int>& jout) const;
   int find_column(std::uint64_t key) const;  // -1: no such column
   int first_reaching(const Column& c, double zl) const;
   void split_ranges(int nranges);
+  struct TileScratch {  // one thread's part of a list
+    std::vector<ClusterEntry> entries;
+    std::vector<int> jc;
+  };
+  static void join(const std::vector<TileScratch>& part, std::vector<ClusterEntry>& entries,
+                   std::vector<int>& jc);
 
   int nclusters_ = 0;
   std::vector<int> perm_;
@@ -116,11 +134,12 @@ class ClusterList {
   std::vector<int> col_of_;   // per cluster: its column
   std::vector<Column> columns_;
   std::vector<int> dense_col_;  // periodic: column of key cy * m + cx, -1 = empty
-  std::vector<ClusterEntry> entries_;
-  std::vector<int> jc_;
+  std::vector<ClusterEntry> outer_entries_, entries_;  // outer (search) and inner (pruned)
+  std::vector<int> outer_jc_, jc_;
   std::vector<int> ranges_;
   std::array<double, 81> shifts_{};
   TileTest tile_test_ = tile_within_scalar;
+  EntryPrune entry_prune_ = prune_entry_scalar;
 };
 
 }  // namespace maic::md

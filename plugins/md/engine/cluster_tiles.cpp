@@ -28,11 +28,6 @@ double gap(double lo, double hi, double lo2, double hi2) {
   return std::max(0.0, std::max(lo2 - hi, lo - hi2));
 }
 
-struct TileScratch {
-  std::vector<ClusterEntry> entries;
-  std::vector<int> jc;
-};
-
 }  // namespace
 
 void ClusterList::find_tiles_of(int ci, const Grid& g, double rlist, std::vector<ClusterEntry>& out,
@@ -126,16 +121,51 @@ void ClusterList::find_tiles(const Grid& g, double rlist, int nthreads) {
     const int c1 = static_cast<int>(static_cast<long>(nclusters_) * (t + 1) / nthreads);
     for (int ci = c0; ci < c1; ++ci) find_tiles_of(ci, g, rlist, part[t].entries, part[t].jc);
   }
-  entries_.clear();
-  jc_.clear();
+  join(part, outer_entries_, outer_jc_);
+}
+
+// The parts' entries and j-clusters one after the other, in part order.
+void ClusterList::join(const std::vector<TileScratch>& part, std::vector<ClusterEntry>& entries,
+                       std::vector<int>& jc) {
+  entries.clear();
+  jc.clear();
   for (const TileScratch& p : part) {
-    const int off = static_cast<int>(jc_.size());
+    const int off = static_cast<int>(jc.size());
     for (ClusterEntry e : p.entries) {
       e.j0 += off, e.j1 += off;
-      entries_.push_back(e);
+      entries.push_back(e);
     }
-    jc_.insert(jc_.end(), p.jc.begin(), p.jc.end());
+    jc.insert(jc.end(), p.jc.begin(), p.jc.end());
   }
+}
+
+// Each thread prunes a contiguous range of outer entries (an entry stays when a tile does; its
+// self tile always does, and stays first), joined in order as the search's parts are.
+void ClusterList::prune(double rlist_in, int nthreads) {
+  const double rl2 = rlist_in * rlist_in;
+  const int ne = static_cast<int>(outer_entries_.size()), nranges = std::max(1, nthreads);
+  nthreads = std::max(1, std::min(nthreads, ne));
+  std::vector<TileScratch> part(nthreads);
+#pragma omp parallel for num_threads(nthreads) schedule(static, 1)
+  for (int t = 0; t < nthreads; ++t) {
+    TileScratch& out = part[t];
+    const int e0 = static_cast<int>(static_cast<long>(ne) * t / nthreads);
+    const int e1 = static_cast<int>(static_cast<long>(ne) * (t + 1) / nthreads);
+    for (int e = e0; e < e1; ++e) {
+      ClusterEntry en = outer_entries_[e];
+      const double* s = shift(en.shift);
+      const int j0 = static_cast<int>(out.jc.size());
+      out.jc.resize(j0 + en.j1 - en.j0);
+      const int kept = entry_prune_(xq_.data(), en.ci, outer_jc_.data() + en.j0, en.j1 - en.j0, s,
+                                    rl2, out.jc.data() + j0);
+      out.jc.resize(j0 + kept);
+      en.j0 = j0;
+      en.j1 = j0 + kept;
+      if (en.j1 > en.j0) out.entries.push_back(en);
+    }
+  }
+  join(part, entries_, jc_);
+  split_ranges(nranges);
 }
 
 // Kernel work ranges of about equal cost (a tile each j-cluster, plus one per entry for its

@@ -66,6 +66,7 @@ Simulation::Simulation(std::vector<double> pos, std::vector<double> vel, const M
     throw std::invalid_argument("md: velocities and positions differ in size");
   if (!(p_.dt > 0.0)) throw std::invalid_argument("md: time step must be > 0 tau");
   if (!(p_.skin >= 0.0)) throw std::invalid_argument("md: skin must be >= 0 sigma");
+  if (!(p_.outer_skin >= 0.0)) throw std::invalid_argument("md: outer_skin must be >= 0 sigma");
   if (p_.box.periodic && !(p_.box.length > 0.0))
     throw std::invalid_argument("md: periodic box needs a length > 0");
   if (!(p_.epsilon_12 >= 0.0) || !std::isfinite(p_.epsilon_12))
@@ -88,18 +89,38 @@ void Simulation::positions_changed() {
   compute_forces();
 }
 
-bool Simulation::need_rebuild() const {
-  const double lim = 0.25 * p_.skin * p_.skin;
-  double m = 0.0;
+double Simulation::outer_skin() const {
+  return kernel_ == Kernel::Atom ? p_.skin : std::max(p_.skin, p_.outer_skin);
+}
+
+// Verlet's rule (header comment) for the search's skin, and on the cluster paths for the pruned
+// list's skin too (cluster_list.hpp, "Dynamic pruning"): 2 = search again, 1 = prune, 0 = keep.
+int Simulation::list_update_needed() const {
+  const double lim_b = 0.25 * outer_skin() * outer_skin(), lim_p = 0.25 * p_.skin * p_.skin;
+  const bool pruned = kernel_ != Kernel::Atom;
+  double mb = 0.0, mp = 0.0;
   const double* x = pos_.data();
-  const double* x0 = pos_at_build_.data();
-#pragma omp parallel for num_threads(nthreads_) schedule(static) reduction(max : m)
+  const double* xb = pos_at_build_.data();
+  const double* xp = pruned ? pos_at_prune_.data() : xb;
+#pragma omp parallel for num_threads(nthreads_) schedule(static) reduction(max : mb, mp)
   for (int i = 0; i < n_; ++i) {
-    const double dx = x[3 * i] - x0[3 * i], dy = x[3 * i + 1] - x0[3 * i + 1],
-                 dz = x[3 * i + 2] - x0[3 * i + 2];
-    m = std::max(m, dx * dx + dy * dy + dz * dz);
+    double db = 0.0, dp = 0.0;
+    for (int d = 0; d < 3; ++d) {
+      const double u = x[3 * i + d] - xb[3 * i + d], w = x[3 * i + d] - xp[3 * i + d];
+      db += u * u;
+      dp += w * w;
+    }
+    mb = std::max(mb, db);
+    mp = std::max(mp, dp);
   }
-  return m > lim;
+  return mb > lim_b ? 2 : (pruned && mp > lim_p ? 1 : 0);
+}
+
+void Simulation::prune_list() {
+  clusters_.gather(pos_.data(), nthreads_);
+  clusters_.prune(p_.cutoff + p_.skin, nthreads_);
+  pos_at_prune_ = pos_;
+  ++prunes_;
 }
 
 void Simulation::rebuild_list() {
@@ -120,8 +141,12 @@ void Simulation::rebuild_list() {
   ++builds_;
   list_valid_ = true;
   if (kernel_ != Kernel::Atom) {
-    clusters_.build(pos_.data(), n_, p_.box, p_.cutoff + p_.skin, cross() ? p_.split : 0, nthreads_,
-                    kernel_ == Kernel::Avx2 ? tile_within_avx2 : tile_within_scalar);
+    const bool avx2 = kernel_ == Kernel::Avx2;
+    clusters_.build(pos_.data(), n_, p_.box, p_.cutoff + outer_skin(), cross() ? p_.split : 0,
+                    nthreads_, avx2 ? tile_within_avx2 : tile_within_scalar,
+                    avx2 ? prune_entry_avx2 : prune_entry_scalar);
+    clusters_.prune(p_.cutoff + p_.skin, nthreads_);
+    pos_at_prune_ = pos_;
     return;
   }
   list_.build(pos_.data(), n_, p_.box, p_.cutoff + p_.skin, nthreads_);
@@ -268,7 +293,9 @@ void Simulation::step(double dt) {
     v[k] += h * f[k];
     x[k] += dt * v[k];
   }
-  if (need_rebuild()) rebuild_list();
+  const int update = list_update_needed();
+  if (update == 2) rebuild_list();
+  if (update == 1) prune_list();
   compute_forces();
 #pragma omp parallel for num_threads(nthreads_) schedule(static)
   for (long k = 0; k < n3; ++k) v[k] += h * f[k];

@@ -68,8 +68,11 @@ struct MDParams {
   double cutoff = 2.5;  // rc [sigma]
   bool shift = true;    // energy-shifted potential
   double skin = 0.3;    // Verlet skin [sigma]
-  double dt = 0.005;    // time step [tau]
-  int threads = 0;      // OpenMP threads, 0 = omp_get_max_threads()
+  // Cluster kernels: the search's skin [sigma] (>= skin), the list pruned to rc + skin between
+  // searches (cluster_list.hpp, "Dynamic pruning"). Changes the work, not the pairs within rc.
+  double outer_skin = 0.9;
+  double dt = 0.005;  // time step [tau]
+  int threads = 0;    // OpenMP threads, 0 = omp_get_max_threads()
   Box box;
   // Cross interaction (header comment): atoms [0, split) against [split, n) interact with
   // epsilon_12 phi. split = 0 or epsilon_12 = 1: one species, plain LJ.
@@ -174,11 +177,14 @@ class Simulation {
   // Atom pairs the force kernel evaluates per step: listed pairs (atom), 16 per tile (cluster).
   std::size_t pairs_evaluated() const;
   long list_builds() const { return builds_; }
+  long list_prunes() const { return prunes_; }  // cluster kernels: prunes between searches
   long steps_done() const { return steps_; }
 
  private:
   void rebuild_list();
-  bool need_rebuild() const;
+  void prune_list();
+  int list_update_needed() const;
+  double outer_skin() const;
   bool cross() const;  // a cross interaction epsilon_12 != 1 is in effect
   template <bool Periodic, bool Cross>
   void force_kernel();
@@ -188,7 +194,7 @@ class Simulation {
   MDParams p_;
   LJ lj_;
   int n_ = 0, nthreads_ = 1;
-  std::vector<double> pos_, vel_, force_, pos_at_build_;
+  std::vector<double> pos_, vel_, force_, pos_at_build_, pos_at_prune_;
   std::vector<std::vector<double>> buffers_;  // per-thread force buffers (T > 1)
   static constexpr int kBlock = 64;           // atoms per block of the force reduction
   std::vector<std::vector<char>> touched_;    // per thread: blocks its list writes to (T > 1)
@@ -199,7 +205,7 @@ class Simulation {
   NeighborList list_;                         // atom kernel
   ClusterList clusters_;                      // cluster kernels
   mutable std::vector<AlignedDoubles> cbuf_;  // per thread: packed cluster forces
-  long builds_ = 0, steps_ = 0;
+  long builds_ = 0, prunes_ = 0, steps_ = 0;
   bool list_valid_ = false;
 };
 

@@ -7,6 +7,9 @@
 # Usage: bench/md/compare_gromacs.sh [path/to/maic_bench_md] (default: build/bench/md/maic_bench_md)
 #   NSTEPS=n (default 1000)   QUICK=1: 1/10 of NSTEPS   REPEAT=n (default 3): maic and GROMACS
 #   interleaved, n times each at 1 and 2 threads; medians are printed.   GMX=... (default gmx)
+# LAMMPS (`lmp -sf opt` on bench/md/decks/in.md_bulk, the bulk row of compare_lammps.sh) runs
+# interleaved with both when `lmp` is on PATH (LMP=... to choose it; LMP= to skip it), so the bulk
+# deck's three codes are measured side by side in one run.
 # Each run has its own temporary folder. µs/atom-step: maic prints it (wall time of Simulation::run);
 # GROMACS: see gromacs() below.
 set -euo pipefail
@@ -14,6 +17,8 @@ SRC=$(cd "$(dirname "$0")/../.." && pwd)
 BENCH=${1:-$SRC/build/bench/md/maic_bench_md}
 DECKS=$SRC/bench/md/decks/gromacs
 GMX=${GMX:-gmx}
+LMP=${LMP-lmp}
+command -v "$LMP" >/dev/null 2>&1 || LMP=
 NSTEPS=${NSTEPS:-1000}
 [[ "${QUICK:-0}" == 1 ]] && NSTEPS=$((NSTEPS / 10))
 CELLS=20 ATOMS=32000
@@ -57,16 +62,25 @@ ours() {  # threads -> µs/atom-step
     awk '{for (i = 1; i <= NF; i++) if ($i == "us_per_atom_step") v = $(i + 1)} END {if (v == "") exit 1; print v}'
 }
 
+lammps() {  # ranks -> µs/atom-step (LAMMPS's "Loop time" over atoms x steps)
+  local np=$1 d; d=$(mktemp -d "$tmp/lammps.$np.XXXX")
+  cp "$SRC/bench/md/decks/in.md_bulk" "$d/"
+  local cmd=("$LMP" -in in.md_bulk -var NSTEPS "$NSTEPS" -sf opt -log none -echo none -screen out.txt)
+  (cd "$d" && if [[ $np == 1 ]]; then "${cmd[@]}"; else
+    mpirun --allow-run-as-root -np "$np" "${cmd[@]}"; fi) >/dev/null 2>&1
+  awk '/^Loop time of/ {print 1e6*$4/($9*$12)}' "$d/out.txt"
+}
+
 median() { printf '%s\n' "$@" | sort -g | awk '{a[NR]=$1} END{print (NR%2) ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2}'; }
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 "$GMX" --version 2>/dev/null | awk -F': *' '/^GROMACS version/ {v=$2} /^Precision/ {p=$2}
   /^SIMD instructions/ {s=$2} END {printf "GROMACS %s, %s precision, SIMD %s\n", v, p, s}'
 echo "start: $(date -u '+%Y-%m-%d %H:%M UTC')"
 echo "load average at start: $(load)"
-m1=() m2=() g1=() g2=()
+m1=() m2=() g1=() g2=() l1=() l2=()
 for ((r = 0; r < ${REPEAT:-3}; r++)); do
-  m1+=("$(ours 1)"); g1+=("$(gromacs 1)")
-  m2+=("$(ours 2)"); g2+=("$(gromacs 2)")
+  m1+=("$(ours 1)"); g1+=("$(gromacs 1)"); [[ -n "$LMP" ]] && l1+=("$(lammps 1)")
+  m2+=("$(ours 2)"); g2+=("$(gromacs 2)"); [[ -n "$LMP" ]] && l2+=("$(lammps 2)")
 done
 printf '| case | atoms | steps | maic 1 thr | GROMACS 1 thr | maic/GROMACS (1) | maic 2 thr | GROMACS 2 thr | maic/GROMACS (2) |\n'
 printf '|---|---|---|---|---|---|---|---|---|\n'
@@ -75,4 +89,14 @@ awk -v a=$ATOMS -v s="$NSTEPS" -v m1="$(median "${m1[@]}")" -v m2="$(median "${m
   'BEGIN{printf "| bulk 32k | %d | %d | %.3f | %.3f | %.2f | %.3f | %.3f | %.2f |\n", a,s,m1,g1,m1/g1,m2,g2,m2/g2}'
 echo "µs per atom-step, medians of ${REPEAT:-3}; GROMACS timed $(cat "$tmp/timed_steps") of $NSTEPS steps (-resethway)."
 echo "runs: maic 1 thr ${m1[*]}; GROMACS 1 thr ${g1[*]}; maic 2 thr ${m2[*]}; GROMACS 2 thr ${g2[*]}"
+if [[ -n "$LMP" ]]; then
+  printf '\n| case | maic 1 thr | LAMMPS -sf opt 1 rank | maic/LAMMPS (1) | maic 2 thr | LAMMPS 2 ranks | maic/LAMMPS (2) | maic speedup 2/1 |\n'
+  printf '|---|---|---|---|---|---|---|---|\n'
+  awk -v m1="$(median "${m1[@]}")" -v m2="$(median "${m2[@]}")" -v l1="$(median "${l1[@]}")" \
+    -v l2="$(median "${l2[@]}")" 'BEGIN{printf "| bulk 32k | %.3f | %.3f | %.2f | %.3f | %.3f | %.2f | %.2f |\n",
+      m1,l1,m1/l1,m2,l2,m2/l2,m1/m2}'
+  echo "runs: LAMMPS 1 rank ${l1[*]}; LAMMPS 2 ranks ${l2[*]}"
+fi
+kernel=$(OMP_NUM_THREADS=1 "$BENCH" bulk 6 1 | awk '{for (i = 1; i <= NF; i++) if ($i == "kernel") print $(i + 1)}')
+echo "maic kernel: $kernel (MAIC_MD_KERNEL to choose; bench/md/md_bench.cpp)"
 echo "load average at end: $(load) ($(date -u '+%H:%M UTC'))"

@@ -48,4 +48,6 @@ S1=$(q 20000); S2=$(q 2000); S3=$(q 1000)
 row "2x1004 collision" 2008 "$S1" "" in.md_spheres -var NSTEPS "$S1" -- spheres 3.93 9 "$S1"
 row "2x25096 collision" 50192 "$S2" "" in.md_spheres -var R 11.44 -var SHIFT 24 -var NSTEPS "$S2" -- spheres 11.44 24 "$S2"
 row "bulk 32k (LAMMPS -sf opt)" 32000 "$S3" opt in.md_bulk -var NSTEPS "$S3" -- bulk 20 "$S3"
+kernel=$(OMP_NUM_THREADS=1 "$BENCH" bulk 6 1 | awk '{for (i = 1; i <= NF; i++) if ($i == "kernel") print $(i + 1)}')
+echo "maic kernel: $kernel (MAIC_MD_KERNEL to choose; bench/md/md_bench.cpp)"
 echo "load average at end: $(load)"

@@ -150,7 +150,7 @@ TEST_P(Kernels, ListStaysExactOverManyRebuilds) {
   sim.run(300);
   EXPECT_GT(sim.list_builds(), 5);
   if (GetParam() != Kernel::Atom) {
-    EXPECT_GT(sim.list_prunes(), sim.list_builds());  // the pruned list was exercised
+    EXPECT_GT(sim.list_prunes(), 10);  // the pruned list was exercised
   }
   const Brute bp = brute_force(sim.positions(), 2.5, L);
   EXPECT_NEAR(sim.potential_energy(), bp.e, 1e-9 * std::abs(bp.e));
@@ -203,16 +203,28 @@ TEST_P(Kernels, BitwiseForOneThreadCountAndCloseAcrossCounts) {
 INSTANTIATE_TEST_SUITE_P(Md, Kernels, ::testing::ValuesIn(kernels_here()),
                          [](const auto& info) { return std::string(kernel_name(info.param)); });
 
-TEST(KernelChoice, AutoTakesTheAtomListForSmallPeriodicBoxes) {
+TEST(KernelChoice, AutoIsAvx2WhereTheCpuHasItElseTheAtomList) {
   MDParams p;
-  p.box = {true, 8.0};  // < 3 (rc + skin) = 8.4
-  EXPECT_EQ(resolve_kernel(p), Kernel::Atom);
-  p.kernel = Kernel::Cluster;
-  EXPECT_THROW(resolve_kernel(p), std::invalid_argument);
-  p.box = {true, 8.5};
-  EXPECT_EQ(resolve_kernel(p), Kernel::Cluster);
-  p.kernel = Kernel::Auto;
   EXPECT_EQ(resolve_kernel(p), cpu_has_avx2() ? Kernel::Avx2 : Kernel::Atom);
+  p.kernel = Kernel::Cluster;
+  EXPECT_EQ(resolve_kernel(p), Kernel::Cluster);
+  p.kernel = Kernel::Avx2;
+  if (cpu_has_avx2()) {
+    EXPECT_EQ(resolve_kernel(p), Kernel::Avx2);
+  } else {
+    EXPECT_THROW(resolve_kernel(p), std::invalid_argument);
+  }
+}
+
+TEST_P(Kernels, RefusesAPeriodicBoxShorterThanThreeListRadii) {
+  const auto pos = random_config(50, 8.0, 0.9, 5, true);
+  try {
+    Simulation s(pos, {}, params(1, 8.0));  // < 3 (2.5 + 0.3)
+    FAIL() << "no exception";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("shorter than 3 (rc + skin)"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(KernelChoice, NamesRoundTripAndUnknownNamesAreRefused) {

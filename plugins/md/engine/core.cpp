@@ -69,6 +69,10 @@ Simulation::Simulation(std::vector<double> pos, std::vector<double> vel, const M
   if (!(p_.outer_skin >= 0.0)) throw std::invalid_argument("md: outer_skin must be >= 0 sigma");
   if (p_.box.periodic && !(p_.box.length > 0.0))
     throw std::invalid_argument("md: periodic box needs a length > 0");
+  if (p_.box.periodic && std::floor(p_.box.length / (p_.cutoff + p_.skin)) < 3)
+    throw std::invalid_argument(
+        "md: periodic box edge " + std::to_string(p_.box.length) +
+        " sigma is shorter than 3 (rc + skin) = " + std::to_string(3 * (p_.cutoff + p_.skin)));
   if (!(p_.epsilon_12 >= 0.0) || !std::isfinite(p_.epsilon_12))
     throw std::invalid_argument("md: epsilon_12 must be >= 0 (a fraction of epsilon)");
   if (p_.split < 0 || p_.split > n_)
@@ -89,8 +93,11 @@ void Simulation::positions_changed() {
   compute_forces();
 }
 
+// Periodic boxes: at most L/3 - rc, as the cluster search images each column once.
 double Simulation::outer_skin() const {
-  return kernel_ == Kernel::Atom ? p_.skin : std::max(p_.skin, p_.outer_skin);
+  if (kernel_ == Kernel::Atom) return p_.skin;
+  const double cap = p_.box.periodic ? p_.box.length / 3.0 - p_.cutoff : p_.outer_skin;
+  return std::max(p_.skin, std::min(p_.outer_skin, cap));
 }
 
 // Verlet's rule (header comment) for the search's skin, and on the cluster paths for the pruned

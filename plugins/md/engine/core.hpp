@@ -50,8 +50,9 @@ namespace maic::md {
 //   atom:    the atom half list below, scalar (any CPU);
 //   cluster: the cluster-pair list (cluster_list.hpp) with the portable scalar tile kernel;
 //   avx2:    the cluster-pair list with the AVX2 + FMA kernel (x86-64 CPUs with AVX2 and FMA);
-//   auto:    avx2 where the CPU has it, else atom; also atom for periodic boxes shorter than
-//            3 (rc + skin) (the cluster search wants each column imaged at most once).
+//   auto:    avx2 where the CPU has it, else atom.
+// Periodic boxes must be at least 3 (rc + skin) long for every kernel (each searched bin or
+// column is then one image of one).
 // Results are bit-reproducible for a given kernel and thread count; kernels differ in the
 // summation order, so their bits differ (forces agree to ~1e-12 relative).
 enum class Kernel { Auto, Atom, Cluster, Avx2 };

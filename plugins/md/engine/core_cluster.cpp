@@ -45,26 +45,18 @@ bool cpu_has_avx2() {
 }
 
 Kernel resolve_kernel(const MDParams& p) {
-  // The cluster search images each column at most once per axis (cluster_list.cpp).
-  const bool box_ok = !p.box.periodic || p.box.length >= 3.0 * (p.cutoff + p.skin);
   switch (p.kernel) {
     case Kernel::Auto:
-      return box_ok && cpu_has_avx2() ? Kernel::Avx2 : Kernel::Atom;
-    case Kernel::Atom:
-      return Kernel::Atom;
-    case Kernel::Cluster:
+      return cpu_has_avx2() ? Kernel::Avx2 : Kernel::Atom;
     case Kernel::Avx2:
-      if (!box_ok)
-        throw std::invalid_argument(
-            "md: the cluster kernels need a periodic box of at least 3 (cutoff + skin); use "
-            "kernel atom");
-      if (p.kernel == Kernel::Avx2 && !cpu_has_avx2())
+      if (!cpu_has_avx2())
         throw std::invalid_argument(
             "md: kernel avx2 needs an x86-64 CPU with AVX2 and FMA, which this one lacks; "
             "allowed here: auto, atom, cluster");
       return p.kernel;
+    default:
+      return p.kernel;
   }
-  return Kernel::Atom;
 }
 
 // One pass of the tile kernel: each thread's range of entries into its own packed buffer, then

@@ -123,25 +123,6 @@ TEST(EngineCore, DilutePeriodicBoxUsesHashedBinsAndMatchesBruteForce) {
   }
 }
 
-TEST(EngineCore, ListStaysExactAfterManySteps) {
-  // Hot periodic fluid: after 300 steps (many rebuilds) the list forces still equal brute force.
-  const double L = 9.0;
-  auto pp = random_config(300, L, 1.0, 17, true);
-  std::mt19937_64 rng(3);
-  std::normal_distribution<double> g(0.0, 1.0);
-  std::vector<double> v(pp.size());
-  for (auto& x : v) x = g(rng);
-  MDParams mp = params(2);
-  mp.box = {true, L};
-  Simulation sim(pp, v, mp);
-  sim.run(300);
-  EXPECT_GT(sim.list_builds(), 5);
-  const auto bp = brute_force(sim.positions(), 2.5, L);
-  EXPECT_NEAR(sim.potential_energy(), bp.e, 1e-9 * std::abs(bp.e));
-  for (std::size_t k = 0; k < pp.size(); ++k)
-    EXPECT_NEAR(sim.forces()[k], bp.f[k], 1e-8 * (1.0 + std::abs(bp.f[k])));
-}
-
 TEST(EngineCore, EnergyMomentumAndAngularMomentumConservedNve) {
   // Equilibrated ~300-atom cluster (FIRE + KE 0.0125 eps/molecule rescaling), then 10^4 NVE
   // steps at dt = 0.005 tau.
@@ -184,29 +165,6 @@ TEST(EngineCore, EnergyMomentumAndAngularMomentumConservedNve) {
   const double Lmag = std::sqrt(L0[0] * L0[0] + L0[1] * L0[1] + L0[2] * L0[2]);
   ASSERT_GT(Lmag, 10.0);
   for (int d = 0; d < 3; ++d) EXPECT_NEAR(L1[d], L0[d], 1e-6 * Lmag);
-}
-
-TEST(EngineCore, DeterministicForThreadCountAndCloseAcrossCounts) {
-  const double L = 10.0;
-  auto pp = random_config(600, L, 0.95, 23, true);
-  std::vector<double> v(pp.size());
-  std::mt19937_64 rng(9);
-  std::normal_distribution<double> g(0.0, 1.0);
-  for (auto& x : v) x = g(rng);
-  const auto run = [&](int threads) {
-    MDParams mp = params(threads);
-    mp.box = {true, L};
-    Simulation s(pp, v, mp);
-    s.run(200);
-    return s.positions();
-  };
-  const auto a = run(2), b = run(2), c = run(1);
-  EXPECT_EQ(a, b);  // bitwise
-  // 1 vs 2 threads: only the summation order differs; after 200 steps of a chaotic fluid the
-  // round-off has grown but stays far below the atom spacing (tolerance 1e-6 sigma).
-  double worst = 0.0;
-  for (std::size_t k = 0; k < a.size(); ++k) worst = std::max(worst, std::abs(a[k] - c[k]));
-  EXPECT_LT(worst, 1e-6);
 }
 
 }  // namespace

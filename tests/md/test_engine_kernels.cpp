@@ -1,7 +1,8 @@
 // The md engine's pair-force kernels (core.hpp "Kernel": atom list, cluster-pair list with the
 // scalar tile kernel, and with the AVX2 kernel where this CPU has it), each against the O(N^2)
 // reference of lj_reference.hpp: forces, energy and virial, open and periodic boxes, the cross
-// interaction, tiny systems with filler slots, far-flung atoms, after many rebuilds; the pair
+// interaction, tiny systems with filler slots, far-flung atoms, after many rebuilds and prunes
+// (moved here from test_engine_core.cpp, now for every kernel); the pair
 // visitor; determinism; and the kernel choice.
 #include <gtest/gtest.h>
 

@@ -1,6 +1,7 @@
 // The engine's hot-loop kernels against slow references: the two-level hashed neighbour search
 // against all pairs, the vectorised dipole pair sums against magnetics.hpp's per-pair formulas
-// (and Newton's third law, angular momentum), and the quaternion drift against exact rotation.
+// (and Newton's third law, angular momentum), the quaternion drift against exact rotation, and
+// the vectorised particle loop against the scalar path.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -243,6 +244,65 @@ TEST(DemKernels, RunInsideAParallelRegionUsesTheTeamItGets) {
   for (int i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a.position(i), b.position(i)) << i;
     EXPECT_EQ(a.velocity(i), b.velocity(i)) << i;
+  }
+}
+
+TEST(DemKernels, VectorisedParticleLoopEqualsScalarPath) {
+  // Inside a run, the non-magnets' part of a step (gravity, kicks, drift, rotation) is the
+  // vectorised loop of particle_kernel.hpp; the first and the last step of a run take the scalar
+  // path (System::finish_particle, drift). n runs of one step therefore take the scalar path
+  // alone, one run of n steps the vector loop: the same bits. With walls, van der Waals (wall
+  // reach), magnets in a gradient field, and spins in all three rotation regimes (|w| dt / 2
+  // below 1e-3, up to 0.05, and above: libm).
+  for (bool rotate_all : {true, false}) {
+    auto make = [&]() {
+      Species mg, h;
+      mg.name = "magnet";
+      mg.radius = 1.18e-3;
+      mg.density = 4700;
+      mg.dipole = 2.6e-4;
+      mg.material.kn = 200.0;
+      h.name = "host";
+      h.radius = 2e-4;
+      h.density = 1190;
+      h.material.kn = 50.0;
+      Params p;
+      p.species = {mg, h};
+      p.wall.kn = 200.0;
+      p.box_hi = Vector3d(0.01, 0.01, 0.015);
+      p.dt = 2e-6;
+      p.threads = 1;
+      p.hamaker = 1e-19;
+      p.vdw_cutoff = 5e-6;
+      p.field.mode = FieldMode::Solenoid;
+      p.field.turns_per_m = 5600.0;
+      p.field.current = 5.0;
+      p.field.frequency = 60.0;
+      p.rotate_all = rotate_all;
+      System s(p);
+      s.insert_random({10, 403}, 4);  // 413: blocks of four and a remainder
+      for (int i = 0; i < s.size(); ++i) {
+        s.set_velocity(i, 0.5 * Vector3d(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i)));
+        const double spin = i % 3 == 0 ? 100.0 : i % 3 == 1 ? 5e3 : 6e4;  // rad/s
+        s.set_omega(i, spin * Vector3d(std::cos(0.9 * i), std::sin(1.7 * i), 0.5));
+      }
+      return s;
+    };
+    System one = make(), steps = make();
+    one.run(600);
+    for (int k = 0; k < 600; ++k) steps.run(1);
+    ASSERT_GT(one.collisions().size(), 10u);
+    ASSERT_EQ(one.collisions().size(), steps.collisions().size());
+    for (std::size_t k = 0; k < one.collisions().size(); ++k)
+      EXPECT_EQ(one.collisions()[k].max_normal_force, steps.collisions()[k].max_normal_force);
+    for (int i = 0; i < one.size(); ++i) {
+      EXPECT_EQ(one.position(i), steps.position(i)) << i;
+      EXPECT_EQ(one.velocity(i), steps.velocity(i)) << i;
+      EXPECT_EQ(one.omega(i), steps.omega(i)) << i;
+      EXPECT_EQ(one.orientation(i).coeffs(), steps.orientation(i).coeffs()) << i;
+      EXPECT_EQ(one.force(i), steps.force(i)) << i;
+      EXPECT_EQ(one.torque(i), steps.torque(i)) << i;
+    }
   }
 }
 

@@ -6,8 +6,8 @@ namespace maic::dem {
 
 namespace {
 
-// The pairs (a, b) for b in (a, nm) into slots s0 + (b - a - 1). Cut = false (no cutoff, the
-// default) leaves the loop branch-free, so that GCC vectorises it (with -fno-math-errno for the
+// The pairs (a, b) for b in (a, nm) into slots s0 + (b - a - 1) (all pairs, no cutoff: the
+// default). The loop is branch-free, so that GCC vectorises it (with -fno-math-errno for the
 // square root; see plugins/dem/CMakeLists.txt).
 struct Row {
   const double *px, *py, *pz, *mx, *my, *mz;
@@ -44,9 +44,9 @@ struct Terms {
 
 constexpr double kK = kMu0 / (4.0 * 3.14159265358979323846);  // mu0 / (4 pi)
 
-template <bool Cut>
-void row_pairs(const Row& w, int a, int nm, double rc2) {
-  (void)rc2;
+// Compiled for AVX2 and for the default x86-64, picked at load time (no -march flag): 4 or 2
+// pairs per instruction, each lane the scalar operations (no FMA: the avx2 target has none).
+__attribute__((target_clones("avx2", "default"))) void row_pairs(const Row& w, int a, int nm) {
   const double* __restrict px = w.px;
   const double* __restrict py = w.py;
   const double* __restrict pz = w.pz;
@@ -69,8 +69,7 @@ void row_pairs(const Row& w, int a, int nm, double rc2) {
     const double rx = xa - px[b], ry = ya - py[b], rz = za - pz[b];
     const double r2 = rx * rx + ry * ry + rz * rz;
     const double ir2 = 1.0 / r2;
-    double c = kK * ir2 * std::sqrt(ir2);
-    if constexpr (Cut) c = r2 < rc2 ? c : 0.0;  // a compare keeps GCC from vectorising
+    const double c = kK * ir2 * std::sqrt(ir2);
     const Terms t = pair_terms(rx, ry, rz, ir2, c, ma, mb, mc, mx[b], my[b], mz[b]);
     const int s = b + base;
     gx[s] = t.gx;
@@ -174,10 +173,7 @@ void DipolePairs::row(int a) {
   const Row w{px_.data(),      py_.data(),      pz_.data(),      mx_.data(),      my_.data(),
               mz_.data(),      gx_.data() + s0, gy_.data() + s0, gz_.data() + s0, ax_.data() + s0,
               ay_.data() + s0, az_.data() + s0, bx_.data() + s0, by_.data() + s0, bz_.data() + s0};
-  if (cut_)
-    row_pairs<true>(w, a, nm_, rc2_);
-  else
-    row_pairs<false>(w, a, nm_, rc2_);
+  row_pairs(w, a, nm_);
 }
 
 void DipolePairs::sum(int a, Eigen::Vector3d& f, Eigen::Vector3d& t) const {

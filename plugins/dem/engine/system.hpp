@@ -166,6 +166,7 @@ class System {
   void assign_cross_pairs(int nth);       // cross pairs and their slots for the new ranges
 
   // --- walls (system_walls.hpp, per normal model M) ---
+  bool near_walls(const StepConstants& c, int i) const;  // in contact with or in reach of a wall
   template <class M>
   void wall_forces(const StepConstants& c, int i, long stepno, double t,
                    std::vector<EndedContact>& ended, double& ratio, Eigen::Vector3d& F,
@@ -174,7 +175,9 @@ class System {
   // --- integration (system_integration.cpp; the step loop per normal model M) ---
   void advance(long nsteps);  // nsteps velocity-Verlet steps in one OpenMP region
   StepConstants step_constants() const;
-  void prepare_run(const StepConstants& c);  // per-thread scratch, pair sums, magnets' moments
+  // per-thread scratch, pair sums, magnets' moments, the run's copy of the particles' state
+  void prepare_run(const StepConstants& c);
+  void store_run_state();  // run_ back into particles_
   template <class M>
   void step_loop(const StepConstants& c, long nsteps, bool init, int team, std::size_t tid,
                  long& done);   // one thread's part of advance
@@ -187,6 +190,13 @@ class System {
                        const Eigen::Vector3d& B_uniform, bool kick, std::size_t tid,
                        std::vector<EndedContact>& ended, double& ratio);
   void drift(const StepConstants& c, int i, std::size_t tid);
+  // finish_particle and drift of the non-magnets [b, e): walls per particle, the rest vectorised
+  // (particle_kernel.hpp)
+  template <class M>
+  void finish_plain(const StepConstants& c, int b, int e, long stepno, double t, std::size_t tid,
+                    std::vector<EndedContact>& ended, double& ratio);
+  bool plain_path(const StepConstants& c) const;  // finish_plain can take the particle loop
+  void store_plain_forces(const StepConstants& c, std::size_t tid);  // F, tau finish_plain left
   bool any_moved(const StepConstants& c) const;
   int first_nonfinite(const StepConstants& c) const;
   void finish_run(const StepConstants& c, long done);  // time, merged logs, finiteness check
@@ -221,6 +231,7 @@ class System {
   detail::PairList next_pairs_;    // the list being built (build_neighbours' scratch)
   detail::PairSchedule schedule_;  // the threads' ranges and cross pairs
   detail::PairSums pair_sums_;     // per particle, written by pair_forces
+  detail::RunState run_;           // the particles' state during advance (particles_ between)
   detail::ThreadScratch scratch_;  // per thread results of a run
   DipolePairs dipoles_;            // magnet–magnet pairs
   SpinBarrier barrier_;            // the per-step barriers of advance (spin_barrier.hpp)

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "engine/particle_kernel.hpp"
 #include "engine/system.hpp"
 #include "engine/system_detail.hpp"
 #include "engine/system_pair_forces.hpp"
@@ -26,7 +27,8 @@ namespace {
 // relative, below double rounding; libm above. Every step of a DEM run is in the first range
 // (h ~ 1e-4). The product is renormalised by one Newton step for 1/|q| (|q|^2 - 1 is ~1e-16,
 // so one step is exact to rounding).
-inline void rotate(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
+[[gnu::always_inline]] inline void rotate(Eigen::Quaterniond& q, const Eigen::Vector3d& w,
+                                          double dt) {
   const double wn2 = w.squaredNorm();
   if (!(wn2 > 0.0)) return;
   const double h2 = 0.25 * dt * dt * wn2;
@@ -35,7 +37,7 @@ inline void rotate(Eigen::Quaterniond& q, const Eigen::Vector3d& w, double dt) {
   // compiler may not turn a division by 6.0 into a multiplication)
   constexpr double s3 = -1.0 / 6.0, s5 = 1.0 / 120.0, s7 = -1.0 / 5040.0, s9 = 1.0 / 362880.0;
   constexpr double c2 = -0.5, c4 = 1.0 / 24.0, c6 = -1.0 / 720.0, c8 = 1.0 / 40320.0;
-  const bool small = h2 < 0.0025;
+  const bool small = h2 < detail::kRotationSeriesLimit;
   if (h2 < 1e-6) {
     s_over_w = 0.5 * dt * (1.0 + h2 * (s3 + h2 * s5));
     c = 1.0 + h2 * (c2 + h2 * c4);
@@ -96,6 +98,7 @@ System::StepConstants System::step_constants() const {
 void System::prepare_run(const StepConstants& c) {
   const std::size_t nt = c.threads;
   if (scratch_.ended.size() < nt) scratch_.ended.resize(nt);
+  if (scratch_.near.size() < nt) scratch_.near.resize(nt);
   scratch_.friction_ratio.assign(nt, 0.0);
   scratch_.first_nonfinite.assign(nt, c.n);
   scratch_.moved.assign(nt, 0);
@@ -111,23 +114,48 @@ void System::prepare_run(const StepConstants& c) {
   }
   pair_sums_.force.resize(static_cast<std::size_t>(c.n));
   pair_sums_.tangential.resize(static_cast<std::size_t>(c.n));
+  pair_sums_.walled.assign(static_cast<std::size_t>(c.n), 0);
+  pair_sums_.touched.assign(static_cast<std::size_t>(c.n), 0);
+  const detail::ParticleState& ps = particles_;  // the run works on structure-of-arrays copies
+  run_.position.load(ps.position);
+  run_.velocity.load(ps.velocity);
+  run_.omega.load(ps.omega);
+  run_.force.load(ps.force);
+  run_.torque.load(ps.torque);
+  run_.position_at_build.load(ps.position_at_build);
+  run_.orientation.load(ps.orientation);
+}
+
+// The state of the run back into the particle arrays.
+void System::store_run_state() {
+  detail::ParticleState& ps = particles_;
+  run_.position.store(ps.position);
+  run_.velocity.store(ps.velocity);
+  run_.omega.store(ps.omega);
+  run_.force.store(ps.force);
+  run_.torque.store(ps.torque);
+  run_.orientation.store(ps.orientation);
 }
 
 // First half kick and drift of particle i; flags a rebuild (locals: each array read and written
 // once).
 [[gnu::always_inline]] inline void System::drift(const StepConstants& c, int i, std::size_t tid) {
-  detail::ParticleState& ps = particles_;
+  detail::RunState& rs = run_;
   const detail::ParticleProperties& pp = properties_;
-  const Eigen::Vector3d v = ps.velocity[i] + (c.half_dt * pp.inv_mass[i]) * ps.force[i];
-  const Eigen::Vector3d w = ps.omega[i] + (c.half_dt * pp.inv_inertia[i]) * ps.torque[i];
-  const Eigen::Vector3d x = ps.position[i] + c.dt * v;
-  ps.velocity[i] = v;
-  ps.omega[i] = w;
-  ps.position[i] = x;
+  const Eigen::Vector3d v = rs.velocity[i] + (c.half_dt * pp.inv_mass[i]) * rs.force[i];
+  const Eigen::Vector3d w = rs.omega[i] + (c.half_dt * pp.inv_inertia[i]) * rs.torque[i];
+  const Eigen::Vector3d x = rs.position[i] + c.dt * v;
+  rs.velocity.set(i, v);
+  rs.omega.set(i, w);
+  rs.position.set(i, x);
   const int mi = pp.magnet_index[i];
-  if (c.rotate_all || mi >= 0) rotate(ps.orientation[i], w, c.dt);
-  if ((x - ps.position_at_build[i]).squaredNorm() > c.rebuild_distance2) scratch_.moved[tid] = 1;
-  if (c.dipole_pairs && mi >= 0) dipoles_.set(mi, x, ps.orientation[i] * ps.body_dipole[i]);
+  Eigen::Quaterniond q = rs.orientation[i];
+  if (c.rotate_all || mi >= 0) {
+    rotate(q, w, c.dt);
+    rs.orientation.set(i, q);
+  }
+  if ((x - rs.position_at_build[i]).squaredNorm() > c.rebuild_distance2) scratch_.moved[tid] = 1;
+  if (c.dipole_pairs && mi >= 0) dipoles_.set(mi, x, q * particles_.body_dipole[i]);
 }
 
 // Particle i's total force and torque at step stepno: pair sums, walls, gravity, magnet-magnet
@@ -136,10 +164,10 @@ template <class M>
 [[gnu::always_inline]] inline void System::finish_particle(
     const StepConstants& c, int i, long stepno, double t, const Eigen::Vector3d& B_uniform,
     bool kick, std::size_t tid, std::vector<EndedContact>& ended, double& ratio) {
-  detail::ParticleState& ps = particles_;
+  detail::RunState& rs = run_;
   const detail::ParticleProperties& pp = properties_;
-  Eigen::Vector3d F = pair_sums_.force[i];
-  const Eigen::Vector3d Tt = pair_sums_.tangential[i];
+  Eigen::Vector3d F = pair_sums_.force_sum(i);
+  const Eigen::Vector3d Tt = pair_sums_.tangential_sum(i);
   Eigen::Vector3d T = pp.radius[i] * Tt;  // tau = R n x F_t (both members, see contact.hpp)
   wall_forces<M>(c, i, stepno, t, ended, ratio, F, T);
   F += pp.mass[i] * c.gravity;
@@ -152,20 +180,114 @@ template <class M>
       T += td;
     }
     if (c.field_on) {
-      const Eigen::Vector3d& xi = ps.position[i];
-      const Eigen::Vector3d m = ps.orientation[i] * ps.body_dipole[i];
+      const Eigen::Vector3d xi = rs.position[i];
+      const Eigen::Vector3d m = rs.orientation[i] * particles_.body_dipole[i];
       T += m.cross(c.field_uniform ? B_uniform : field_.B(xi, t));  // thesis eq 4.16 / 4.20
       if (!c.field_uniform) F += field_.force(m, xi, t);            // thesis eq 4.19
     }
   }
-  ps.force[i] = F;
-  ps.torque[i] = T;
+  rs.force.set(i, F);
+  rs.torque.set(i, T);
   if (kick) {
-    ps.velocity[i] += (c.half_dt * pp.inv_mass[i]) * F;
-    ps.omega[i] += (c.half_dt * pp.inv_inertia[i]) * T;
+    const Eigen::Vector3d v = rs.velocity[i] + (c.half_dt * pp.inv_mass[i]) * F;
+    const Eigen::Vector3d w = rs.omega[i] + (c.half_dt * pp.inv_inertia[i]) * T;
+    rs.velocity.set(i, v);
+    rs.omega.set(i, w);
     // a non-finite force or torque makes v or w non-finite in the kick
-    const double z = nonfinite(ps.position[i], ps.velocity[i], ps.omega[i]);
+    const double z = nonfinite(rs.position[i], v, w);
     if (z != z) scratch_.first_nonfinite[tid] = std::min(scratch_.first_nonfinite[tid], i);
+  }
+}
+
+// The vectorised particle loop needs the list's positions (the list is never stale inside a
+// run).
+inline bool System::plain_path(const StepConstants& c) const {
+  return run_.position_at_build.x.size() == static_cast<std::size_t>(c.n);
+}
+
+// finish_particle and drift for the non-magnets [b, e), with the same bits: first, per particle
+// near a wall, its wall forces added to its pair sums (walled: its torque is then complete), in
+// the order of finish_particle; then the rest vectorised (gravity, kicks, drift, rotation).
+template <class M>
+void System::finish_plain(const StepConstants& c, int b, int e, long stepno, double t,
+                          std::size_t tid, std::vector<EndedContact>& ended, double& ratio) {
+  const detail::ParticleProperties& pp = properties_;
+  detail::PairSums& sums = pair_sums_;
+  detail::RunState& rs = run_;
+  const detail::WallReach reach{rs.position.x.data(),
+                                rs.position.y.data(),
+                                rs.position.z.data(),
+                                pp.radius.data(),
+                                walls_.active_mask.data(),
+                                {c.box_lo.x(), c.box_lo.y(), c.box_lo.z()},
+                                {c.box_hi.x(), c.box_hi.y(), c.box_hi.z()},
+                                c.vdw ? c.vdw_cutoff : 0.0};
+  std::vector<int>& near = scratch_.near[tid];
+  near.resize(static_cast<std::size_t>(c.n));
+  const int nn = detail::near_walls(reach, b, e, sums.walled.data(), near.data());
+  for (int k = 0; k < nn; ++k) {  // their walls (walled: the torque is then complete)
+    const int i = near[static_cast<std::size_t>(k)];
+    Eigen::Vector3d F = sums.force_sum(i);
+    Eigen::Vector3d T = pp.radius[i] * sums.tangential_sum(i);
+    wall_forces<M>(c, i, stepno, t, ended, ratio, F, T);
+    sums.force.set(i, F);
+    sums.tangential.set(i, T);
+    sums.touched[i] = 1;
+  }
+  const auto soa = [](detail::Soa3& v) {
+    return detail::Lanes3{v.x.data(), v.y.data(), v.z.data()};
+  };
+  const detail::PlainParticles a{soa(sums.force),
+                                 soa(sums.tangential),
+                                 sums.touched.data(),
+                                 sums.walled.data(),
+                                 pp.radius.data(),
+                                 pp.mass.data(),
+                                 pp.inv_mass.data(),
+                                 pp.inv_inertia.data(),
+                                 soa(rs.position_at_build),
+                                 soa(rs.position),
+                                 soa(rs.velocity),
+                                 soa(rs.omega),
+                                 soa(rs.force),
+                                 soa(rs.torque),
+                                 {rs.orientation.x.data(), rs.orientation.y.data(),
+                                  rs.orientation.z.data(), rs.orientation.w.data()},
+                                 c.gravity.x(),
+                                 c.gravity.y(),
+                                 c.gravity.z(),
+                                 c.dt,
+                                 c.half_dt,
+                                 c.rebuild_distance2,
+                                 c.rotate_all,
+                                 false};
+  const detail::PlainResult r = detail::plain_particles(a, b, e);
+  if (r.moved) scratch_.moved[tid] = 1;
+  if (r.first_nonfinite < e)
+    scratch_.first_nonfinite[tid] = std::min(scratch_.first_nonfinite[tid], r.first_nonfinite);
+  if (r.large_rotation) {  // the kernel left these orientations: rotate's libm branch
+    for (int i = b; i < e; ++i) {
+      const Eigen::Vector3d w = rs.omega[i];
+      const double wn2 = w.squaredNorm();
+      if (!(wn2 > 0.0) || 0.25 * c.dt * c.dt * wn2 < detail::kRotationSeriesLimit) continue;
+      Eigen::Quaterniond q = rs.orientation[i];
+      rotate(q, w, c.dt);
+      rs.orientation.set(i, q);
+    }
+  }
+}
+
+// The forces and torques of the non-magnets of thread tid's range at the step just computed,
+// as finish_plain computed them (its vector loop does not store them): the pair sums and flags
+// are still those of that step.
+void System::store_plain_forces(const StepConstants& c, std::size_t tid) {
+  const detail::ParticleProperties& pp = properties_;
+  const detail::PairSums& sums = pair_sums_;
+  for (int i = schedule_.range_begin[tid]; i < schedule_.range_begin[tid + 1]; ++i) {
+    if (pp.magnet_index[i] >= 0) continue;
+    const Eigen::Vector3d Tt = sums.tangential_sum(i);
+    run_.force.set(i, sums.force_sum(i) + pp.mass[i] * c.gravity);
+    run_.torque.set(i, sums.walled[i] ? Tt : Eigen::Vector3d(pp.radius[i] * Tt));
   }
 }
 
@@ -190,9 +312,25 @@ void System::force_phase(const StepConstants& c, long stepno, double t, bool kic
   // to them), and whose drift no other thread reads any more (pairs across ranges were
   // evaluated before that barrier).
   scratch_.moved[tid] = 0;  // every thread read the flags before the barrier in pair_forces
-  for (int i = schedule_.range_begin[tid]; i < schedule_.range_begin[tid + 1]; ++i) {
-    finish_particle<M>(c, i, stepno, t, B_uniform, kick, tid, ended, ratio);
-    if (fuse) drift(c, i, tid);
+  const int i0 = schedule_.range_begin[tid], i1 = schedule_.range_begin[tid + 1];
+  if (kick && fuse && plain_path(c)) {
+    // the magnets one by one, the runs of other particles between them vectorised, in
+    // particle order (the order of the wall contacts that end)
+    int b = i0;
+    for (int m : properties_.magnets) {
+      if (m < i0) continue;
+      if (m >= i1) break;
+      finish_plain<M>(c, b, m, stepno, t, tid, ended, ratio);
+      finish_particle<M>(c, m, stepno, t, B_uniform, kick, tid, ended, ratio);
+      drift(c, m, tid);
+      b = m + 1;
+    }
+    finish_plain<M>(c, b, i1, stepno, t, tid, ended, ratio);
+  } else {
+    for (int i = i0; i < i1; ++i) {
+      finish_particle<M>(c, i, stepno, t, B_uniform, kick, tid, ended, ratio);
+      if (fuse) drift(c, i, tid);
+    }
   }
   scratch_.busy[tid].busy += detail::now_seconds() - scratch_.busy[tid].start;
   barrier_.wait();
@@ -243,6 +381,8 @@ void System::step_loop(const StepConstants& c, long nsteps, bool init, int team,
     const bool last = s + 1 == nsteps;
     force_phase<M>(c, stepno, t, true, !last, tid);
     if (first_nonfinite(c) < c.n || last) {
+      // a run that stops at a non-finite state keeps that step's forces, as any run's end
+      if (!last && plain_path(c)) store_plain_forces(c, tid);
 #pragma omp single nowait
       done = s + 1;
       break;
@@ -281,6 +421,7 @@ void System::advance(long nsteps) {
 // After the region: the clock, the collision log, the largest friction ratio, and the error for
 // a non-finite particle.
 void System::finish_run(const StepConstants& c, long done) {
+  store_run_state();
   steps_ = c.first_step + done;
   time_ = static_cast<double>(steps_) * c.dt;
   merge_ended_contacts(c.threads);

@@ -6,7 +6,9 @@
 
 namespace maic::dem {
 
+// Called inside advance, whose state is run_: the search reads the positions as 3-vectors.
 void System::build_neighbours() {
+  run_.position.store(particles_.position);
   const int nth = detail::n_threads(params_, size());
   detail::PairList& next = next_pairs_;
   search_.find(particles_.position, properties_.radius, vdw_range_ + params_.skin, next.i, next.j,
@@ -31,9 +33,11 @@ void System::build_neighbours() {
   std::swap(pairs_, next);  // the old list's buffers become the next build's
   schedule_.threads = 0;    // thread ranges and cross pairs follow the list
   particles_.position_at_build = particles_.position;
+  run_.position_at_build = run_.position;
   ++neighbour_builds_;
 }
 
+// At the start of advance, where particles_ and run_ are the same state.
 bool System::moved_since_build() const {
   const std::vector<Eigen::Vector3d>& x = particles_.position;
   const std::vector<Eigen::Vector3d>& x0 = particles_.position_at_build;

@@ -18,12 +18,12 @@ namespace maic::dem {
 template <class M>
 inline bool System::pair_force(int k, long stepno, double t, std::vector<EndedContact>& ended,
                                double& ratio, Eigen::Vector3d& fo, Eigen::Vector3d& to) {
-  const std::vector<Eigen::Vector3d>& x = particles_.position;
-  const std::vector<Eigen::Vector3d>& v = particles_.velocity;
-  const std::vector<Eigen::Vector3d>& w = particles_.omega;
+  const detail::Soa3& x = run_.position;
+  const detail::Soa3& v = run_.velocity;
+  const detail::Soa3& w = run_.omega;
   const std::vector<double>& rad = properties_.radius;
   const int i = pairs_.i[k], j = pairs_.j[k];
-  const Eigen::Vector3d d = x[j] - x[i];
+  const Eigen::Vector3d d(x.x[j] - x.x[i], x.y[j] - x.y[i], x.z[j] - x.z[i]);  // x_j - x_i
   const double r2 = d.squaredNorm();
   const double rs = rad[i] + rad[j];
   const double rc = rs + vdw_range_;
@@ -74,8 +74,8 @@ template <class M>
 void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                          std::size_t tid) {
   detail::PairSchedule& sched = schedule_;
-  std::vector<Eigen::Vector3d>& sF = pair_sums_.force;
-  std::vector<Eigen::Vector3d>& sT = pair_sums_.tangential;
+  detail::Soa3& sF = pair_sums_.force;
+  detail::Soa3& sT = pair_sums_.tangential;
   // cross pairs into slots ordered by (j, k): the receiving thread reads them in sequence
   for (const detail::CrossPair& c : sched.cross_pairs[tid])
     sched.cross_on[c.slot] = pair_force<M>(c.k, stepno, t, ended, ratio, sched.cross_force[c.slot],
@@ -83,15 +83,23 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
   barrier_.wait();
   scratch_.busy[tid].start = detail::now_seconds();
   const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
+  // a particle's sums start at zero: "untouched" stands for that (most particles of a dilute
+  // system have no acting pair, and their sums are then not written and read at every step)
+  std::uint8_t* touched = pair_sums_.touched.data();
   for (int j = i0; j < i1; ++j) {
     Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
+    bool on = false;
     for (int x = sched.cross_begin[j]; x < sched.cross_begin[j + 1]; ++x)
       if (sched.cross_on[x]) {
         F -= sched.cross_force[x];
         T += sched.cross_tangential[x];
+        on = true;
       }
-    sF[j] = F;
-    sT[j] = T;
+    touched[j] = on;
+    if (on) {
+      sF.set(j, F);
+      sT.set(j, T);
+    }
   }
   Eigen::Vector3d fo, to;
   const detail::CrossPair* cross = sched.cross_pairs[tid].data();  // this thread's, k ascending
@@ -100,16 +108,19 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
     if (j >= i1) {  // cross: evaluated before the barrier
       const int x = (cross++)->slot;
       if (sched.cross_on[x]) {
-        sF[i] += sched.cross_force[x];
-        sT[i] += sched.cross_tangential[x];
+        pair_sums_.touch(i);
+        sF.add(i, sched.cross_force[x]);
+        sT.add(i, sched.cross_tangential[x]);
       }
       continue;
     }
     if (pair_force<M>(k, stepno, t, ended, ratio, fo, to)) {
-      sF[i] += fo;
-      sT[i] += to;
-      sF[j] -= fo;
-      sT[j] += to;
+      pair_sums_.touch(i);
+      pair_sums_.touch(j);
+      sF.add(i, fo);
+      sT.add(i, to);
+      sF.sub(j, fo);
+      sT.add(j, to);
     }
   }
 }

@@ -12,6 +12,7 @@
 
 #include "engine/contact.hpp"
 #include "engine/params.hpp"
+#include "engine/soa.hpp"
 
 namespace maic::dem::detail {
 
@@ -58,8 +59,23 @@ struct PairList {
 
 // Per particle sums of the pair forces of one step (System::pair_forces).
 struct PairSums {
-  std::vector<Eigen::Vector3d> force;       // pair forces on the particle [N]
-  std::vector<Eigen::Vector3d> tangential;  // sum of n x F_t over its pairs [N]; tau = R times it
+  Soa3 force;       // pair forces on the particle [N]
+  Soa3 tangential;  // sum of n x F_t over its pairs [N]; tau = R times it
+  // 0: both sums are zero this step and not written (touch writes the zeros)
+  std::vector<std::uint8_t> touched;
+  // 1: near a wall, its forces added, and `tangential` holds the whole torque (finish_plain)
+  std::vector<std::uint8_t> walled;
+
+  void touch(int i) {
+    if (touched[i]) return;
+    force.set(i, Eigen::Vector3d::Zero());
+    tangential.set(i, Eigen::Vector3d::Zero());
+    touched[i] = 1;
+  }
+  Eigen::Vector3d force_sum(int i) const { return touched[i] ? force[i] : Eigen::Vector3d::Zero(); }
+  Eigen::Vector3d tangential_sum(int i) const {
+    return touched[i] ? tangential[i] : Eigen::Vector3d::Zero();
+  }
 };
 
 // A pair whose second particle belongs to a later thread's range (System::pair_forces).
@@ -101,10 +117,12 @@ struct alignas(64) ThreadBusy {
 // flags) or once after the run (the rest).
 struct ThreadScratch {
   std::vector<std::vector<EndedContact>> ended;  // contacts that ended, merged after the run
-  std::vector<double> friction_ratio;            // largest |F_t| / (mu F_N)
-  std::vector<int> first_nonfinite;              // first particle with a non-finite state (n: none)
-  std::vector<int> moved;                        // 1: a particle moved more than skin/2 (rebuild)
-  std::vector<ThreadBusy> busy;                  // per thread, for the timing-corrected split
+  std::vector<std::vector<int>> near;            // scratch: the particles near a wall
+
+  std::vector<double> friction_ratio;  // largest |F_t| / (mu F_N)
+  std::vector<int> first_nonfinite;    // first particle with a non-finite state (n: none)
+  std::vector<int> moved;              // 1: a particle moved more than skin/2 (rebuild)
+  std::vector<ThreadBusy> busy;        // per thread, for the timing-corrected split
 };
 
 // Values fixed for one call of System::advance, read by every particle at every step.

@@ -9,6 +9,16 @@
 
 namespace maic::dem {
 
+// Particle i is in contact with a wall, or within reach of one (contact or vdW range).
+[[gnu::always_inline]] inline bool System::near_walls(const StepConstants& c, int i) const {
+  const double x = run_.position.x[i], y = run_.position.y[i], z = run_.position.z[i];
+  const Eigen::Vector3d& lo = c.box_lo;
+  const Eigen::Vector3d& hi = c.box_hi;
+  const double reach = properties_.radius[i] + (c.vdw ? c.vdw_cutoff : 0.0);
+  return (walls_.active_mask[i] != 0) | (x - lo.x() < reach) | (y - lo.y() < reach) |
+         (z - lo.z() < reach) | (hi.x() - x < reach) | (hi.y() - y < reach) | (hi.z() - z < reach);
+}
+
 // Wall w = 2 axis + (1 for the upper wall): x-, x+, y-, y+, z-, z+. Only a particle within reach
 // of a wall (contact or vdW range), or closing a contact, visits them.
 template <class M>
@@ -17,14 +27,12 @@ template <class M>
                                                        double& ratio, Eigen::Vector3d& F,
                                                        Eigen::Vector3d& T) {
   const double R = properties_.radius[i];
-  const Eigen::Vector3d& xi = particles_.position[i];
+  const Eigen::Vector3d xi = run_.position[i];
+  const Eigen::Vector3d vi = run_.velocity[i], wi = run_.omega[i];
   const Eigen::Vector3d& lo = c.box_lo;
   const Eigen::Vector3d& hi = c.box_hi;
   std::uint8_t& mask = walls_.active_mask[i];
-  const double reach = R + (c.vdw ? c.vdw_cutoff : 0.0);
-  const bool walls = (mask != 0) | (xi.x() - lo.x() < reach) | (xi.y() - lo.y() < reach) |
-                     (xi.z() - lo.z() < reach) | (hi.x() - xi.x() < reach) |
-                     (hi.y() - xi.y() < reach) | (hi.z() - xi.z() < reach);
+  const bool walls = near_walls(c, i);
   for (int w = 0; walls && w < 6; ++w) {
     const int ax = w / 2;
     const bool up = (w % 2) == 1;
@@ -39,8 +47,7 @@ template <class M>
     const std::size_t slot = 6 * static_cast<std::size_t>(i) + static_cast<std::size_t>(w);
     ContactHistory& h = walls_.history[slot];
     if (alpha > 0.0) {
-      const Eigen::Vector3d vc =
-          -(particles_.velocity[i] + R * particles_.omega[i].cross(nrm));  // wall at rest
+      const Eigen::Vector3d vc = -(vi + R * wi.cross(nrm));  // wall at rest
       const ContactResult res = detail::touch<M>(
           params_, cw, h, c.collision_log ? &walls_.log[slot] : nullptr, nrm, alpha, vc, t, ratio);
       mask |= static_cast<std::uint8_t>(1u << w);
@@ -48,7 +55,7 @@ template <class M>
       T += R * nrm.cross(res.ft);
     } else if (on) {
       if (c.collision_log) {
-        const Eigen::Vector3d vc = -(particles_.velocity[i] + R * particles_.omega[i].cross(nrm));
+        const Eigen::Vector3d vc = -(vi + R * wi.cross(nrm));
         end_contact(ended, stepno, t, i, -1, w, walls_.log[slot], vc.dot(nrm), cw);
       }
       h = ContactHistory{};

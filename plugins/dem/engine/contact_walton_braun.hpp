@@ -8,23 +8,10 @@
 #include <string_view>
 
 #include "engine/contact_base.hpp"
+#include "engine/contact_walton_friction.hpp"
 #include "engine/params.hpp"
 
 namespace maic::dem {
-
-// Walton–Braun normal force (thesis eq 4.5; Walton & Braun 1986) [N]:
-//   loading (alpha >= alpha_max): F = K1 alpha; unloading: F = max(0, K2 (alpha - alpha0)),
-//   alpha0 = alpha_max (1 - K1/K2) so that F is continuous at alpha_max; e = sqrt(K1/K2)
-//   (ERRATA M24). Reloading after partial unloading follows the K2 line back up to K1 alpha.
-double walton_braun_normal(ContactHistory& h, double alpha, double k1, double k2);
-
-// Walton's 2-D friction model (thesis eqs 4.6–4.15; Walton 1993), see contact_walton_braun.cpp
-// for the step-by-step reading. ds: relative tangential surface displacement of j w.r.t. i
-// during the step [m]; fn: current normal force [N]. Returns the friction force on i [N] and
-// updates h.
-Eigen::Vector3d walton_tangential(ContactHistory& h, const Eigen::Vector3d& n,
-                                  const Eigen::Vector3d& ds, double fn, double k0, double mu,
-                                  double gamma);
 
 struct WaltonBraun {
   static constexpr std::string_view kName = "walton_braun";  // dem.device's contact_model
@@ -36,6 +23,7 @@ struct WaltonBraun {
 
   struct Coeffs {
     double k1 = 0.0, k2 = 0.0, k0 = 0.0;  // loading, unloading, initial tangential [N/m]
+    double unload = 0.0;                  // 1 - K1/K2: alpha0 = alpha_max unload (eq 4.5)
   };
 
   // K1 = 2 k_i k_j / (k_i + k_j) (harmonic mean; equal materials give k; a wall: with
@@ -55,9 +43,8 @@ struct WaltonBraun {
                                                     double /*vn*/, const Eigen::Vector3d& vt,
                                                     double dt) {
     ContactResult r;
-    r.fn = walton_braun_normal(h, alpha, k.k1, k.k2);
-    r.ft = walton_tangential(h, n, vt * dt, r.fn, k.k0, mix.friction, p.walton_gamma);
-    r.ft2 = r.ft.squaredNorm();
+    r.fn = walton_braun_normal(h, alpha, k.k1, k.k2, k.unload);
+    r.ft = walton_tangential(h, n, vt * dt, r.fn, k.k0, mix.friction, p.walton_gamma, r.ft2);
     return r;
   }
 

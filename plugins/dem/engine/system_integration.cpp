@@ -211,6 +211,7 @@ inline bool System::plain_path(const StepConstants& c) const {
 template <class M>
 void System::finish_plain(const StepConstants& c, int b, int e, long stepno, double t,
                           std::size_t tid, std::vector<EndedContact>& ended, double& ratio) {
+  if (b >= e) return;  // (between two magnets)
   const detail::ParticleProperties& pp = properties_;
   detail::PairSums& sums = pair_sums_;
   detail::RunState& rs = run_;

@@ -65,9 +65,11 @@ inline double walton_braun_normal(ContactHistory& h, double alpha, double k1, do
 //  (15) T' = T_par t + T_perp, capped at mu F_N (scaled back to that magnitude).
 // ds: relative tangential surface displacement of j w.r.t. i during the step [m]; fn: current
 // normal force [N]. Returns the friction force on i [N], its |.|^2 in ft2 [N^2], and updates h.
-inline Eigen::Vector3d walton_tangential(ContactHistory& h, const Eigen::Vector3d& n,
-                                         const Eigen::Vector3d& ds, double fn, double k0, double mu,
-                                         double gamma, double& ft2) {
+[[gnu::always_inline]] inline Eigen::Vector3d walton_tangential(ContactHistory& h,
+                                                                const Eigen::Vector3d& n,
+                                                                const Eigen::Vector3d& ds,
+                                                                double fn, double k0, double mu,
+                                                                double gamma, double& ft2) {
   Eigen::Vector3d tv = h.t;
   const double tmag = std::sqrt(tv.squaredNorm());  // Eigen's norm()
   const double nt = n.dot(tv);

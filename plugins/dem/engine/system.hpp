@@ -171,6 +171,10 @@ class System {
   void wall_forces(const StepConstants& c, int i, long stepno, double t,
                    std::vector<EndedContact>& ended, double& ratio, Eigen::Vector3d& F,
                    Eigen::Vector3d& T);
+  template <class M>  // wall_forces of a particle near the walls
+  void wall_contacts(const StepConstants& c, int i, long stepno, double t,
+                     std::vector<EndedContact>& ended, double& ratio, Eigen::Vector3d& F,
+                     Eigen::Vector3d& T);
 
   // --- integration (system_integration.cpp; the step loop per normal model M) ---
   void advance(long nsteps);  // nsteps velocity-Verlet steps in one OpenMP region
@@ -196,6 +200,7 @@ class System {
   void finish_plain(const StepConstants& c, int b, int e, long stepno, double t, std::size_t tid,
                     std::vector<EndedContact>& ended, double& ratio);
   bool plain_path(const StepConstants& c) const;  // finish_plain can take the particle loop
+  void prefetch_wall(int i) const;                // i's wall contact of the last step
   void store_plain_forces(const StepConstants& c, std::size_t tid);  // F, tau finish_plain left
   bool any_moved(const StepConstants& c) const;
   int first_nonfinite(const StepConstants& c) const;

@@ -205,6 +205,24 @@ inline bool System::plain_path(const StepConstants& c) const {
   return run_.position_at_build.x.size() == static_cast<std::size_t>(c.n);
 }
 
+// The wall history and collision record of particle i's first wall contact at the last step
+// (the floor, for a resting particle): the near particles are scattered over the 6-slot arrays,
+// which the hardware prefetcher does not follow.
+inline void System::prefetch_wall(int i) const {
+  const unsigned m = walls_.active_mask[i];
+  if (m == 0) return;
+  const std::size_t slot =
+      6 * static_cast<std::size_t>(i) + static_cast<unsigned>(__builtin_ctz(m));
+  const char* h = reinterpret_cast<const char*>(&walls_.history[slot]);
+  __builtin_prefetch(h);
+  __builtin_prefetch(h + sizeof(ContactHistory) - 1);
+  if (walls_.log.size() > slot) {
+    const char* l = reinterpret_cast<const char*>(&walls_.log[slot]);
+    __builtin_prefetch(l);
+    __builtin_prefetch(l + sizeof(ContactLog) - 1);
+  }
+}
+
 // finish_particle and drift for the non-magnets [b, e), with the same bits: first, per particle
 // near a wall, its wall forces added to its pair sums (walled: its torque is then complete), in
 // the order of finish_particle; then the rest vectorised (gravity, kicks, drift, rotation).
@@ -228,9 +246,10 @@ void System::finish_plain(const StepConstants& c, int b, int e, long stepno, dou
   const int nn = detail::near_walls(reach, b, e, sums.walled.data(), near.data());
   for (int k = 0; k < nn; ++k) {  // their walls (walled: the torque is then complete)
     const int i = near[static_cast<std::size_t>(k)];
+    if (k + 4 < nn) prefetch_wall(near[static_cast<std::size_t>(k + 4)]);
     Eigen::Vector3d F = sums.force_sum(i);
     Eigen::Vector3d T = pp.radius[i] * sums.tangential_sum(i);
-    wall_forces<M>(c, i, stepno, t, ended, ratio, F, T);
+    wall_contacts<M>(c, i, stepno, t, ended, ratio, F, T);
     sums.force.set(i, F);
     sums.tangential.set(i, T);
     sums.touched[i] = 1;

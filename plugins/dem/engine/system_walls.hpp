@@ -26,21 +26,39 @@ template <class M>
                                                        double t, std::vector<EndedContact>& ended,
                                                        double& ratio, Eigen::Vector3d& F,
                                                        Eigen::Vector3d& T) {
+  if (near_walls(c, i)) wall_contacts<M>(c, i, stepno, t, ended, ratio, F, T);
+}
+
+// The walls of a particle near them, in the order x-, x+, y-, y+, z-, z+ (the order of the sums):
+// the ones it touches, touched at the last step (mask) or is within vdW range of, found first,
+// so that the loop visits only those (one, resting on the floor) without a branch per wall.
+template <class M>
+[[gnu::always_inline]] inline void System::wall_contacts(const StepConstants& c, int i, long stepno,
+                                                         double t, std::vector<EndedContact>& ended,
+                                                         double& ratio, Eigen::Vector3d& F,
+                                                         Eigen::Vector3d& T) {
   const double R = properties_.radius[i];
   const Eigen::Vector3d xi = run_.position[i];
   const Eigen::Vector3d vi = run_.velocity[i], wi = run_.omega[i];
   const Eigen::Vector3d& lo = c.box_lo;
   const Eigen::Vector3d& hi = c.box_hi;
   std::uint8_t& mask = walls_.active_mask[i];
-  const bool walls = near_walls(c, i);
-  for (int w = 0; walls && w < 6; ++w) {
+  double alphas[6];
+  unsigned visit = mask;
+  for (int w = 0; w < 6; ++w) {
+    const int ax = w / 2;
+    const double dist = (w % 2) == 1 ? hi[ax] - xi[ax] : xi[ax] - lo[ax];
+    alphas[w] = R - dist;
+    const bool near = c.vdw && -alphas[w] < c.vdw_cutoff;
+    visit |= static_cast<unsigned>((alphas[w] > 0.0) | near) << w;
+  }
+  for (; visit != 0; visit &= visit - 1) {
+    const int w = __builtin_ctz(visit);
     const int ax = w / 2;
     const bool up = (w % 2) == 1;
-    const double dist = up ? hi[ax] - xi[ax] : xi[ax] - lo[ax];
-    const double alpha = R - dist;
+    const double alpha = alphas[w];
     const bool on = (mask >> w) & 1;
     const bool near = c.vdw && -alpha < c.vdw_cutoff;
-    if (!(alpha > 0.0) && !on && !near) continue;
     Eigen::Vector3d nrm = Eigen::Vector3d::Zero();
     nrm[ax] = up ? 1.0 : -1.0;  // towards the wall
     const PairCoeffs& cw = pair_coeffs(particles_.species[i], -1);

@@ -1,3 +1,6 @@
+// The vectorised particle loop and wall test of particle_kernel.hpp: one template for a particle
+// (double lanes: the ends of a range) and for four (V4 lanes, particle_lanes.hpp), so that both
+// do the same operations.
 #include "engine/particle_kernel.hpp"
 
 #include <algorithm>

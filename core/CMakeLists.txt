@@ -66,7 +66,7 @@ target_compile_definitions(maic_core PRIVATE
 
 # The maic command. Tests use maic_cli_lib to call the commands in-process.
 add_library(maic_cli_lib STATIC cli/commands.cpp cli/plugins_command.cpp cli/report_command.cpp
-                             cli/run_command.cpp cli/show_command.cpp)
+                             cli/run_command.cpp cli/show_command.cpp cli/workflow_check.cpp)
 # `maic report` finds its program in the source tree when run from this build tree, else at
 # <bindir>/../share/maic/report, found at run time from the binary's own location.
 cmake_path(RELATIVE_PATH MAIC_INSTALL_REPORT_DIR BASE_DIRECTORY ${CMAKE_INSTALL_BINDIR}

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
-#include <cstdlib>
 #include <ranges>
 
 #include "executor.hpp"
@@ -22,6 +21,7 @@
 #include "mpi_pool.hpp"
 #endif
 #include "workflow.hpp"
+#include "workflow_check.hpp"
 
 namespace fs = std::filesystem;
 
@@ -29,10 +29,7 @@ namespace maic::cli {
 
 namespace {
 
-struct Common {
-  std::vector<std::string> plugin_path;
-  bool allow_workflow_plugins = false;
-};
+using Common = PluginOptions;
 
 std::vector<fs::path> as_paths(const std::vector<std::string>& v) {
   return {v.begin(), v.end()};
@@ -48,40 +45,16 @@ void print_diagnostics(const Diagnostics& d) {
 bool load_plan(const std::string& file, const Common& common, std::unique_ptr<Registry>& registry,
                Plan& plan, bool print = true) {
   Diagnostics diag;
-  Workflow wf;
+  bool ok = false;
   try {
-    wf = load_workflow(file, diag);
+    ok = check_workflow(file, common, registry, plan, diag);
   } catch (const InputError& e) {
     if (print) fmt::print(stderr, "{}\n", e.formatted());
     return false;
   }
-  if (!diag.ok()) {
-    if (print) print_diagnostics(diag);
-    if (print) fmt::print(stderr, "{} error(s); nothing was run\n", diag.errors.size());
-    return false;
-  }
-  // A workflow's own plugin folders hold code that runs as soon as it is loaded: a workflow is a
-  // file people exchange, so it may bring plugins only when the user says it is trusted.
-  const char* env = std::getenv("MAIC_ALLOW_WORKFLOW_PLUGINS");
-  if (!wf.plugin_path.empty() && !common.allow_workflow_plugins && !(env && env[0] == '1')) {
-    if (print)
-      fmt::print(stderr,
-                 "{}: error: plugin_path: this workflow brings its own plugin folders, whose "
-                 "libraries run code when loaded; trust it with --allow-workflow-plugins (or "
-                 "MAIC_ALLOW_WORKFLOW_PLUGINS=1), or give the folder as --plugin-path\n"
-                 "1 error(s); nothing was run\n",
-                 wf.plugin_path_where.str());
-    return false;
-  }
-  registry = std::make_unique<Registry>(
-      Registry::compose_search_path(as_paths(common.plugin_path), wf.plugin_path));
-  plan = build_plan(std::move(wf), *registry, diag);
   if (print) print_diagnostics(diag);
-  if (!diag.ok()) {
-    if (print) fmt::print(stderr, "{} error(s); nothing was run\n", diag.errors.size());
-    return false;
-  }
-  return true;
+  if (!ok && print) fmt::print(stderr, "{} error(s); nothing was run\n", diag.errors.size());
+  return ok;
 }
 
 }  // namespace

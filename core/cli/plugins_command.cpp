@@ -7,13 +7,11 @@
 
 namespace maic::cli {
 
-namespace {
-
-std::string unit_of(const ParamSpec& p) {
+std::string param_unit(const ParamSpec& p) {
   return p.quantity_unit.empty() ? p.dimension.si_unit() : p.quantity_unit;
 }
 
-std::string default_text(const ParamSpec& p) {
+std::string param_default_text(const ParamSpec& p) {
   if (!p.default_value) {
     if (!p.required_when_param.empty())
       return fmt::format("(required when {} is {})", p.required_when_param,
@@ -25,13 +23,13 @@ std::string default_text(const ParamSpec& p) {
   if (v.is_string() && p.type != ParamType::Real) return v.as_string();
   if (p.type == ParamType::Real) {
     if (v.is_string()) return v.as_string();
-    const std::string u = unit_of(p);
+    const std::string u = param_unit(p);
     return u == "1" ? fmt::format("{:g}", v.as_real()) : fmt::format("{:g} {}", v.as_real(), u);
   }
   return v.brief();
 }
 
-std::string type_text(const ParamSpec& p);
+namespace {
 
 std::string structure_text(const ParamSpec& p) {
   switch (p.shape) {
@@ -41,22 +39,25 @@ std::string structure_text(const ParamSpec& p) {
       const ParamSpec& item = p.item.front();
       if (p.length == 3 && item.type == ParamType::Real)
         return item.dimension.dimensionless() ? "[x, y, z]"
-                                              : fmt::format("[x, y, z] [{}]", unit_of(item));
-      return item.shape == Shape::Record ? "list of records" : "list of " + type_text(item);
+                                              : fmt::format("[x, y, z] [{}]", param_unit(item));
+      return item.shape == Shape::Record ? "list of records" : "list of " + param_type_text(item);
     }
     case Shape::Map:
-      return "map name: " + (p.item.front().shape == Shape::Record ? std::string("record")
-                                                                   : type_text(p.item.front()));
+      return "map name: " + (p.item.front().shape == Shape::Record
+                                 ? std::string("record")
+                                 : param_type_text(p.item.front()));
     case Shape::Any:
       break;
   }
   return "structure";
 }
 
-std::string type_text(const ParamSpec& p) {
+}  // namespace
+
+std::string param_type_text(const ParamSpec& p) {
   switch (p.type) {
     case ParamType::Real: {
-      if (!p.quantity_name.empty()) return fmt::format("{} [{}]", p.quantity_name, unit_of(p));
+      if (!p.quantity_name.empty()) return fmt::format("{} [{}]", p.quantity_name, param_unit(p));
       if (p.dimension.dimensionless()) return "number";
       const std::string name = p.dimension.name();
       return fmt::format("{} [{}]", name.empty() ? "quantity" : name, p.dimension.si_unit());
@@ -70,13 +71,15 @@ std::string type_text(const ParamSpec& p) {
   }
 }
 
+namespace {
+
 // One parameter or field, its fields below it one level deeper.
 void print_param(const ParamSpec& p, int depth) {
   const std::string indent(2 + 4 * depth, ' ');
   const std::string rng = p.has_range() ? " range " + p.range_text() : "";
   const int width = 22 - 4 * depth > 8 ? 22 - 4 * depth : 8;
-  fmt::print("{}{:<{}} {:<26} default {}{}\n", indent, p.name, width, type_text(p), default_text(p),
-             rng);
+  fmt::print("{}{:<{}} {:<26} default {}{}\n", indent, p.name, width, param_type_text(p),
+             param_default_text(p), rng);
   if (!p.doc.empty()) fmt::print("{}    {}\n", indent, p.doc);
   if (p.unique) fmt::print("{}    unique: no two items may share it\n", indent);
   if (!p.binding.empty())

@@ -57,21 +57,19 @@ std::string writable_dir(const fs::path& dir) {
 }
 
 // An output or cache folder that cannot be written is found before anything runs, not when the
-// results are written (issue 16: the whole DAG ran, then nothing was kept). False after saying so.
-bool folders_writable(const RunOptions& opts) {
+// results are written (issue 16: the whole DAG ran, then nothing was kept). Empty, or why not.
+std::string folders_problem(const RunOptions& opts) {
   for (const fs::path& dir : {opts.out_dir, opts.cache_dir}) {
     if (const std::string why = writable_dir(dir); !why.empty()) {
       // the default cache lives outside the output folder: say how to move or skip it
       const bool cache = dir == opts.cache_dir && dir != opts.out_dir;
-      fmt::print(stderr, "error: {}{}; nothing was run\n", why,
-                 cache ? " (the cache: move it with --cache DIR or MAIC_CACHE, or run with "
-                         "--no-cache)"
-                       : "");
-      return false;
+      return why + (cache ? " (the cache: move it with --cache DIR or MAIC_CACHE, or run with "
+                            "--no-cache)"
+                          : "");
     }
     if (!opts.use_cache) break;
   }
-  return true;
+  return {};
 }
 
 // An exclusive lock on DIR/.maic-lock (flock: released by the kernel when the process ends,
@@ -108,33 +106,16 @@ struct OutputLock {
   OutputLock& operator=(const OutputLock&) = delete;
 };
 
-RunOptions run_options(const RunArgs& args, int argc, char** argv) {
-  RunOptions opts;
-  opts.out_dir = args.out_dir;
-  opts.cache_dir =
-      args.cache_dir.empty() ? default_cache_dir(args.out_dir) : fs::path(args.cache_dir);
-  opts.use_cache = !args.no_cache;
-  opts.jobs = args.jobs;
-  opts.threads = args.threads;
-  for (int i = 0; i < argc; ++i) opts.command_line += (i ? " " : "") + std::string(argv[i]);
-  return opts;
-}
-
 // Writes results.h5 and prints what it made. Exit status as cli::main.
 int execute_locked(const Plan& plan, const RunOptions& opts, bool quiet,
                    const std::atomic<bool>& cancel) {
-  if (!folders_writable(opts)) return 2;
-  // One run at a time per output folder (issue 16: two workflows run into one folder both
-  // exited 0 and one results.h5 was lost). The lock goes with the process, however it ends.
-  OutputLock lock(opts.out_dir);
-  if (!lock.error.empty()) {
-    fmt::print(stderr, "error: {}; nothing was run\n", lock.error);
+  RunOutcome outcome;
+  try {
+    outcome = run_local(plan, opts, quiet, cancel);
+  } catch (const NotRun& e) {
+    fmt::print(stderr, "error: {}; nothing was run\n", e.what());
     return 2;
   }
-  Progress progress(stderr, isatty(fileno(stderr)) != 0, quiet);
-  g_exit_on_interrupt.store(false);
-  if (cancel.load()) return 130;
-  RunOutcome outcome = execute(plan, opts, progress, cancel);
   for (const auto& line : outcome.produced) fmt::print("  {}\n", line);
   if (!outcome.summary.empty()) fmt::print(stderr, "{}\n", outcome.summary);
   if (!outcome.results.empty()) fmt::print("results: {}\n", outcome.results.string());
@@ -143,6 +124,35 @@ int execute_locked(const Plan& plan, const RunOptions& opts, bool quiet,
 }
 
 }  // namespace
+
+RunOptions run_options(const RunArgs& args, const std::string& command_line) {
+  RunOptions opts;
+  opts.out_dir = args.out_dir;
+  opts.cache_dir =
+      args.cache_dir.empty() ? default_cache_dir(args.out_dir) : fs::path(args.cache_dir);
+  opts.use_cache = !args.no_cache;
+  opts.jobs = args.jobs;
+  opts.threads = args.threads;
+  opts.command_line = command_line;
+  return opts;
+}
+
+RunOutcome run_local(const Plan& plan, const RunOptions& opts, bool quiet,
+                     const std::atomic<bool>& cancel) {
+  if (const std::string why = folders_problem(opts); !why.empty()) throw NotRun(why);
+  // One run at a time per output folder (issue 16: two workflows run into one folder both
+  // exited 0 and one results.h5 was lost). The lock goes with the process, however it ends.
+  OutputLock lock(opts.out_dir);
+  if (!lock.error.empty()) throw NotRun(lock.error);
+  Progress progress(stderr, isatty(fileno(stderr)) != 0, quiet);
+  g_exit_on_interrupt.store(false);
+  if (cancel.load()) {
+    RunOutcome outcome;
+    outcome.exit_code = 130;
+    return outcome;
+  }
+  return execute(plan, opts, progress, cancel);
+}
 
 void add_run_options(CLI::App* run, RunArgs& args) {
   args.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -167,7 +177,9 @@ void add_run_options(CLI::App* run, RunArgs& args) {
 
 int cmd_run(const Plan& plan, const RunArgs& args, int argc, char** argv,
             [[maybe_unused]] mpi::Session* mpi, const std::atomic<bool>& cancel) {
-  RunOptions opts = run_options(args, argc, argv);
+  std::string command_line;
+  for (int i = 0; i < argc; ++i) command_line += (i ? " " : "") + std::string(argv[i]);
+  RunOptions opts = run_options(args, command_line);
 #ifdef MAIC_WITH_MPI
   // Under mpirun: the workers run instances, rank 0 schedules them and writes results.h5.
   std::unique_ptr<mpi::Pool> pool;

@@ -473,6 +473,45 @@ File open_results(const fs::path& file) {
   return open_read(file);
 }
 
+// A provenance column in its stored type: uint64 stays unsigned (seeds), the rest as in a table.
+ProvColumn read_prov_column(hid_t table, const std::string& name) {
+  bool unsigned64 = false;
+  {
+    Dataset ds(H5Dopen2(table, name.c_str(), H5P_DEFAULT), "cannot open column", table, name);
+    Type type(H5Dget_type(ds), "cannot read type of", ds);
+    unsigned64 = H5Tget_class(type) == H5T_INTEGER && H5Tget_sign(type) == H5T_SGN_NONE;
+    if (unsigned64) {
+      Space space(H5Dget_space(ds), "cannot read dataspace of", ds);
+      std::vector<std::uint64_t> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
+      if (!v.empty())
+        ok(H5Dread(ds, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "cannot read",
+           ds);
+      return {name, attr_string(ds, "unit"), std::move(v)};
+    }
+  }
+  Column c = read_column(table, name);
+  ProvColumn out{name, c.unit(), {}};
+  std::visit([&](auto& v) { out.data = std::move(v); }, c.data());
+  return out;
+}
+
+// One attribute of /provenance: a string, a signed or unsigned integer, or a real.
+Provenance::Attr read_attr(hid_t obj, const std::string& name) {
+  Attr a(H5Aopen(obj, name.c_str(), H5P_DEFAULT), "cannot open attribute", obj, name);
+  Type t(H5Aget_type(a), "cannot read type of attribute", obj, name);
+  const H5T_class_t cls = H5Tget_class(t);
+  if (cls == H5T_STRING) return attr_string(obj, name.c_str());
+  auto number = [&](auto v, hid_t mem) -> Provenance::Attr {
+    ok(H5Aread(a, mem, &v), "cannot read attribute", obj, name);
+    return v;
+  };
+  if (cls == H5T_INTEGER && H5Tget_sign(t) == H5T_SGN_NONE)
+    return number(std::uint64_t{}, H5T_NATIVE_UINT64);
+  if (cls == H5T_INTEGER) return number(std::int64_t{}, H5T_NATIVE_INT64);
+  if (cls == H5T_FLOAT) return number(double{}, H5T_NATIVE_DOUBLE);
+  malformed(obj, "attribute '" + name + "' is neither a string nor a number");
+}
+
 }  // namespace
 
 void write_results(const fs::path& file, const std::map<std::string, DatumMap>& outputs,
@@ -549,6 +588,40 @@ DatumMap read_node(const fs::path& results, const std::string& node) {
     return read_children(g);
   } catch (const std::exception& e) {
     throw Error("cannot read node '" + node + "' from '" + results.string() + "': " + e.what());
+  }
+}
+
+}  // namespace maic::h5
+
+namespace maic::h5 {
+
+Provenance read_provenance(const fs::path& results) {
+  Session session;
+  try {
+    File f = open_results(results);
+    Group prov(H5Gopen2(f, "/provenance", H5P_DEFAULT), "no group '/provenance'");
+    Provenance out;
+    for (const std::string& name : attr_names(prov)) out.attrs.emplace(name, read_attr(prov, name));
+    for (const std::string& name : child_names(prov)) {
+      if (name == "workflow") {
+        Dataset ds(H5Dopen2(prov, "workflow", H5P_DEFAULT), "cannot open", prov, name);
+        Type type(H5Dget_type(ds), "cannot read type of", ds);
+        Space space(H5Dget_space(ds), "cannot read dataspace of", ds);
+        out.workflow = read_strings(ds, false, type, space, 1, name).front();
+        continue;
+      }
+      Group g(H5Gopen2(prov, name.c_str(), H5P_DEFAULT), "cannot open", prov, name);
+      ProvTable& t = out.tables.emplace_back(ProvTable{name, {}});
+      const std::string columns = attr_string(g, "columns");
+      for (std::size_t start = 0; !columns.empty() && start <= columns.size();) {
+        const std::size_t end = std::min(columns.find('\n', start), columns.size());
+        t.columns.push_back(read_prov_column(g, columns.substr(start, end - start)));
+        start = end + 1;
+      }
+    }
+    return out;
+  } catch (const std::exception& e) {
+    throw Error("cannot read the provenance of '" + results.string() + "': " + e.what());
   }
 }
 

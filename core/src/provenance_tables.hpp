@@ -6,6 +6,8 @@
 #pragma once
 
 #include <cstdint>
+#include <filesystem>
+#include <map>
 #include <string>
 #include <variant>
 #include <vector>
@@ -30,5 +32,19 @@ struct ProvTable {
 // nodes, instances, warnings, params and sweep (docs/writing-workflows.md, "results.h5").
 // `mpi`: the instances table has an mpi_rank column.
 std::vector<ProvTable> provenance_tables(const std::vector<NodeRecord>& nodes, bool mpi);
+
+// A run's /provenance as the file holds it, for readers that do not know the layout (the Python
+// module): its attributes, the workflow text and every table, columns in their stored types
+// (seeds stay uint64).
+struct Provenance {
+  using Attr = std::variant<std::string, std::int64_t, std::uint64_t, double>;
+  std::map<std::string, Attr> attrs;
+  std::string workflow;
+  std::vector<ProvTable> tables;  // in HDF5's name order
+};
+
+// Reads /provenance of a results file, checked against its checksum first; maic::Error naming
+// the file when it is missing, damaged or malformed.
+Provenance read_provenance(const std::filesystem::path& results);
 
 }  // namespace maic::h5

@@ -59,6 +59,28 @@ pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 if(MAIC_WITH_OPENMP)
   find_package(OpenMP REQUIRED)
 endif()
+# The Python module `maic` (python/, issue 20): Debian's pybind11-dev and python3-dev. On by
+# default when both are found; without them everything else builds as before. Built for Debian's
+# /usr/bin/python3 (the one scripts/setup.sh installs it for) unless Python3_EXECUTABLE says,
+# since a python3 earlier on PATH (pyenv, a venv) has no numpy or no headers as often as not.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module QUIET)
+if(Python3_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+if(Python3_FOUND AND pybind11_FOUND)
+  set(MAIC_PYTHON_FOUND ON)
+else()
+  set(MAIC_PYTHON_FOUND OFF)
+endif()
+option(MAIC_WITH_PYTHON "Build the Python module maic (pybind11)" ${MAIC_PYTHON_FOUND})
+if(MAIC_WITH_PYTHON AND NOT MAIC_PYTHON_FOUND)
+  message(FATAL_ERROR "MAIC_WITH_PYTHON is ON but pybind11 or the Python headers were not found "
+                      "(apt-get install pybind11-dev python3-dev)")
+endif()
+message(STATUS "maic: Python module ${MAIC_WITH_PYTHON}")
 
 include(cmake/MaicPlugin.cmake)
 include(cmake/MaicPhysicsPlugin.cmake)
@@ -68,6 +90,9 @@ add_subdirectory(schemas)
 add_subdirectory(libs)
 add_subdirectory(plugins)
 add_subdirectory(report)
+if(MAIC_WITH_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(MAIC_BUILD_TESTS)
   enable_testing()

@@ -71,10 +71,15 @@ add_library(maic_cli_lib STATIC cli/commands.cpp cli/plugins_command.cpp cli/rep
 # <bindir>/../share/maic/report, found at run time from the binary's own location.
 cmake_path(RELATIVE_PATH MAIC_INSTALL_REPORT_DIR BASE_DIRECTORY ${CMAKE_INSTALL_BINDIR}
            OUTPUT_VARIABLE MAIC_INSTALL_REPORT_SUBDIR)
+# The report reads results.h5 through the Python module of the same build (python/): the build
+# tree's <build>/python, or <libdir>/maic/python found the same way.
+cmake_path(RELATIVE_PATH CMAKE_INSTALL_LIBDIR BASE_DIRECTORY ${CMAKE_INSTALL_BINDIR}
+           OUTPUT_VARIABLE MAIC_INSTALL_LIB_FROM_BIN)
 target_compile_definitions(maic_cli_lib PRIVATE
   MAIC_BUILD_BIN_DIR="${CMAKE_BINARY_DIR}"
   MAIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  MAIC_INSTALL_REPORT_SUBDIR="${MAIC_INSTALL_REPORT_SUBDIR}")
+  MAIC_INSTALL_REPORT_SUBDIR="${MAIC_INSTALL_REPORT_SUBDIR}"
+  MAIC_INSTALL_PYTHON_SUBDIR="${MAIC_INSTALL_LIB_FROM_BIN}/maic/python")
 target_include_directories(maic_cli_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(maic_cli_lib PUBLIC maic_core PRIVATE CLI11::CLI11 fmt::fmt HDF5::HDF5)
 # `mpirun -np N maic run`: node instances over MPI ranks (cli/mpi_pool.hpp)

@@ -5,6 +5,8 @@ HTML page that embeds them with the key numbers and the provenance.
 Run by `maic report DIR [-o OUT]`, or directly: python3 maic_report.py DIR [-o OUT].
 The page goes to OUT/index.html (default DIR/report). Which plots are drawn depends only on the
 columns of the tables in the file (see maicreport/plots.py), so any workflow's results work.
+The file is read with the Python module maic when this Python imports it (`maic report` puts
+its own build's on PYTHONPATH), else with h5py (maicreport/results.py).
 
 Exit status: 0 written; 2 DIR, results.h5 or OUT unusable (nothing written); 3 a Python
 package is missing; 1 any other failure.

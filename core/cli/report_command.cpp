@@ -12,6 +12,7 @@
 #include <cstring>
 #include <optional>
 #include <set>
+#include <string_view>
 #include <thread>
 
 #include "maic/errors.hpp"
@@ -60,13 +61,17 @@ struct ChildResult {
 
 // Runs argv (argv[0] searched on PATH when it has no '/'). With `capture`, stdout is collected
 // and stderr discarded; otherwise the child shares maic's terminal. A cancel request (Ctrl-C or
-// SIGTERM to maic) is passed on as SIGINT.
+// SIGTERM to maic) is passed on as SIGINT. `env`: the child's environment (null: this one's).
 ChildResult run_child(const std::vector<std::string>& argv, bool capture,
-                      const std::atomic<bool>& cancel) {
+                      const std::atomic<bool>& cancel,
+                      const std::vector<std::string>* env = nullptr) {
   ChildResult r;
-  std::vector<char*> args;
+  std::vector<char*> args, envp;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  if (env)
+    for (const auto& e : *env) envp.push_back(const_cast<char*>(e.c_str()));
+  envp.push_back(nullptr);
 
   int pipe_fd[2] = {-1, -1};
   posix_spawn_file_actions_t actions;
@@ -83,7 +88,8 @@ ChildResult run_child(const std::vector<std::string>& argv, bool capture,
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   }
   pid_t pid = 0;
-  const int err = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  const int err =
+      posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), env ? envp.data() : environ);
   posix_spawn_file_actions_destroy(&actions);
   if (capture) close(pipe_fd[1]);
   if (err != 0) {
@@ -197,6 +203,40 @@ PythonChoice choose_python(const std::string& requested, const std::atomic<bool>
   return choice;
 }
 
+// The Python module of this maic's own build (python/, docs/python.md), through which the report
+// reads results.h5 with the core's reader: the build tree's for a maic run from its build tree,
+// else <libdir>/maic/python beside the running binary. Empty when the build has none (the report
+// then reads the file with h5py).
+fs::path python_module_dir() {
+  const fs::path bin = exe_dir();
+  std::error_code ec;
+  if (bin.empty()) return {};
+  std::vector<fs::path> dirs;
+  if (fs::equivalent(bin, MAIC_BUILD_BIN_DIR, ec))
+    dirs.push_back(fs::path(MAIC_BUILD_BIN_DIR) / "python");
+  dirs.push_back((bin / MAIC_INSTALL_PYTHON_SUBDIR).lexically_normal());
+  for (const fs::path& d : dirs)
+    if (fs::is_regular_file(d / "maic" / "__init__.py", ec)) return d;
+  return {};
+}
+
+// This process's environment with `dir` (if any) first on PYTHONPATH.
+std::vector<std::string> report_environment(const fs::path& dir) {
+  std::vector<std::string> env;
+  std::string old;
+  for (char** e = environ; *e; ++e) {
+    const std::string_view v(*e);
+    if (v.starts_with("PYTHONPATH="))
+      old = v.substr(std::string_view("PYTHONPATH=").size());
+    else
+      env.emplace_back(v);
+  }
+  const std::string first = dir.empty() ? std::string() : dir.string();
+  const std::string path = first.empty() || old.empty() ? first + old : first + ":" + old;
+  if (!path.empty()) env.push_back("PYTHONPATH=" + path);
+  return env;
+}
+
 }  // namespace
 
 std::vector<fs::path> report_program_candidates() {
@@ -275,7 +315,8 @@ int cmd_report(const ReportOptions& opts, const std::atomic<bool>& cancel) {
     argv.emplace_back("-o");
     argv.push_back(opts.output);
   }
-  ChildResult r = run_child(argv, false, cancel);
+  const std::vector<std::string> env = report_environment(python_module_dir());
+  ChildResult r = run_child(argv, false, cancel, &env);
   if (!r.started) {
     fmt::print(stderr, "error: cannot run {}: {}\n", py.interpreter, r.spawn_error);
     return 1;

@@ -11,10 +11,21 @@ message), `params` (node, name, value, value_si, unit, type, from) and `sweep` (
 name, value, value_si, unit, type). The swept parameters' values are also columns of the node's
 tables, named after the parameter, or `sweep.<name>` when the component has a column of that
 name already.
+
+The file is read with the Python module maic (python/, docs/python.md: the core's own reader,
+which checks the file's checksum) when this Python imports it, as under `maic report`, which
+puts the module of its own build on PYTHONPATH. Without it (another Python version, the program
+run by hand) it is read here with h5py, after a note on stderr saying so.
 """
 
-import h5py
+import sys
+
 import numpy as np
+
+try:
+    import h5py
+except ImportError:  # the module maic reads the file then; maic_report.py says what is missing
+    h5py = None
 
 
 class ReportError(Exception):
@@ -170,20 +181,21 @@ def _param_value(row):
     return row["value"], None
 
 
-def _read_node_records(prov):
+def _node_records(rows):
+    """The nodes' records from rows(table), the rows of /provenance/<table> as dicts."""
     records = {}
-    for row in _read_rows(prov, "nodes"):
+    for row in rows("nodes"):
         name = row.pop("node")
         records[name] = NodeRecord(name, row, [], [], [], [])
-    for row in _read_rows(prov, "instances"):
+    for row in rows("instances"):
         records[row["node"]].seeds.append(unsigned64(row["seed"]))
-    for row in _read_rows(prov, "warnings"):
+    for row in rows("warnings"):
         records[row["node"]].warnings.append(row["message"])
-    for row in _read_rows(prov, "params"):
+    for row in rows("params"):
         value, unit = _param_value(row)
         records[row["node"]].params.append((row["name"], value, unit))
     sweeps = {}  # (node, name) -> (values, unit), in instance order
-    for row in _read_rows(prov, "sweep"):
+    for row in rows("sweep"):
         value, unit = _param_value(row)
         sweeps.setdefault((row["node"], row["name"]), ([], unit))[0].append(value)
     for (node, name), (values, unit) in sweeps.items():
@@ -192,7 +204,60 @@ def _read_node_records(prov):
 
 
 def load(path):
-    """Reads every output and the provenance of a results file; raises ReportError if malformed."""
+    """Reads every output and the provenance of a results file; raises ReportError if malformed.
+    With the module maic when this Python imports it, else with h5py."""
+    try:
+        import maic
+    except ImportError as e:
+        print(f"note: reading {path} with h5py: this Python ({sys.executable}) cannot import the "
+              f"module maic ({e}); see docs/python.md", file=sys.stderr)
+        return _load_h5py(path)
+    return _load_maic(maic, path)
+
+
+def _load_maic(maic, path):
+    """Through maic.Results: the core's reader, so this program does not depend on the layout."""
+    try:
+        src = maic.Results(path)
+        prov = src.provenance
+    except maic.Error as e:
+        raise ReportError(f"{path}: not a maic results file, or a damaged one ({e})") from None
+    res = Results(path)
+    res.run = dict(prov["run"])
+    if isinstance(res.run.get("seed"), int):  # the workflow's seed, uint64 like the others
+        res.run["seed"] = unsigned64(res.run["seed"])
+    res.workflow = prov["workflow"]
+    try:
+        res.nodes = _node_records(lambda table: prov.get(table, []))
+    except (KeyError, ValueError, TypeError) as e:
+        raise ReportError(f"{path}: malformed provenance tables ({e})") from None
+    for node in src.nodes():
+        rec = res.nodes.get(node)
+        sweep_names = [s[0] for s in rec.sweep] if rec else []
+        for port, kind in src.ports(node).items():
+            if kind == "scalar":
+                q = src.scalar(node, port)
+                res.scalars.append(Scalar(node, port, float(q.value), q.unit))
+                continue
+            t = src.table(node, port)
+            columns = {n: _column(t[n]) for n in t.columns}
+            sweep = [c for n in sweep_names for c in (n, "sweep." + n) if c in columns]
+            res.tables.append(Table(node, port, t.columns, columns, dict(t.units), dict(t.meta),
+                                    sweep[: len(sweep_names)]))
+    return res
+
+
+def _column(field):
+    """A field of a maic.Table as the h5py reader gives a column: numbers as a plain array, text
+    as an object array of str."""
+    if field.dtype.kind == "U":
+        return np.array(field.tolist(), dtype=object)
+    return np.array(field)
+
+
+def _load_h5py(path):
+    if h5py is None:
+        raise ReportError(f"{path}: cannot be read: this Python imports neither maic nor h5py")
     try:
         f = h5py.File(path, "r")
     except OSError as e:
@@ -208,7 +273,7 @@ def load(path):
         if "workflow" in prov:
             res.workflow = _text(_read_dataset(prov["workflow"]))
         try:
-            res.nodes = _read_node_records(prov)
+            res.nodes = _node_records(lambda table: _read_rows(prov, table))
         except (KeyError, ValueError, TypeError) as e:
             raise ReportError(f"{path}: malformed provenance tables ({e})") from None
         for node, group in f["nodes"].items():

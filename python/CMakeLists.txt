@@ -4,7 +4,9 @@
 # command line's library: maic.run and maic.validate take the code path of `maic run` and
 # `maic validate`, and maic.Results reads results.h5 with the reader of `maic show`.
 set(MAIC_PYTHON_DIR ${CMAKE_BINARY_DIR}/python CACHE INTERNAL "the build tree's Python folder")
-pybind11_add_module(maic_python MODULE
+# NO_EXTRAS: no link-time optimisation (each link took 40 s instead of 1 s, for bindings that only
+# convert data) and no strip (a debugger sees the bindings).
+pybind11_add_module(maic_python MODULE NO_EXTRAS
   src/module.cpp src/errors.cpp src/workflows.cpp src/results.cpp src/plugins.cpp)
 target_link_libraries(maic_python PRIVATE maic_cli_lib fmt::fmt)
 # Installed at <libdir>/maic/python/maic: libmaic_core.so is three folders up.

@@ -22,10 +22,11 @@ if [ -n "${missing[*]:-}" ]; then
   $SUDO apt-get update -qq
   DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
+# No Python module here: an instrumented extension does not load into Debian's python3.
 if [ ! -f "$B/build.ninja" ]; then
   CC=clang-14 CXX=clang++-14 cmake -S . -B "$B" -G Ninja -DCMAKE_BUILD_TYPE=Debug \
     -DCMAKE_C_FLAGS_DEBUG="-O1 -g" -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" \
-    -DMAIC_FUZZ=ON -DMAIC_BUILD_BENCH=OFF -DMAIC_WITH_MPI=OFF >/dev/null
+    -DMAIC_FUZZ=ON -DMAIC_BUILD_BENCH=OFF -DMAIC_WITH_MPI=OFF -DMAIC_WITH_PYTHON=OFF >/dev/null
 fi
 # maic, the core's and io's tests, the test plugins and the fuzz targets; with SAN_FULL=1 also
 # every physics plugin, which the bad-workflow corpus validates against (3-4 more minutes of

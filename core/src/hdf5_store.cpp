@@ -474,23 +474,24 @@ File open_results(const fs::path& file) {
 }
 
 // A provenance column in its stored type: uint64 stays unsigned (seeds), the rest as in a table.
+// Its unit as written: "" for text (a Column would make it "1").
 ProvColumn read_prov_column(hid_t table, const std::string& name) {
-  bool unsigned64 = false;
+  std::string unit;
   {
     Dataset ds(H5Dopen2(table, name.c_str(), H5P_DEFAULT), "cannot open column", table, name);
     Type type(H5Dget_type(ds), "cannot read type of", ds);
-    unsigned64 = H5Tget_class(type) == H5T_INTEGER && H5Tget_sign(type) == H5T_SGN_NONE;
-    if (unsigned64) {
+    unit = attr_string(ds, "unit");
+    if (H5Tget_class(type) == H5T_INTEGER && H5Tget_sign(type) == H5T_SGN_NONE) {
       Space space(H5Dget_space(ds), "cannot read dataspace of", ds);
       std::vector<std::uint64_t> v(static_cast<std::size_t>(H5Sget_simple_extent_npoints(space)));
       if (!v.empty())
         ok(H5Dread(ds, H5T_NATIVE_UINT64, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()), "cannot read",
            ds);
-      return {name, attr_string(ds, "unit"), std::move(v)};
+      return {name, unit, std::move(v)};
     }
   }
   Column c = read_column(table, name);
-  ProvColumn out{name, c.unit(), {}};
+  ProvColumn out{name, unit, {}};
   std::visit([&](auto& v) { out.data = std::move(v); }, c.data());
   return out;
 }

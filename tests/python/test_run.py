@@ -81,6 +81,7 @@ class RunAndRead(Case):
         self.assertEqual(params["guest_radius"]["value_si"], 1e-7)
         self.assertEqual(params["guest_radius"]["unit"], "m")
         self.assertEqual(p["units"]["nodes"]["wall_seconds"], "s")
+        self.assertEqual(p["units"]["nodes"]["status"], "")  # text, as written
         self.assertEqual(self.res.status, "ok")
 
     def test_results_of_the_file_itself(self):

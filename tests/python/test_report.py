@@ -62,13 +62,19 @@ class ReportLoader(Case):
             report_results.load(bad)
 
     def test_maic_report_reads_through_its_own_module(self):
+        # a table no plot recognises, so that the check costs no drawing
+        folder = fresh("report_cli")
+        (folder / "data.csv").write_text("a[s],b[m]\n1,2\n")
+        (folder / "wf.yaml").write_text(
+            "maic: 1\nnodes:\n  t:\n    plugin: io.read_csv\n    params: {path: data.csv}\n")
+        maic.run(folder / "wf.yaml", folder / "out", no_cache=True, quiet=True)
         # without this test's PYTHONPATH: `maic report` puts its build's module there itself
         env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
-        p = subprocess.run([MAIC, "report", str(self.out)], capture_output=True, text=True,
+        p = subprocess.run([MAIC, "report", str(folder / "out")], capture_output=True, text=True,
                            env=env)
         self.assertEqual(p.returncode, 0, p.stderr)
         self.assertNotIn("with h5py", p.stderr)
-        self.assertTrue((self.out / "report" / "index.html").is_file())
+        self.assertTrue((folder / "out" / "report" / "index.html").is_file())
 
 
 if __name__ == "__main__":

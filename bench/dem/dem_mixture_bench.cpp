@@ -7,6 +7,8 @@
 //
 //   maic_bench_dem_mixture [--dt S] [--t-on S] [--duration S] [--window S]
 //                          [--threads T1,T2,...] [--rotate-all 0|1]
+// --rotate-all 1: integrate the hosts' orientations too, as dem.device does when it writes
+// trajectory frames (default 0, as the workflow runs).
 // For each thread count, runs from the insertion to --duration (simulated seconds) and prints,
 // per --window of simulated time, the wall and CPU time per step; then the totals, the wall
 // time projected to 1 s of simulated time, and a hash of the final state (equal for every
@@ -83,7 +85,7 @@ std::string loadavg() {
 int main(int argc, char** argv) {
   double dt = 0.5e-6, t_on = 0.1, duration = 0.2, window = 0.02;
   std::vector<int> threads{1, 2};
-  bool rotate_all = true;
+  bool rotate_all = false;  // as dem.device without trajectory frames (device_params.cpp)
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     auto next = [&]() -> std::string {

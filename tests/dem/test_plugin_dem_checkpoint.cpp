@@ -73,6 +73,20 @@ void expect_same_tables(const std::map<std::string, maic::Datum>& a,
   }
 }
 
+// Without trajectory frames the hosts' orientations are not integrated (device_params.cpp,
+// rotate_all): an orientation does not enter a sphere's dynamics, so asking for frames changes
+// no table.
+TEST(DemDeviceTrajectory, WritingFramesChangesNoTable) {
+  TempDir dir("dem_frames");
+  Value::Map framed = bed();
+  param(framed, "trajectory_every") = Value("2 ms");
+  const auto plain = run(bed(), dir.path());
+  const auto with_frames = run(framed, dir.path());
+  EXPECT_TRUE(fs::exists(dir.path() / "dem.device.trajectory.h5"));
+  EXPECT_GT(std::get<Table>(plain.at("collisions")).rows(), 10u);
+  expect_same_tables(plain, with_frames);
+}
+
 TEST(DemDeviceCheckpoint, RestartFromTheLastCheckpointGivesTheUninterruptedTables) {
   TempDir dir("dem_ckpt");
   const Value::Map plain = bed();

@@ -169,6 +169,10 @@ dem::Params engine_params(const Params& p, int threads, std::vector<int>& counts
   }
   e.threads = threads;
   e.collision_log = true;
+  // A non-magnetic sphere's orientation does not enter the dynamics (engine/params.hpp,
+  // rotate_all): only the trajectory frames show it, so it is integrated only when they are
+  // written (issue 18 part 2: a tenth of a mixture step). Magnets always turn.
+  e.rotate_all = p.real("trajectory_every") > 0.0;
   return e;
 }
 

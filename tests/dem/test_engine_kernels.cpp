@@ -161,30 +161,41 @@ TEST(DemKernels, FreeRotationIsExact) {
   }
 }
 
+namespace {
+
+// Magnets (2.36 mm, 4700 kg/m^3, 2.6e-4 A m^2) and 200 um PMMA-like hosts in a 1 x 1 x 1.5 cm
+// box with van der Waals at the walls' reach: the system of the bit-for-bit kernel checks.
+Params magnets_and_hosts() {
+  Species mg, h;
+  mg.name = "magnet";
+  mg.radius = 1.18e-3;
+  mg.density = 4700;
+  mg.dipole = 2.6e-4;
+  mg.material.kn = 200.0;
+  h.name = "host";
+  h.radius = 2e-4;
+  h.density = 1190;
+  h.material.kn = 50.0;
+  Params p;
+  p.species = {mg, h};
+  p.wall.kn = 200.0;
+  p.box_hi = Vector3d(0.01, 0.01, 0.015);
+  p.dt = 2e-6;
+  p.threads = 1;
+  p.hamaker = 1e-19;
+  p.vdw_cutoff = 5e-6;
+  return p;
+}
+
+}  // namespace
+
 TEST(DemKernels, SkinDoesNotChangeTheTrajectory) {
   // The skin only decides how often the list is rebuilt: far pairs add exact zeros, and contact
   // histories are carried across rebuilds. A 2 um skin (a rebuild every few steps) and a 200 um
   // skin must give the same collisions and the same state, bit for bit.
   auto make = [](double skin) {
-    Species mg, h;
-    mg.name = "magnet";
-    mg.radius = 1.18e-3;
-    mg.density = 4700;
-    mg.dipole = 2.6e-4;
-    mg.material.kn = 200.0;
-    h.name = "host";
-    h.radius = 2e-4;
-    h.density = 1190;
-    h.material.kn = 50.0;
-    Params p;
-    p.species = {mg, h};
-    p.wall.kn = 200.0;
-    p.box_hi = Vector3d(0.01, 0.01, 0.015);
-    p.dt = 2e-6;
+    Params p = magnets_and_hosts();
     p.skin = skin;
-    p.threads = 1;
-    p.hamaker = 1e-19;
-    p.vdw_cutoff = 5e-6;
     System s(p);
     s.insert_random({10, 600}, 9);
     for (int i = 0; i < s.size(); ++i)
@@ -256,24 +267,7 @@ TEST(DemKernels, VectorisedParticleLoopEqualsScalarPath) {
   // below 1e-3, up to 0.05, and above: libm).
   for (bool rotate_all : {true, false}) {
     auto make = [&]() {
-      Species mg, h;
-      mg.name = "magnet";
-      mg.radius = 1.18e-3;
-      mg.density = 4700;
-      mg.dipole = 2.6e-4;
-      mg.material.kn = 200.0;
-      h.name = "host";
-      h.radius = 2e-4;
-      h.density = 1190;
-      h.material.kn = 50.0;
-      Params p;
-      p.species = {mg, h};
-      p.wall.kn = 200.0;
-      p.box_hi = Vector3d(0.01, 0.01, 0.015);
-      p.dt = 2e-6;
-      p.threads = 1;
-      p.hamaker = 1e-19;
-      p.vdw_cutoff = 5e-6;
+      Params p = magnets_and_hosts();
       p.field.mode = FieldMode::Solenoid;
       p.field.turns_per_m = 5600.0;
       p.field.current = 5.0;

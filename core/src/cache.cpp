@@ -8,7 +8,10 @@
 #include <fstream>
 #include <functional>
 #include <iterator>
+#include <system_error>
 #include <thread>
+#include <type_traits>
+#include <variant>
 
 #include "datum_bytes.hpp"
 #include "hash.hpp"
@@ -39,6 +42,10 @@ fs::path Cache::entry_path(const std::string& key) const {
 
 std::optional<h5::DatumMap> Cache::load(const std::string& key) const {
   if (!enabled()) return std::nullopt;
+  {
+    std::lock_guard lock(mu_);
+    if (auto it = pending_.find(key); it != pending_.end()) return it->second;
+  }
   fs::path p = entry_path(key);
   // Entries of maic before the binary format (HDF5, no checksum) are misses: damaged, they
   // could crash HDF5, and recomputing them is safe. A missing entry fails the open (no stat
@@ -94,6 +101,90 @@ std::string Cache::store(const std::string& key, const h5::DatumMap& outputs) co
   } catch (const std::exception& e) {
     return e.what();
   }
+}
+
+// The memory a queued entry holds, roughly (what the queue bound counts).
+std::size_t approx_bytes(const h5::DatumMap& outputs) {
+  std::size_t n = 0;
+  for (const auto& [port, d] : outputs) {
+    n += 64 + port.size();
+    if (const auto* t = std::get_if<Table>(&d))
+      for (const auto& c : t->columns())
+        std::visit(
+            [&](const auto& v) {
+              using T = typename std::decay_t<decltype(v)>::value_type;
+              if constexpr (std::is_same_v<T, std::string>)
+                for (const auto& x : v) n += 32 + x.size();
+              else
+                n += sizeof(T) * v.size();
+            },
+            c.data());
+  }
+  return n;
+}
+
+void Cache::store_later(const std::string& key, h5::DatumMap outputs) {
+  if (!enabled()) return;
+  std::unique_lock lock(mu_);
+  if (!writer_.joinable() && !stop_) {
+    try {
+      writer_ = std::thread([this] { write_queued(); });
+    } catch (const std::system_error&) {
+      stop_ = true;  // no thread to be had (a thread limit): every store is made at once
+    }
+  }
+  if (stop_) {
+    lock.unlock();
+    if (std::string why = store(key, outputs); !why.empty()) {
+      lock.lock();
+      failed_.emplace_back(key, std::move(why));
+    }
+    return;
+  }
+  const std::size_t bytes = approx_bytes(outputs);
+  // an entry larger than the bound waits for an empty queue, then goes alone
+  written_.wait(lock,
+                [&] { return queued_bytes_ == 0 || queued_bytes_ + bytes <= max_queued_bytes_; });
+  if (!pending_.emplace(key, std::move(outputs)).second) return;
+  queued_bytes_ += bytes;
+  queue_.emplace_back(key, bytes);
+  queued_.notify_one();
+}
+
+// The entry being written stays in pending_ (load() finds it) and is read here without the
+// lock: nothing else changes or removes it meanwhile, and other keys' insertions into the map
+// leave it in place.
+void Cache::write_queued() {
+  std::unique_lock lock(mu_);
+  for (;;) {
+    queued_.wait(lock, [this] { return stop_ || !queue_.empty(); });
+    if (queue_.empty()) return;  // stopped, nothing left
+    const auto [key, bytes] = queue_.front();
+    const h5::DatumMap& entry = pending_.at(key);
+    lock.unlock();
+    std::string why = store(key, entry);
+    lock.lock();
+    queue_.pop_front();
+    queued_bytes_ -= bytes;
+    pending_.erase(key);
+    if (!why.empty()) failed_.emplace_back(key, std::move(why));
+    written_.notify_all();
+  }
+}
+
+std::vector<std::pair<std::string, std::string>> Cache::drain() {
+  std::unique_lock lock(mu_);
+  written_.wait(lock, [this] { return queue_.empty(); });
+  return std::exchange(failed_, {});
+}
+
+Cache::~Cache() {
+  {
+    std::lock_guard lock(mu_);
+    stop_ = true;
+  }
+  queued_.notify_all();
+  if (writer_.joinable()) writer_.join();  // writes what is queued, then returns
 }
 
 }  // namespace maic

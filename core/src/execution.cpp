@@ -33,7 +33,8 @@ struct Execution::TaskResult {
   h5::DatumMap outputs;
   std::string error;
   bool cancelled = false, reused = false;
-  int ran_on = -1;  // MPI rank (0: here); -1: from the cache
+  bool queued = false;  // its outputs wait for the cache's writer
+  int ran_on = -1;      // MPI rank (0: here); -1: from the cache
   std::vector<std::string> warnings;
 };
 
@@ -218,13 +219,29 @@ Execution::TaskResult Execution::run_or_reuse(Task& task) {
   if (cacheable && cache_.enabled()) {  // the warnings of the run travel with the entry
     h5::DatumMap entry = res.outputs;
     if (!res.warnings.empty()) entry[kWarningsEntry] = Table().add("warning", res.warnings);
-    if (std::string why = cache_.store(task.key, entry); !why.empty()) {
-      res.warnings.push_back("its outputs were not stored in the cache (" + why +
-                             "); a rerun computes them again");
-      progress_.warn(task.label, res.warnings.back());
-    }
+    cache_.store_later(task.key, std::move(entry));
+    res.queued = true;
   }
   return res;
+}
+
+// The entries the cache's writer could not store, as warnings of the nodes whose instances made
+// them, in node and instance order (the writer's order depends on the workers').
+std::vector<std::pair<std::size_t, std::string>> Execution::finish_cache_writes() {
+  std::vector<std::tuple<std::size_t, std::size_t, std::string>> found;
+  for (const auto& [key, why] : cache_.drain()) {
+    const auto it = queued_.find(key);
+    if (it == queued_.end()) continue;
+    const auto& [v, idx, label] = it->second;
+    const std::string w =
+        "its outputs were not stored in the cache (" + why + "); a rerun computes them again";
+    progress_.warn(label, w);
+    found.emplace_back(v, idx, plan_.nodes[v].swept() ? label + ": " + w : w);
+  }
+  std::sort(found.begin(), found.end());
+  std::vector<std::pair<std::size_t, std::string>> out;
+  for (auto& [v, idx, w] : found) out.emplace_back(v, std::move(w));
+  return out;
 }
 
 // Under the lock: records the instance; after the node's last one, fails it or joins it.
@@ -244,6 +261,7 @@ void Execution::finish_instance(const Task& task, TaskResult& result,
     r.instance_warnings.resize(node.instances.size());
   for (auto& w : result.warnings)
     r.instance_warnings[task.idx].push_back(node.swept() ? task.label + ": " + w : w);
+  if (result.queued) queued_.try_emplace(task.key, v, task.idx, task.label);
   if (!result.error.empty()) {
     if (r.error.empty()) r.error = node.swept() ? task.label + ": " + result.error : result.error;
     r.cancelled |= result.cancelled;

@@ -11,6 +11,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -64,6 +65,9 @@ class Execution {
   const std::vector<NodeRun>& runs() const { return runs_; }
   std::vector<NodeRun>& runs() { return runs_; }
   int threads_of(std::size_t v) const { return node_threads_[v]; }
+  // After the workers: waits for the cache's writer; the entries it could not store, each as
+  // (node, warning), in node and instance order.
+  std::vector<std::pair<std::size_t, std::string>> finish_cache_writes();
 
  private:
   struct Task;        // one instance about to run
@@ -87,6 +91,8 @@ class Execution {
   std::vector<NodeRun> runs_;
   std::vector<char> keep_parts_;  // a consumer takes the node's instances one by one
   Cache cache_;
+  // Queued cache entries: key -> the node, instance and label that made it (the first of them).
+  std::map<std::string, std::tuple<std::size_t, std::size_t, std::string>> queued_;
   std::mutex mu_;
   std::condition_variable cv_;
   int tokens_ = 0;  // threads in use

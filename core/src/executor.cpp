@@ -228,7 +228,12 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
                                          : "failed");
   outcome.produced = produced_lines(plan, tally);
   outcome.results = opts.out_dir / "results.h5";
-  h5::write_results(outcome.results, tally.outputs, record);
+  // The cache's writer thread finishes while HDF5 writes the outputs; what it could not store
+  // is a warning of the node (after the node's other warnings).
+  h5::write_results(outcome.results, tally.outputs, record, [&] {
+    for (auto& [v, warning] : ex.finish_cache_writes())
+      record.nodes[v].warnings.push_back(std::move(warning));
+  });
   summarise(outcome, tally, interrupted);
   return outcome;
 }

@@ -516,14 +516,17 @@ Provenance::Attr read_attr(hid_t obj, const std::string& name) {
 }  // namespace
 
 void write_results(const fs::path& file, const std::map<std::string, DatumMap>& outputs,
-                   const RunRecord& run) {
+                   const RunRecord& run, const std::function<void()>& before_provenance) {
   Session session;
   write_atomically(file, "results file", true, [&](Writer& w, hid_t f) {
-    Group nodes = w.group(f, "nodes");
-    for (const auto& [node, datums] : outputs) {
-      Group g = w.group(nodes, checked_name(node, "node"));
-      for (const auto& [port, datum] : datums) write_datum(w, g, port, datum);
+    {
+      Group nodes = w.group(f, "nodes");
+      for (const auto& [node, datums] : outputs) {
+        Group g = w.group(nodes, checked_name(node, "node"));
+        for (const auto& [port, datum] : datums) write_datum(w, g, port, datum);
+      }
     }
+    if (before_provenance) before_provenance();
     Group prov = w.group(f, "provenance");
     w.strings(prov, "workflow", &run.workflow_text, std::nullopt);
     w.attr(prov, "workflow_path", run.workflow_path);

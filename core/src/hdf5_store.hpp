@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -84,8 +85,12 @@ struct RunRecord {
 };
 
 // Writes DIR/results.h5 via a temporary file: /nodes/<node>/<port> and /provenance.
+// before_provenance, when given, runs after /nodes is written and before `run` is read: the
+// executor completes the record there (the cache writer's failures) while HDF5 writes the
+// outputs.
 void write_results(const std::filesystem::path& file,
-                   const std::map<std::string, DatumMap>& outputs, const RunRecord& run);
+                   const std::map<std::string, DatumMap>& outputs, const RunRecord& run,
+                   const std::function<void()>& before_provenance = {});
 
 // A cache entry: the outputs of one node instance at the file's root, plus a `key` attribute.
 void write_entry(const std::filesystem::path& file, const DatumMap& outputs,

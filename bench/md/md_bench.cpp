@@ -4,11 +4,14 @@
 //                                          centres SHIFT apart, sphere 2 at vx = -0.5
 //   maic_bench_md bulk N NSTEPS            periodic N^3-cell fcc(0.8442) block, T* = 3.0
 // Threads: OMP_NUM_THREADS. Kernel: MAIC_MD_KERNEL = auto (default) | atom | cluster | avx2
-// (core.hpp). Prints one line: atoms steps seconds us/atom-step builds pairs kernel dE/E.
+// (core.hpp). Prints one line: atoms steps seconds us/atom-step builds pairs kernel dE/E state
+// (a hash of the final positions and velocities: the same bits, the same hash).
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <ctime>
 #include <random>
 #include <string>
@@ -17,6 +20,18 @@
 #include "engine/core.hpp"
 
 using namespace maic::md;
+
+// FNV-1a of the positions' and velocities' bytes: a change that must keep the bits keeps this.
+static std::uint64_t state_hash(const Simulation& sim) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto* v : {&sim.positions(), &sim.velocities()})
+    for (const double x : *v) {
+      unsigned char b[sizeof x];
+      std::memcpy(b, &x, sizeof x);
+      for (const unsigned char c : b) h = (h ^ c) * 1099511628211ull;
+    }
+  return h;
+}
 
 int main(int argc, char** argv) {
   if (argc < 2) {
@@ -92,9 +107,11 @@ int main(int argc, char** argv) {
   const double pairs = static_cast<double>(sim.pairs_evaluated());
   std::printf(
       "atoms %d steps %ld threads %d seconds %.4f us_per_atom_step %.4f builds %ld "
-      "prunes %ld cpu_us_per_atom_step %.4f pairs_per_atom %.2f kernel %s dE/E %.2e\n",
+      "prunes %ld cpu_us_per_atom_step %.4f pairs_per_atom %.2f kernel %s dE/E %.2e state "
+      "%016llx\n",
       sim.size(), nsteps, sim.threads(), sec, 1e6 * sec / (double(sim.size()) * nsteps),
       sim.list_builds() - b0, sim.list_prunes(), 1e6 * csec / (double(sim.size()) * nsteps),
-      pairs / sim.size(), maic::md::kernel_name(sim.kernel()), (e1 - e0) / std::abs(e0));
+      pairs / sim.size(), maic::md::kernel_name(sim.kernel()), (e1 - e0) / std::abs(e0),
+      static_cast<unsigned long long>(state_hash(sim)));
   return 0;
 }

@@ -201,6 +201,28 @@ TEST_P(Kernels, BitwiseForOneThreadCountAndCloseAcrossCounts) {
   EXPECT_LT(worst, 1e-6);
 }
 
+// run(n) fuses each step's closing half kick with the next step's first and the drift with the
+// list's displacement test (core.cpp kick_drift): it must give the bits of n calls of step(),
+// through searches and prunes, for one thread and for two.
+TEST_P(Kernels, RunGivesTheBitsOfSingleSteps) {
+  const double L = 9.0;
+  const auto pp = random_config(300, L, 1.0, 71, true);
+  std::vector<double> v(pp.size());
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g(0.0, 1.5);
+  for (auto& x : v) x = g(rng);
+  for (const int threads : {1, 2}) {
+    Simulation fused(pp, v, params(threads, L)), single(pp, v, params(threads, L));
+    fused.run(150);
+    for (int k = 0; k < 150; ++k) single.step(single.params().dt);
+    EXPECT_GT(fused.list_builds(), 3);
+    EXPECT_EQ(fused.list_builds(), single.list_builds());
+    EXPECT_EQ(fused.positions(), single.positions()) << threads << " threads";
+    EXPECT_EQ(fused.velocities(), single.velocities()) << threads << " threads";
+    EXPECT_EQ(fused.steps_done(), 150);
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Md, Kernels, ::testing::ValuesIn(kernels_here()),
                          [](const auto& info) { return std::string(kernel_name(info.param)); });
 

@@ -150,17 +150,8 @@ void ClusterList::pack_column(const double* pos, int col, int split) {
 
 void ClusterList::gather(const double* pos, int nthreads) {
   const int ns = slots();
-  double* xq = xq_.data();
-  const int* perm = perm_.data();
 #pragma omp parallel for num_threads(nthreads) schedule(static)
-  for (int s = 0; s < ns; ++s) {
-    const int at = perm[s];
-    if (at < 0) continue;
-    const int c = s / kSize, p = s % kSize;
-    xq[12 * c + p] = pos[3 * at];
-    xq[12 * c + 4 + p] = pos[3 * at + 1];
-    xq[12 * c + 8 + p] = pos[3 * at + 2];
-  }
+  for (int s = 0; s < ns; ++s) gather_slot(pos, s);
 }
 
 }  // namespace maic::md

@@ -71,6 +71,15 @@ class ClusterList {
              TileTest test, EntryPrune prune);
   // Copies the atom positions into the packed cluster coordinates (each force evaluation).
   void gather(const double* pos, int nthreads);
+  // The same for slot s alone (a caller's own parallel loop; fillers keep their place).
+  void gather_slot(const double* pos, int s) {
+    const int at = perm_[s];
+    if (at < 0) return;
+    double* q = &xq_[12 * static_cast<std::size_t>(s / kSize) + s % kSize];
+    q[0] = pos[3 * at];
+    q[4] = pos[3 * at + 1];
+    q[8] = pos[3 * at + 2];
+  }
   // The inner list: the outer tiles with an atom pair closer than rlist_in now (after gather).
   void prune(double rlist_in, int nthreads);
 
@@ -118,11 +127,15 @@ class ClusterList {
                      std::vector<int>& jout) const;
   int find_column(std::uint64_t key) const;  // -1: no such column
   int first_reaching(const Column& c, double zl) const;
-  void split_ranges(int nranges);
+  // Ranges [r[t], r[t + 1]) of the entries of about equal cost (cluster_tiles.cpp).
+  static void split_by_cost(const std::vector<ClusterEntry>& entries, std::size_t tiles,
+                            int nranges, std::vector<int>& r);
   struct TileScratch {  // one thread's part of a list
     std::vector<ClusterEntry> entries;
     std::vector<int> jc;
   };
+  // part_ cleared for n parts, their capacity kept (no allocation at each prune).
+  std::vector<TileScratch>& scratch(int n);
   static void join(const std::vector<TileScratch>& part, std::vector<ClusterEntry>& entries,
                    std::vector<int>& jc);
 
@@ -136,7 +149,9 @@ class ClusterList {
   std::vector<int> dense_col_;  // periodic: column of key cy * m + cx, -1 = empty
   std::vector<ClusterEntry> outer_entries_, entries_;  // outer (search) and inner (pruned)
   std::vector<int> outer_jc_, jc_;
-  std::vector<int> ranges_;
+  std::vector<int> ranges_;        // of the inner entries: the kernel's
+  std::vector<int> outer_ranges_;  // of the outer entries: the prune's
+  std::vector<TileScratch> part_;
   std::array<double, 81> shifts_{};
   TileTest tile_test_ = tile_within_scalar;
   EntryPrune entry_prune_ = prune_entry_scalar;

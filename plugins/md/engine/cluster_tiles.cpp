@@ -113,8 +113,9 @@ void ClusterList::find_tiles(const Grid& g, double rlist, int nthreads) {
     for (std::size_t c = 0; c < columns_.size(); ++c)
       dense_col_[columns_[c].key] = static_cast<int>(c);
   }
+  const int nranges = std::max(1, nthreads);
   nthreads = std::max(1, std::min(nthreads, nclusters_));
-  std::vector<TileScratch> part(nthreads);
+  std::vector<TileScratch>& part = scratch(nthreads);
 #pragma omp parallel for num_threads(nthreads) schedule(static, 1)
   for (int t = 0; t < nthreads; ++t) {
     const int c0 = static_cast<int>(static_cast<long>(nclusters_) * t / nthreads);
@@ -122,36 +123,55 @@ void ClusterList::find_tiles(const Grid& g, double rlist, int nthreads) {
     for (int ci = c0; ci < c1; ++ci) find_tiles_of(ci, g, rlist, part[t].entries, part[t].jc);
   }
   join(part, outer_entries_, outer_jc_);
+  split_by_cost(outer_entries_, outer_jc_.size(), nranges, outer_ranges_);
 }
 
-// The parts' entries and j-clusters one after the other, in part order.
+std::vector<ClusterList::TileScratch>& ClusterList::scratch(int n) {
+  part_.resize(n);
+  for (TileScratch& p : part_) {
+    p.entries.clear();
+    p.jc.clear();
+  }
+  return part_;
+}
+
+// The parts' entries and j-clusters one after the other, in part order; each part copied by a
+// thread of its own (a serial copy was a tenth of a two-thread prune).
 void ClusterList::join(const std::vector<TileScratch>& part, std::vector<ClusterEntry>& entries,
                        std::vector<int>& jc) {
-  entries.clear();
-  jc.clear();
-  for (const TileScratch& p : part) {
-    const int off = static_cast<int>(jc.size());
-    for (ClusterEntry e : p.entries) {
+  const int np = static_cast<int>(part.size());
+  std::vector<std::size_t> eo(np + 1, 0), jo(np + 1, 0);
+  for (int p = 0; p < np; ++p) {
+    eo[p + 1] = eo[p] + part[p].entries.size();
+    jo[p + 1] = jo[p] + part[p].jc.size();
+  }
+  entries.resize(eo[np]);
+  jc.resize(jo[np]);
+#pragma omp parallel for num_threads(np) schedule(static, 1)
+  for (int p = 0; p < np; ++p) {
+    const int off = static_cast<int>(jo[p]);
+    ClusterEntry* out = entries.data() + eo[p];
+    for (ClusterEntry e : part[p].entries) {
       e.j0 += off, e.j1 += off;
-      entries.push_back(e);
+      *out++ = e;
     }
-    jc.insert(jc.end(), p.jc.begin(), p.jc.end());
+    std::copy(part[p].jc.begin(), part[p].jc.end(), jc.begin() + jo[p]);
   }
 }
 
-// Each thread prunes a contiguous range of outer entries (an entry stays when a tile does; its
-// self tile always does, and stays first), joined in order as the search's parts are.
+// Each thread prunes a range of outer entries of about equal cost (outer_ranges_, set at the
+// search; an entry stays when a tile does; its self tile always does, and stays first), joined
+// in order as the search's parts are: the inner list does not depend on the thread count.
 void ClusterList::prune(double rlist_in, int nthreads) {
   const double rl2 = rlist_in * rlist_in;
-  const int ne = static_cast<int>(outer_entries_.size()), nranges = std::max(1, nthreads);
-  nthreads = std::max(1, std::min(nthreads, ne));
-  std::vector<TileScratch> part(nthreads);
-#pragma omp parallel for num_threads(nthreads) schedule(static, 1)
-  for (int t = 0; t < nthreads; ++t) {
+  const int nranges = std::max(1, nthreads);
+  if (static_cast<int>(outer_ranges_.size()) != nranges + 1)
+    split_by_cost(outer_entries_, outer_jc_.size(), nranges, outer_ranges_);
+  std::vector<TileScratch>& part = scratch(nranges);
+#pragma omp parallel for num_threads(nranges) schedule(static, 1)
+  for (int t = 0; t < nranges; ++t) {
     TileScratch& out = part[t];
-    const int e0 = static_cast<int>(static_cast<long>(ne) * t / nthreads);
-    const int e1 = static_cast<int>(static_cast<long>(ne) * (t + 1) / nthreads);
-    for (int e = e0; e < e1; ++e) {
+    for (int e = outer_ranges_[t]; e < outer_ranges_[t + 1]; ++e) {
       ClusterEntry en = outer_entries_[e];
       const double* s = shift(en.shift);
       const int j0 = static_cast<int>(out.jc.size());
@@ -165,21 +185,22 @@ void ClusterList::prune(double rlist_in, int nthreads) {
     }
   }
   join(part, entries_, jc_);
-  split_ranges(nranges);
+  split_by_cost(entries_, jc_.size(), nranges, ranges_);
 }
 
-// Kernel work ranges of about equal cost (a tile each j-cluster, plus one per entry for its
-// set-up and reduction).
-void ClusterList::split_ranges(int nranges) {
+// Work ranges of about equal cost: a tile each j-cluster, plus one per entry for its set-up and
+// reduction.
+void ClusterList::split_by_cost(const std::vector<ClusterEntry>& entries, std::size_t tiles,
+                                int nranges, std::vector<int>& r) {
   nranges = std::max(1, nranges);
-  const long total = static_cast<long>(jc_.size() + entries_.size());
-  ranges_.assign(nranges + 1, static_cast<int>(entries_.size()));
-  ranges_[0] = 0;
+  const long total = static_cast<long>(tiles + entries.size());
+  r.assign(nranges + 1, static_cast<int>(entries.size()));
+  r[0] = 0;
   long acc = 0;
   int t = 1;
-  for (std::size_t e = 0; e < entries_.size() && t < nranges; ++e) {
-    acc += 1 + entries_[e].j1 - entries_[e].j0;
-    while (t < nranges && acc * nranges >= total * t) ranges_[t++] = static_cast<int>(e) + 1;
+  for (std::size_t e = 0; e < entries.size() && t < nranges; ++e) {
+    acc += 1 + entries[e].j1 - entries[e].j0;
+    while (t < nranges && acc * nranges >= total * t) r[t++] = static_cast<int>(e) + 1;
   }
 }
 

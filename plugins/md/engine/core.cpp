@@ -102,18 +102,28 @@ double Simulation::outer_skin() const {
 
 // Verlet's rule (header comment) for the search's skin, and on the cluster paths for the pruned
 // list's skin too (cluster_list.hpp, "Dynamic pruning"): 2 = search again, 1 = prune, 0 = keep.
-int Simulation::list_update_needed() const {
+// Fused with the first half kick and the drift of velocity Verlet (header comment): one pass
+// over the atoms and one parallel region a step instead of two; close_kick adds the previous
+// step's closing half kick first (run()). Each element sees the operations of the separate
+// loops in their order, so the bits are those of kick; drift; test.
+int Simulation::kick_drift(double h, double dt, bool close_kick) {
   const double lim_b = 0.25 * outer_skin() * outer_skin(), lim_p = 0.25 * p_.skin * p_.skin;
   const bool pruned = kernel_ != Kernel::Atom;
   double mb = 0.0, mp = 0.0;
-  const double* x = pos_.data();
+  double* x = pos_.data();
+  double* v = vel_.data();
+  const double* f = force_.data();
   const double* xb = pos_at_build_.data();
   const double* xp = pruned ? pos_at_prune_.data() : xb;
 #pragma omp parallel for num_threads(nthreads_) schedule(static) reduction(max : mb, mp)
   for (int i = 0; i < n_; ++i) {
     double db = 0.0, dp = 0.0;
     for (int d = 0; d < 3; ++d) {
-      const double u = x[3 * i + d] - xb[3 * i + d], w = x[3 * i + d] - xp[3 * i + d];
+      const std::size_t k = 3 * static_cast<std::size_t>(i) + d;
+      if (close_kick) v[k] += h * f[k];
+      v[k] += h * f[k];
+      x[k] += dt * v[k];
+      const double u = x[k] - xb[k], w = x[k] - xp[k];
       db += u * u;
       dp += w * w;
     }
@@ -181,8 +191,7 @@ bool Simulation::cross() const {
 void Simulation::compute_forces() {
   if (!list_valid_) rebuild_list();
   if (kernel_ != Kernel::Atom) {
-    clusters_.gather(pos_.data(), nthreads_);
-    cluster_pass(false, true);
+    cluster_pass(false, true, pos_.data());
     terms_valid_ = false;
     return;
   }
@@ -290,27 +299,35 @@ void Simulation::force_kernel() {
 
 void Simulation::step(double dt) {
   if (!list_valid_) compute_forces();
-  const double h = 0.5 * dt;
-  const long n3 = static_cast<long>(pos_.size());
-  double* x = pos_.data();
-  double* v = vel_.data();
-  const double* f = force_.data();
-#pragma omp parallel for num_threads(nthreads_) schedule(static)
-  for (long k = 0; k < n3; ++k) {
-    v[k] += h * f[k];
-    x[k] += dt * v[k];
-  }
-  const int update = list_update_needed();
+  advance(dt, false);
+  closing_kick(0.5 * dt);
+}
+
+// One step up to its forces: kick, drift, list update, forces (the closing half kick is left to
+// the caller: step(), or run() fused with the next step's first one).
+void Simulation::advance(double dt, bool close_kick) {
+  const int update = kick_drift(0.5 * dt, dt, close_kick);
   if (update == 2) rebuild_list();
   if (update == 1) prune_list();
   compute_forces();
-#pragma omp parallel for num_threads(nthreads_) schedule(static)
-  for (long k = 0; k < n3; ++k) v[k] += h * f[k];
   ++steps_;
 }
 
+void Simulation::closing_kick(double h) {
+  const long n3 = static_cast<long>(pos_.size());
+  double* v = vel_.data();
+  const double* f = force_.data();
+#pragma omp parallel for num_threads(nthreads_) schedule(static)
+  for (long k = 0; k < n3; ++k) v[k] += h * f[k];
+}
+
+// The closing half kick of each step is fused with the next step's first (kick_drift): the
+// same operations on each element in the same order as nsteps calls of step().
 void Simulation::run(long nsteps) {
-  for (long s = 0; s < nsteps; ++s) step(p_.dt);
+  if (nsteps <= 0) return;
+  if (!list_valid_) compute_forces();
+  for (long s = 0; s < nsteps; ++s) advance(p_.dt, s > 0);
+  closing_kick(0.5 * p_.dt);
 }
 
 double Simulation::kinetic_energy() const {

@@ -184,12 +184,14 @@ class Simulation {
  private:
   void rebuild_list();
   void prune_list();
-  int list_update_needed() const;
+  int kick_drift(double h, double dt, bool close_kick);
+  void advance(double dt, bool close_kick);
+  void closing_kick(double h);
   double outer_skin() const;
   bool cross() const;  // a cross interaction epsilon_12 != 1 is in effect
   template <bool Periodic, bool Cross>
   void force_kernel();
-  void cluster_pass(bool energy, bool store_forces) const;
+  void cluster_pass(bool energy, bool store_forces, const double* gather_pos = nullptr) const;
   const EnergyTerms& terms() const;
 
   MDParams p_;

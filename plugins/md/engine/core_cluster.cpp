@@ -60,8 +60,10 @@ Kernel resolve_kernel(const MDParams& p) {
 }
 
 // One pass of the tile kernel: each thread's range of entries into its own packed buffer, then
-// (store_forces) each atom's force summed over the buffers in thread order 0..T-1.
-void Simulation::cluster_pass(bool energy, bool store_forces) const {
+// (store_forces) each atom's force summed over the buffers in thread order 0..T-1. gather_pos:
+// the positions are first copied into the clusters in the same parallel region (one fork and
+// join a step less; only compute_forces, which may change the clusters, passes them).
+void Simulation::cluster_pass(bool energy, bool store_forces, const double* gather_pos) const {
   const bool avx2 = kernel_ == Kernel::Avx2;
   const ClusterKernel kern = energy ? (avx2 ? cluster_energy_avx2 : cluster_energy_scalar)
                                     : (avx2 ? cluster_forces_avx2 : cluster_forces_scalar);
@@ -78,6 +80,12 @@ void Simulation::cluster_pass(bool energy, bool store_forces) const {
 #else
     const int t = 0;
 #endif
+    if (gather_pos) {
+      ClusterList& g = const_cast<ClusterList&>(cl);
+      const int ns = cl.slots();
+#pragma omp for schedule(static)
+      for (int s = 0; s < ns; ++s) g.gather_slot(gather_pos, s);
+    }
     double* f = cbuf_[t].data();
     std::fill(f, f + nq, 0.0);
     ClusterKernelArgs a;

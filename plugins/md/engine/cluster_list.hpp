@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <new>
+#include <utility>
 #include <vector>
 
 #include "engine/cluster_kernel.hpp"
@@ -93,6 +94,23 @@ class ClusterList {
   const std::vector<int>& j_clusters() const { return jc_; }
   // Work range t of the kernel: entries [range[t], range[t + 1]).
   const std::vector<int>& ranges() const { return ranges_; }
+  // Blocks of kBlock clusters the entries of work range t write forces to (its i-clusters and
+  // j-clusters): 1 = touched. Only these are zeroed and summed in the force reduction (the
+  // others of that range's buffer stay zero in exact arithmetic, and are read as 0.0).
+  static constexpr int kBlock = 8;
+  const std::vector<std::uint8_t>& touched(int t) const { return touched_[t]; }
+  int blocks() const { return (nclusters_ + kBlock - 1) / kBlock; }
+  // The slots of the i-clusters of work range t (entries are in i-cluster order): the part of
+  // the gather and the reduction a thread takes, so that it mostly reads lines it wrote.
+  std::pair<int, int> owned_slots(int t) const {
+    const auto first = [&](int r) {
+      if (r == 0) return 0;
+      const int e = ranges_[r];
+      return e < static_cast<int>(entries_.size()) ? entries_[e].ci : nclusters_;
+    };
+    const int last = static_cast<int>(ranges_.size()) - 1;
+    return {kSize * first(t), t + 1 >= last ? slots() : kSize * first(t + 1)};
+  }
   std::size_t tiles() const { return jc_.size(); }  // inner
   std::size_t outer_tiles() const { return outer_jc_.size(); }
 
@@ -152,6 +170,8 @@ class ClusterList {
   std::vector<int> ranges_;        // of the inner entries: the kernel's
   std::vector<int> outer_ranges_;  // of the outer entries: the prune's
   std::vector<TileScratch> part_;
+  std::vector<std::vector<std::uint8_t>> touched_;  // per work range, per block
+  void mark_touched(int nranges);
   std::array<double, 81> shifts_{};
   TileTest tile_test_ = tile_within_scalar;
   EntryPrune entry_prune_ = prune_entry_scalar;

@@ -186,6 +186,22 @@ void ClusterList::prune(double rlist_in, int nthreads) {
   }
   join(part, entries_, jc_);
   split_by_cost(entries_, jc_.size(), nranges, ranges_);
+  mark_touched(nranges);
+}
+
+void ClusterList::mark_touched(int nranges) {
+  touched_.resize(nranges);
+  const int nb = blocks();
+#pragma omp parallel for num_threads(nranges) schedule(static, 1)
+  for (int t = 0; t < nranges; ++t) {
+    std::vector<std::uint8_t>& m = touched_[t];
+    m.assign(nb, 0);
+    for (int e = ranges_[t]; e < ranges_[t + 1]; ++e) {
+      const ClusterEntry& en = entries_[e];
+      m[en.ci / kBlock] = 1;
+      for (int k = en.j0; k < en.j1; ++k) m[jc_[k] / kBlock] = 1;
+    }
+  }
 }
 
 // Work ranges of about equal cost: a tile each j-cluster, plus one per entry for its set-up and

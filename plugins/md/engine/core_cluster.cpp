@@ -80,14 +80,19 @@ void Simulation::cluster_pass(bool energy, bool store_forces, const double* gath
 #else
     const int t = 0;
 #endif
+    const auto [s0, s1] = cl.owned_slots(t);
     if (gather_pos) {
       ClusterList& g = const_cast<ClusterList&>(cl);
-      const int ns = cl.slots();
-#pragma omp for schedule(static)
-      for (int s = 0; s < ns; ++s) g.gather_slot(gather_pos, s);
+      for (int s = s0; s < s1; ++s) g.gather_slot(gather_pos, s);
+#pragma omp barrier
     }
+    // Only the blocks this range writes to are zeroed (and later read): the rest of a
+    // thread's buffer is not touched, so a core does not pull the other's lines.
     double* f = cbuf_[t].data();
-    std::fill(f, f + nq, 0.0);
+    const std::vector<std::uint8_t>& mine = cl.touched(t);
+    constexpr std::size_t kBlockDoubles = 12 * ClusterList::kBlock;
+    for (std::size_t b = 0; b < mine.size(); ++b)
+      if (mine[b]) std::fill(f + b * kBlockDoubles, f + std::min(nq, (b + 1) * kBlockDoubles), 0.0);
     ClusterKernelArgs a;
     a.entries = cl.entries().data();
     a.e0 = cl.ranges()[t];
@@ -105,16 +110,16 @@ void Simulation::cluster_pass(bool energy, bool store_forces, const double* gath
     partial_[t] = {a.pe, a.vir};
     if (store_forces) {
 #pragma omp barrier
-      const int ns = cl.slots();
       const int* perm = cl.perm();
-#pragma omp for schedule(static)
-      for (int s = 0; s < ns; ++s) {
+      for (int s = s0; s < s1; ++s) {
         const int at = perm[s];
         if (at < 0) continue;
-        const std::size_t k = 12 * static_cast<std::size_t>(s / kClusterSize) + s % kClusterSize;
+        const int c = s / kClusterSize, b = c / ClusterList::kBlock;
+        const std::size_t k = 12 * static_cast<std::size_t>(c) + s % kClusterSize;
+        // an untouched buffer is read as the 0.0 it would hold: the sum is the full one's bits
         for (int d = 0; d < 3; ++d) {
-          double sum = cbuf_[0][k + 4 * d];
-          for (int u = 1; u < T; ++u) sum += cbuf_[u][k + 4 * d];
+          double sum = cl.touched(0)[b] ? cbuf_[0][k + 4 * d] : 0.0;
+          for (int u = 1; u < T; ++u) sum += cl.touched(u)[b] ? cbuf_[u][k + 4 * d] : 0.0;
           out[3 * static_cast<std::size_t>(at) + d] = sum;
         }
       }

@@ -36,7 +36,9 @@ static NodeIndex find_components(Plan& plan, Registry& registry, Diagnostics& di
         std::string extra;
         auto lib = decl.plugin.substr(0, decl.plugin.find('.'));
         for (const auto& p : registry.problems())
-          if (p.find("/" + lib + ".so") != std::string::npos) extra += "; " + p;
+          if (p.find("/" + lib + ".so") != std::string::npos ||
+              p.find("/" + lib + ".py") != std::string::npos)
+            extra += "; " + p;
         diag.error(decl.plugin_where,
                    fmt::format("unknown plugin '{}'{}{}{}", decl.plugin,
                                did_you_mean(decl.plugin, registry.component_names()), extra,

@@ -72,7 +72,8 @@ std::vector<fs::path> Registry::candidates() const {
     if (!fs::is_directory(dir, ec)) continue;
     std::vector<fs::path> here;
     for (const auto& e : fs::directory_iterator(dir, ec))
-      if (e.path().extension() == ".so" && e.is_regular_file()) here.push_back(e.path());
+      if ((e.path().extension() == ".so" || e.path().extension() == ".py") && e.is_regular_file())
+        here.push_back(e.path());
     std::sort(here.begin(), here.end());  // a stable order whatever the file system does
     out.insert(out.end(), here.begin(), here.end());
   }
@@ -174,9 +175,60 @@ void check_elf(const fs::path& file) {
 
 }  // namespace
 
+// A module <library>.py: the Python bridge (python/bridge, built with the Python module) is
+// loaded beside the core the first time one is found; without it, the file is a problem with
+// its reason, as a plugin built for another core is. RTLD_GLOBAL: Python's own extension
+// modules (numpy) look up the interpreter's symbols the bridge brought.
+const Library* load_python_module(const fs::path& file) {
+  using Entry = const Library* (*)(const char*, std::string*);
+  static Entry entry = nullptr;
+  static std::string why_not;
+  if (!entry && why_not.empty()) {
+    const fs::path bridge = core_library_dir() / "maic_python_bridge.so";
+#ifdef MAIC_PYTHON_LIBRARY
+    // Outside a Python process the interpreter's library comes first (the bridge needs its
+    // symbols); inside one (`import maic`) the process already has them.
+    if (!dlsym(RTLD_DEFAULT, "Py_IsInitialized") &&
+        !dlopen(MAIC_PYTHON_LIBRARY, RTLD_NOW | RTLD_GLOBAL))
+      why_not = fmt::format("components in Python need {}, which did not load: {}",
+                            MAIC_PYTHON_LIBRARY, dlerror());
+#endif
+    void* h = why_not.empty() ? dlopen(bridge.c_str(), RTLD_NOW | RTLD_GLOBAL) : nullptr;
+    if (why_not.empty() && !h)
+      why_not = fmt::format("components in Python need {}, which did not load: {}", bridge.string(),
+                            dlerror());
+    else if (h && !(entry = reinterpret_cast<Entry>(dlsym(h, "maic_python_library"))))
+      why_not = bridge.string() + " does not export maic_python_library";
+  }
+  if (!entry) throw Error(fmt::format("cannot load {}: {}", file.string(), why_not));
+  std::string error;
+  const Library* lib = entry(fs::absolute(file).c_str(), &error);
+  if (!lib) throw Error(error);
+  return lib;
+}
+
 const LoadedLibrary& Registry::load_file(const fs::path& file) {
   for (const auto& l : libraries_)
     if (l->path == file) return *l;
+  const Library* lib = file.extension() == ".py" ? load_python_module(file) : load_native(file);
+  if (!lib || lib->name.empty())
+    throw Error(fmt::format("{}: plugin library has no name", file.string()));
+  for (const auto& c : lib->components) {
+    try {
+      check_component(c, lib->name);
+    } catch (const Error& e) {
+      throw Error(fmt::format("{}: {}", file.string(), e.what()));
+    }
+  }
+  auto loaded = std::make_unique<LoadedLibrary>();
+  loaded->path = fs::absolute(file);
+  loaded->hash = hash_file(file);
+  loaded->library = lib;
+  libraries_.push_back(std::move(loaded));
+  return *libraries_.back();
+}
+
+const Library* Registry::load_native(const fs::path& file) {
   check_elf(file);
   void* handle = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
   if (!handle) throw Error(fmt::format("cannot load plugin {}: {}", file.string(), dlerror()));
@@ -199,28 +251,12 @@ const LoadedLibrary& Registry::load_file(const fs::path& file) {
         "rebuild the plugin",
         file.string(), got, built, MAIC_ABI_VERSION, MAIC_VERSION_STRING));
   }
-  const Library* lib = nullptr;
   try {
-    lib = header->library();
+    return header->library();
   } catch (const std::exception& e) {
     throw Error(
         fmt::format("{}: the plugin failed while describing itself: {}", file.string(), e.what()));
   }
-  if (!lib || lib->name.empty())
-    throw Error(fmt::format("{}: plugin library has no name", file.string()));
-  for (const auto& c : lib->components) {
-    try {
-      check_component(c, lib->name);
-    } catch (const Error& e) {
-      throw Error(fmt::format("{}: {}", file.string(), e.what()));
-    }
-  }
-  auto loaded = std::make_unique<LoadedLibrary>();
-  loaded->path = fs::absolute(file);
-  loaded->hash = hash_file(file);
-  loaded->library = lib;
-  libraries_.push_back(std::move(loaded));
-  return *libraries_.back();
 }
 
 bool Registry::try_load(const fs::path& file) {
@@ -254,13 +290,18 @@ const ComponentRef* Registry::find(const std::string& name) {
     // Fast path: the file named after the library, in search order.
     const std::string lib = name.substr(0, dot);
     if (!library_files_.count(lib)) {
+      bool found = false;
       for (const auto& dir : dirs_) {
-        fs::path f = dir / (lib + ".so");
-        std::error_code ec;
-        if (fs::is_regular_file(f, ec)) {
-          try_load(f);
-          break;
+        for (const char* ext : {".so", ".py"}) {
+          fs::path f = dir / (lib + ext);
+          std::error_code ec;
+          if (fs::is_regular_file(f, ec)) {
+            try_load(f);
+            found = true;
+            break;
+          }
         }
+        if (found) break;
       }
     }
     if (auto it = components_.find(name); it != components_.end()) return &it->second;

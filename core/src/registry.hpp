@@ -1,5 +1,6 @@
 // Finding and loading plugin libraries. A plugin is a shared object <library>.so exporting
-// maic_plugin_entry (see maic/plugin.hpp); it provides components named <library>.<name>.
+// maic_plugin_entry (see maic/plugin.hpp), or a Python module <library>.py declaring
+// COMPONENTS (python/bridge); it provides components named <library>.<name>.
 #pragma once
 
 #include <filesystem>
@@ -52,6 +53,7 @@ class Registry {
 
  private:
   bool try_load(const std::filesystem::path& file);
+  static const Library* load_native(const std::filesystem::path& file);  // a <library>.so
   std::vector<std::filesystem::path> candidates() const;
 
   std::vector<std::filesystem::path> dirs_;

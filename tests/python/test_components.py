@@ -82,13 +82,15 @@ class PythonComponents(Case):
         with self.assertRaises(maic.RunError) as e:
             maic.run(HERE / "components_units.yaml", out, no_cache=True,
                      plugin_path=self.paths(), quiet=True)
-        py = str(e.exception)
-        run = subprocess.run([MAIC, "run", str(HERE / "components_units.yaml"), "-o",
-                              str(fresh("units-cli")), "--no-cache", "--plugin-path",
-                              str(COMPONENTS)], capture_output=True, text=True)
-        self.assertEqual(run.returncode, 1)
-        self.assertIn("column 'x'", py)
-        self.assertIn("column 'x'", run.stdout + run.stderr)
+        text = str(e.exception)
+        msgs = {}
+        for comp in ("pykit.wrong_units", "testkit.bad_output"):
+            start = text.index(f"({comp}): {comp}: ") + len(f"({comp}): {comp}: ")
+            end = min(i for i in (text.find("\n", start), text.find(" (results:", start))
+                      if i >= 0)
+            msgs[comp] = text[start:end]
+        self.assertIn("column 'x' has unit 'mm', expected 'm'", msgs["testkit.bad_output"])
+        self.assertEqual(msgs["pykit.wrong_units"], msgs["testkit.bad_output"])
 
     def test_a_missing_or_malformed_module_is_an_error_naming_it(self):
         bad = fresh("bad-plugins")

@@ -19,7 +19,7 @@ def fail(params, inputs):
 
 
 def wrong_units(params, inputs):
-    return {"samples": {"x": (np.ones(2), "s")}}
+    return {"samples": {"x": (np.ones(2), "mm")}}  # the schema says m: the core refuses mm
 
 
 SAMPLES = {"x": "m"}
@@ -35,7 +35,7 @@ COMPONENTS = [
      "inputs": [{"name": "samples", "columns": SAMPLES, "doc": "samples"}],
      "outputs": [{"name": "samples", "columns": SAMPLES, "doc": "never made"}],
      "run": fail},
-    {"name": "wrong_units", "version": "1", "doc": "returns x in seconds",
+    {"name": "wrong_units", "version": "1", "doc": "returns x in mm",
      "outputs": [{"name": "samples", "columns": SAMPLES, "doc": "x in the wrong unit"}],
      "run": wrong_units},
 ]

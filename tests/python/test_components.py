@@ -46,23 +46,21 @@ class PythonComponents(Case):
         maic.run(HERE / "components.yaml", out / "a", cache=cache, threads=2, plugin_path=paths,
                  quiet=True)
         first = show_csv(out / "a")
-        run = subprocess.run([MAIC, "run", str(HERE / "components.yaml"), "-o", str(out / "b"),
-                              "--cache", str(cache), "--threads", "2", "--plugin-path",
-                              str(plugins), "--plugin-path", TESTKIT], capture_output=True,
-                             text=True)
-        self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
-        self.assertIn("[twice] reused", run.stdout + run.stderr)
+        def rerun(into):  # `maic run` with the same cache, threads and plugins: its output
+            r = subprocess.run([MAIC, "run", str(HERE / "components.yaml"), "-o", str(into),
+                                "--cache", str(cache), "--threads", "2", "--plugin-path",
+                                str(plugins), "--plugin-path", TESTKIT], capture_output=True,
+                               text=True)
+            self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+            return r.stdout + r.stderr
+        self.assertIn("[twice] reused", rerun(out / "b"))
         self.assertEqual(show_csv(out / "b"), first)
         # the module's source is part of the cache key: a comment changes nothing but reruns it
         with open(plugins / "pykit.py", "a") as f:
             f.write("\n# edited\n")
-        run = subprocess.run([MAIC, "run", str(HERE / "components.yaml"), "-o", str(out / "c"),
-                              "--cache", str(cache), "--threads", "2", "--plugin-path",
-                              str(plugins), "--plugin-path", TESTKIT], capture_output=True,
-                             text=True)
-        self.assertEqual(run.returncode, 0, run.stdout + run.stderr)
-        self.assertIn("[twice] done", run.stdout + run.stderr)
-        self.assertIn("[src] reused", run.stdout + run.stderr)
+        text = rerun(out / "c")
+        self.assertIn("[twice] done", text)
+        self.assertIn("[src] reused", text)
         self.assertEqual(show_csv(out / "c"), first)
 
     def test_a_raising_component_fails_its_node_with_the_traceback_and_keeps_the_rest(self):

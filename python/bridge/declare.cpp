@@ -14,6 +14,21 @@ std::string text(const py::dict& d, const char* key, const std::string& fallback
   return d.contains(key) ? py::str(d[key]).cast<std::string>() : fallback;
 }
 
+// A misspelt key ("defualt") is an error, not a field silently left at its default.
+void check_keys(const py::dict& d, std::initializer_list<const char*> allowed,
+                const std::string& where) {
+  for (const auto& [k, v] : d) {
+    const std::string key = py::str(k).cast<std::string>();
+    bool ok = false;
+    std::string list;
+    for (const char* a : allowed) {
+      ok |= key == a;
+      list += (list.empty() ? "" : ", ") + std::string(a);
+    }
+    if (!ok) throw Error(fmt::format("{}: unknown key '{}'; allowed: {}", where, key, list));
+  }
+}
+
 Dimension dimension_of(const std::string& unit, const std::string& where) {
   try {
     return parse_unit(unit).dimension;
@@ -25,6 +40,7 @@ Dimension dimension_of(const std::string& unit, const std::string& where) {
 ParamSpec param(const py::dict& d, const std::string& where) {
   const std::string name = text(d, "name"), type = text(d, "type", "real");
   const std::string at = fmt::format("{}, parameter '{}'", where, name);
+  check_keys(d, {"name", "type", "unit", "default", "min", "max", "choices", "doc"}, at);
   const std::string doc = text(d, "doc");
   ParamSpec p;
   if (type == "real")
@@ -60,6 +76,7 @@ ParamSpec param(const py::dict& d, const std::string& where) {
 PortSpec port(const py::dict& d, const std::string& where) {
   const std::string name = text(d, "name"), doc = text(d, "doc");
   const std::string at = fmt::format("{}, port '{}'", where, name);
+  check_keys(d, {"name", "columns", "scalar", "optional", "doc"}, at);
   PortSpec p;
   if (d.contains("scalar")) {
     p = Port::scalar(name, dimension_of(text(d, "scalar"), at), doc);
@@ -91,6 +108,7 @@ Component declare(const py::dict& d, const std::string& library, const std::stri
   const std::string short_name = text(d, "name");
   const std::string where = fmt::format("{}: component '{}'", file, short_name);
   if (short_name.empty()) throw Error(file + ": a component without a 'name'");
+  check_keys(d, {"name", "version", "doc", "params", "inputs", "outputs", "run"}, where);
   if (!d.contains("run") || !py::isinstance<py::function>(d["run"]))
     throw Error(where + ": 'run' must be a function run(params, inputs) -> outputs");
   Component c;

@@ -94,8 +94,12 @@ class PythonComponents(Case):
         bad = fresh("bad-plugins")
         (bad / "broken.py").write_text("COMPONENTS = [{'name': 'x', 'version': '1'}]\n")
         (bad / "noimport.py").write_text("import no_such_module_anywhere\nCOMPONENTS = []\n")
+        (bad / "typo.py").write_text(
+            "def run(p, i):\n    return {}\n"
+            "COMPONENTS = [{'name': 'x', 'version': '1', 'run': run,\n"
+            "               'params': [{'name': 'k', 'defualt': 1.0}]}]\n")
         wf = bad / "wf.yaml"
-        for lib in ("broken", "noimport", "absent"):
+        for lib in ("broken", "noimport", "typo", "absent"):
             wf.write_text(f"maic: 1\nnodes:\n  n: {{plugin: {lib}.x}}\n")
             run = subprocess.run([MAIC, "validate", str(wf), "--plugin-path", str(bad)],
                                  capture_output=True, text=True)
@@ -104,6 +108,8 @@ class PythonComponents(Case):
             self.assertIn(f"{lib}.x", text)
             if lib == "broken":
                 self.assertIn("broken.py: component 'x': 'run' must be a function", text)
+            if lib == "typo":
+                self.assertIn("typo.py: component 'x', parameter 'k': unknown key 'defualt'", text)
             if lib == "noimport":
                 self.assertIn("ModuleNotFoundError", text)
                 self.assertIn("noimport.py", text)

@@ -221,21 +221,8 @@ TEST(DemKernels, RunInsideAParallelRegionUsesTheTeamItGets) {
   // Inside another parallel region OpenMP gives the engine's region one thread (nesting off):
   // the engine must notice and still compute every particle, with the same bits as 1 thread.
   auto make = [](int threads) {
-    Species mg, h;
-    mg.name = "magnet";
-    mg.radius = 1.18e-3;
-    mg.density = 4700;
-    mg.dipole = 2.6e-4;
-    mg.material.kn = 200.0;
-    h.name = "host";
-    h.radius = 2e-4;
-    h.density = 1190;
-    h.material.kn = 50.0;
-    Params p;
-    p.species = {mg, h};
-    p.wall.kn = 200.0;
-    p.box_hi = Vector3d(0.01, 0.01, 0.015);
-    p.dt = 2e-6;
+    Params p = magnets_and_hosts();
+    p.hamaker = 0.0;  // contacts and dipoles only, as this check was written
     p.threads = threads;
     System s(p);
     s.insert_random({10, 400}, 3);

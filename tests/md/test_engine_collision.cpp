@@ -211,12 +211,19 @@ TEST(EngineCollision, SlowHeadOnIsJudgedAfterItTouchesAndSticks) {
   EXPECT_EQ(old.outcome, Outcome::NoContact) << old.reason;
   EXPECT_TRUE(old.approach_capped);
   cp.max_approach_steps = 1000000;
+  // The stuck pair still breathes (|s| 2.6-3.2 sigma) when the first window ends, and whether
+  // its d|s|/dt is then small enough for a verdict depends on the kernel's round-off (the
+  // AVX-512 kernel's trajectory needs more windows): extensions let the judge wait, as in a run.
+  cp.max_extensions = 4;
   const auto res = run_collision(sys, md, cp);
   EXPECT_FALSE(res.approach_capped);
   EXPECT_EQ(res.approach_steps, static_cast<long>(std::ceil(first_contact_time(sys, 1.5) / md.dt)));
   EXPECT_GT(res.approach_steps, 20000);
   EXPECT_EQ(res.outcome, Outcome::Stick) << res.reason;
-  EXPECT_EQ(res.steps, res.approach_steps + cp.steps);
+  const long judged = res.steps - res.approach_steps - cp.steps;  // steps of the extensions
+  EXPECT_GE(judged, 0);
+  EXPECT_EQ(judged % cp.extension_steps, 0);
+  EXPECT_LE(judged, cp.max_extensions * cp.extension_steps);
 }
 
 TEST(EngineCollision, FastGrazingAtOffset12DPasses) {

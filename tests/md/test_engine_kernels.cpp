@@ -22,6 +22,7 @@ namespace {
 std::vector<Kernel> kernels_here() {
   std::vector<Kernel> k = {Kernel::Atom, Kernel::Cluster};
   if (cpu_has_avx2()) k.push_back(Kernel::Avx2);
+  if (cpu_has_avx512()) k.push_back(Kernel::Avx512);
   return k;
 }
 
@@ -226,9 +227,17 @@ TEST_P(Kernels, RunGivesTheBitsOfSingleSteps) {
 INSTANTIATE_TEST_SUITE_P(Md, Kernels, ::testing::ValuesIn(kernels_here()),
                          [](const auto& info) { return std::string(kernel_name(info.param)); });
 
-TEST(KernelChoice, AutoIsAvx2WhereTheCpuHasItElseTheAtomList) {
+TEST(KernelChoice, AutoIsTheWidestSimdTheCpuHasElseTheAtomList) {
   MDParams p;
-  EXPECT_EQ(resolve_kernel(p), cpu_has_avx2() ? Kernel::Avx2 : Kernel::Atom);
+  EXPECT_EQ(resolve_kernel(p), cpu_has_avx512() ? Kernel::Avx512
+                               : cpu_has_avx2() ? Kernel::Avx2
+                                                : Kernel::Atom);
+  p.kernel = Kernel::Avx512;
+  if (cpu_has_avx512()) {
+    EXPECT_EQ(resolve_kernel(p), Kernel::Avx512);
+  } else {
+    EXPECT_THROW(resolve_kernel(p), std::invalid_argument);
+  }
   p.kernel = Kernel::Cluster;
   EXPECT_EQ(resolve_kernel(p), Kernel::Cluster);
   p.kernel = Kernel::Avx2;
@@ -251,13 +260,14 @@ TEST_P(Kernels, RefusesAPeriodicBoxShorterThanThreeListRadii) {
 }
 
 TEST(KernelChoice, NamesRoundTripAndUnknownNamesAreRefused) {
-  for (Kernel k : {Kernel::Auto, Kernel::Atom, Kernel::Cluster, Kernel::Avx2})
+  for (Kernel k : {Kernel::Auto, Kernel::Atom, Kernel::Cluster, Kernel::Avx2, Kernel::Avx512})
     EXPECT_EQ(parse_kernel(kernel_name(k)), k);
   try {
-    parse_kernel("avx512");
+    parse_kernel("sse2");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("allowed: auto, atom, cluster, avx2"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("allowed: auto, atom, cluster, avx2, avx512"),
+              std::string::npos);
   }
 }
 

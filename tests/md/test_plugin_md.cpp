@@ -188,6 +188,17 @@ TEST(MdPlugin, TooLargeATimeStepFailsWithTheDriftMonitorMessage) {
   EXPECT_NE(e.find("dt_tau"), std::string::npos) << e;
 }
 
+// The kernel `auto` picks on this CPU (the md engine's resolve_kernel; the plugin tests do not
+// link the engine, and an x86-64 build has every kernel).
+std::string auto_kernel() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  const bool avx2 = __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+  if (avx2 && __builtin_cpu_supports("avx512f")) return "avx512";
+  if (avx2) return "avx2";
+#endif
+  return "atom";
+}
+
 TEST(MdPlugin, SlowHeadOnSticksWithSiTables) {
   const fs::path dir = fs::temp_directory_path() / ("maic_md_plugin_" + std::to_string(::getpid()));
   fs::create_directories(dir);
@@ -224,9 +235,8 @@ TEST(MdPlugin, SlowHeadOnSticksWithSiTables) {
   EXPECT_GT(r.f64("contact_time")[0], 0.0);
   EXPECT_NE(r.meta.at("cutoff").find("2.5 sigma"), std::string::npos);
   EXPECT_NE(r.meta.at("units").find("tau"), std::string::npos);
-  // kernel auto: the AVX2 cluster kernel where the CPU has it, else the atom list
-  EXPECT_TRUE(r.meta.at("kernel") == "avx2" || r.meta.at("kernel") == "atom")
-      << r.meta.at("kernel");
+  // kernel auto: the widest SIMD cluster kernel the CPU has, else the atom list
+  EXPECT_EQ(r.meta.at("kernel"), auto_kernel());
   // trajectory: frames at steps 0, 500, ..., each N + 2 lines
   std::ifstream xyz(dir / "md.collision.xyz");  // <instance name>.xyz
   ASSERT_TRUE(xyz) << (dir / "md.collision.xyz");
@@ -242,7 +252,8 @@ TEST(MdPlugin, SlowHeadOnSticksWithSiTables) {
 TEST(MdPlugin, EveryKernelGivesTheSameCollision) {
   maic::InvokeOptions o;
   o.threads = 1;
-  std::vector<std::string> names = {"atom", "cluster", "auto"};  // auto: avx2 or atom
+  std::vector<std::string> names = {"atom", "cluster", "auto"};  // auto: avx512, avx2 or atom
+  if (auto_kernel() != "atom") names.push_back("avx2");
   std::vector<Table> outcome;
   for (const auto& k : names) {
     auto out = run("md.collision", tiny({{"velocity", "20 m/s"}, {"kernel", k}}), o);

@@ -65,4 +65,10 @@ bool avx2_kernels_built();
 void cluster_forces_avx2(ClusterKernelArgs& a);
 void cluster_energy_avx2(ClusterKernelArgs& a);
 
+// AVX-512 kernels (8 doubles a vector: two i-atoms against a j-cluster, GROMACS's 2xMM form),
+// with the AVX2 list tests. avx512_kernels_built() says whether they are present.
+bool avx512_kernels_built();
+void cluster_forces_avx512(ClusterKernelArgs& a);
+void cluster_energy_avx512(ClusterKernelArgs& a);
+
 }  // namespace maic::md

@@ -88,6 +88,7 @@ class ClusterList {
   int slots() const { return nclusters_ * kSize; }
   const int* perm() const { return perm_.data(); }  // slot -> atom, -1 = filler
   const double* coords() const { return xq_.data(); }
+  double* coords() { return xq_.data(); }  // the integrator's, between searches
   const double* sides() const { return side_.data(); }
   const double* shift(int s) const { return &shifts_[3 * s]; }
   const std::vector<ClusterEntry>& entries() const { return entries_; }

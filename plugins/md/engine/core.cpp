@@ -100,49 +100,48 @@ double Simulation::outer_skin() const {
   return std::max(p_.skin, std::min(p_.outer_skin, cap));
 }
 
-// Verlet's rule (header comment) for the search's skin, and on the cluster paths for the pruned
-// list's skin too (cluster_list.hpp, "Dynamic pruning"): 2 = search again, 1 = prune, 0 = keep.
-// Fused with the first half kick and the drift of velocity Verlet (header comment): one pass
-// over the atoms and one parallel region a step instead of two; close_kick adds the previous
-// step's closing half kick first (run()). Each element sees the operations of the separate
-// loops in their order, so the bits are those of kick; drift; test.
+// Verlet's rule (header comment) for the search's skin (the atom kernel; the cluster paths
+// have kick_drift_slots, which also applies it to the pruned list's skin): 2 = search again,
+// 0 = keep. Fused with the first half kick and the drift of velocity Verlet (header comment):
+// one pass over the atoms and one parallel region a step instead of two; close_kick adds the
+// previous step's closing half kick first (run()). Each element sees the operations of the
+// separate loops in their order, so the bits are those of kick; drift; test.
 int Simulation::kick_drift(double h, double dt, bool close_kick) {
-  const double lim_b = 0.25 * outer_skin() * outer_skin(), lim_p = 0.25 * p_.skin * p_.skin;
-  const bool pruned = kernel_ != Kernel::Atom;
-  double mb = 0.0, mp = 0.0;
+  const double lim_b = 0.25 * p_.skin * p_.skin;
+  double mb = 0.0;
   double* x = pos_.data();
   double* v = vel_.data();
   const double* f = force_.data();
   const double* xb = pos_at_build_.data();
-  const double* xp = pruned ? pos_at_prune_.data() : xb;
-#pragma omp parallel for num_threads(nthreads_) schedule(static) reduction(max : mb, mp)
+#pragma omp parallel for num_threads(nthreads_) schedule(static) reduction(max : mb)
   for (int i = 0; i < n_; ++i) {
-    double db = 0.0, dp = 0.0;
+    double db = 0.0;
     for (int d = 0; d < 3; ++d) {
       const std::size_t k = 3 * static_cast<std::size_t>(i) + d;
       if (close_kick) v[k] += h * f[k];
       v[k] += h * f[k];
       x[k] += dt * v[k];
-      const double u = x[k] - xb[k], w = x[k] - xp[k];
+      const double u = x[k] - xb[k];
       db += u * u;
-      dp += w * w;
     }
     mb = std::max(mb, db);
-    mp = std::max(mp, dp);
   }
-  return mb > lim_b ? 2 : (pruned && mp > lim_p ? 1 : 0);
+  return mb > lim_b ? 2 : 0;
 }
 
+// Only inside run()/step() (advance): the packed coordinates are the current positions.
 void Simulation::prune_list() {
-  clusters_.gather(pos_.data(), nthreads_);
   clusters_.prune(p_.cutoff + p_.skin, nthreads_);
-  pos_at_prune_ = pos_;
+  const double* xq = clusters_.coords();
+  std::copy(xq, xq + xpq_.size(), xpq_.begin());
   ++prunes_;
 }
 
 void Simulation::rebuild_list() {
+  if (in_slots_) leave_slots();  // the search sorts the atom-order positions
   const long n3 = static_cast<long>(pos_.size());
-  pos_at_build_.resize(pos_.size());
+  const bool atom = kernel_ == Kernel::Atom;  // the cluster paths keep xbq_ instead
+  if (atom) pos_at_build_.resize(pos_.size());
   double* x = pos_.data();
   double* x0 = pos_at_build_.data();
   const bool periodic = p_.box.periodic;
@@ -153,17 +152,18 @@ void Simulation::rebuild_list() {
       x[k] -= L * std::floor(x[k] / L);
       if (x[k] >= L) x[k] -= L;
     }
-    x0[k] = x[k];
+    if (atom) x0[k] = x[k];
   }
   ++builds_;
   list_valid_ = true;
   if (kernel_ != Kernel::Atom) {
-    const bool avx2 = kernel_ == Kernel::Avx2;
+    // the AVX-512 path keeps the AVX2 list tests: the same arithmetic, so the same list
+    const bool avx2 = kernel_ == Kernel::Avx2 || kernel_ == Kernel::Avx512;
     clusters_.build(pos_.data(), n_, p_.box, p_.cutoff + outer_skin(), cross() ? p_.split : 0,
                     nthreads_, avx2 ? tile_within_avx2 : tile_within_scalar,
                     avx2 ? prune_entry_avx2 : prune_entry_scalar);
     clusters_.prune(p_.cutoff + p_.skin, nthreads_);
-    pos_at_prune_ = pos_;
+    reset_slot_state();
     return;
   }
   list_.build(pos_.data(), n_, p_.box, p_.cutoff + p_.skin, nthreads_);
@@ -191,7 +191,7 @@ bool Simulation::cross() const {
 void Simulation::compute_forces() {
   if (!list_valid_) rebuild_list();
   if (kernel_ != Kernel::Atom) {
-    cluster_pass(false, true, pos_.data());
+    cluster_pass(false, true, in_slots_ ? nullptr : pos_.data());
     terms_valid_ = false;
     return;
   }
@@ -299,14 +299,18 @@ void Simulation::force_kernel() {
 
 void Simulation::step(double dt) {
   if (!list_valid_) compute_forces();
+  enter_slots();
   advance(dt, false);
   closing_kick(0.5 * dt);
+  leave_slots();
+  in_slots_ = false;
 }
 
 // One step up to its forces: kick, drift, list update, forces (the closing half kick is left to
 // the caller: step(), or run() fused with the next step's first one).
 void Simulation::advance(double dt, bool close_kick) {
-  const int update = kick_drift(0.5 * dt, dt, close_kick);
+  const int update =
+      in_slots_ ? kick_drift_slots(0.5 * dt, dt, close_kick) : kick_drift(0.5 * dt, dt, close_kick);
   if (update == 2) rebuild_list();
   if (update == 1) prune_list();
   compute_forces();
@@ -314,6 +318,7 @@ void Simulation::advance(double dt, bool close_kick) {
 }
 
 void Simulation::closing_kick(double h) {
+  if (in_slots_) return closing_kick_slots(h);
   const long n3 = static_cast<long>(pos_.size());
   double* v = vel_.data();
   const double* f = force_.data();
@@ -326,8 +331,11 @@ void Simulation::closing_kick(double h) {
 void Simulation::run(long nsteps) {
   if (nsteps <= 0) return;
   if (!list_valid_) compute_forces();
+  enter_slots();
   for (long s = 0; s < nsteps; ++s) advance(p_.dt, s > 0);
   closing_kick(0.5 * p_.dt);
+  leave_slots();
+  in_slots_ = false;
 }
 
 double Simulation::kinetic_energy() const {

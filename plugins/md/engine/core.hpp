@@ -50,15 +50,17 @@ namespace maic::md {
 //   atom:    the atom half list below, scalar (any CPU);
 //   cluster: the cluster-pair list (cluster_list.hpp) with the portable scalar tile kernel;
 //   avx2:    the cluster-pair list with the AVX2 + FMA kernel (x86-64 CPUs with AVX2 and FMA);
-//   auto:    avx2 where the CPU has it, else atom.
+//   avx512:  the same list with the AVX-512 kernel (x86-64 CPUs with AVX-512F, AVX2 and FMA);
+//   auto:    avx512, else avx2, where the CPU has it, else atom.
 // Periodic boxes must be at least 3 (rc + skin) long for every kernel (each searched bin or
 // column is then one image of one).
 // Results are bit-reproducible for a given kernel and thread count; kernels differ in the
 // summation order, so their bits differ (forces agree to ~1e-12 relative).
-enum class Kernel { Auto, Atom, Cluster, Avx2 };
-Kernel parse_kernel(const std::string& name);  // "auto", "atom", "cluster", "avx2"
+enum class Kernel { Auto, Atom, Cluster, Avx2, Avx512 };
+Kernel parse_kernel(const std::string& name);  // "auto", "atom", "cluster", "avx2", "avx512"
 const char* kernel_name(Kernel k);
-bool cpu_has_avx2();  // the AVX2 kernels are built and this CPU has AVX2 and FMA
+bool cpu_has_avx2();    // the AVX2 kernels are built and this CPU has AVX2 and FMA
+bool cpu_has_avx512();  // the AVX-512 kernels are built and this CPU has AVX-512F, AVX2, FMA
 
 struct Box {
   bool periodic = false;  // false: open (clusters in vacuum); true: periodic cube
@@ -193,14 +195,23 @@ class Simulation {
   void force_kernel();
   void cluster_pass(bool energy, bool store_forces, const double* gather_pos = nullptr) const;
   const EnergyTerms& terms() const;
+  // Cluster paths (core_slots.cpp): inside run() and step() the state lives in the clusters'
+  // slot order, packed as the coordinates, and each thread moves, gathers and reduces only the
+  // clusters of its work range; the atom-order arrays are written back when the call returns
+  // and at each search.
+  void enter_slots();
+  void leave_slots() const;
+  void reset_slot_state();
+  int kick_drift_slots(double h, double dt, bool close_kick);
+  void closing_kick_slots(double h);
 
   MDParams p_;
   LJ lj_;
   int n_ = 0, nthreads_ = 1;
-  std::vector<double> pos_, vel_, force_, pos_at_build_, pos_at_prune_;
-  std::vector<std::vector<double>> buffers_;  // per-thread force buffers (T > 1)
-  static constexpr int kBlock = 64;           // atoms per block of the force reduction
-  std::vector<std::vector<char>> touched_;    // per thread: blocks its list writes to (T > 1)
+  std::vector<double> pos_, vel_, force_, pos_at_build_;  // pos_at_build_: atom kernel
+  std::vector<std::vector<double>> buffers_;              // per-thread force buffers (T > 1)
+  static constexpr int kBlock = 64;                       // atoms per block of the force reduction
+  std::vector<std::vector<char>> touched_;  // per thread: blocks its list writes to (T > 1)
   mutable std::vector<EnergyTerms> partial_;
   mutable EnergyTerms terms_;
   mutable bool terms_valid_ = false;
@@ -208,6 +219,12 @@ class Simulation {
   NeighborList list_;                         // atom kernel
   ClusterList clusters_;                      // cluster kernels
   mutable std::vector<AlignedDoubles> cbuf_;  // per thread: packed cluster forces
+  // Slot-order state (cluster paths): velocities [sigma/tau], forces [epsilon/sigma], and the
+  // positions at the last search and prune [sigma], 12 doubles a cluster; the positions are the
+  // list's packed coordinates.
+  mutable AlignedDoubles vq_, fq_;
+  AlignedDoubles xbq_, xpq_;
+  bool in_slots_ = false;  // inside run()/step(): the slot arrays hold the state
   long builds_ = 0, prunes_ = 0, steps_ = 0;
   bool list_valid_ = false;
 };

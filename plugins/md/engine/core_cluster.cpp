@@ -18,8 +18,9 @@ Kernel parse_kernel(const std::string& name) {
   if (name == "atom") return Kernel::Atom;
   if (name == "cluster") return Kernel::Cluster;
   if (name == "avx2") return Kernel::Avx2;
+  if (name == "avx512") return Kernel::Avx512;
   throw std::invalid_argument("md: unknown kernel '" + name +
-                              "'; allowed: auto, atom, cluster, avx2");
+                              "'; allowed: auto, atom, cluster, avx2, avx512");
 }
 
 const char* kernel_name(Kernel k) {
@@ -32,6 +33,8 @@ const char* kernel_name(Kernel k) {
       return "cluster";
     case Kernel::Avx2:
       return "avx2";
+    case Kernel::Avx512:
+      return "avx512";
   }
   return "?";
 }
@@ -44,10 +47,25 @@ bool cpu_has_avx2() {
 #endif
 }
 
+bool cpu_has_avx512() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  return avx512_kernels_built() && __builtin_cpu_supports("avx512f") && cpu_has_avx2();
+#else
+  return false;
+#endif
+}
+
 Kernel resolve_kernel(const MDParams& p) {
   switch (p.kernel) {
     case Kernel::Auto:
-      return cpu_has_avx2() ? Kernel::Avx2 : Kernel::Atom;
+      return cpu_has_avx512() ? Kernel::Avx512 : cpu_has_avx2() ? Kernel::Avx2 : Kernel::Atom;
+    case Kernel::Avx512:
+      if (!cpu_has_avx512())
+        throw std::invalid_argument(
+            "md: kernel avx512 needs an x86-64 CPU with AVX-512F, AVX2 and FMA, which this one "
+            "lacks; allowed here: " +
+            std::string(cpu_has_avx2() ? "auto, atom, cluster, avx2" : "auto, atom, cluster"));
+      return p.kernel;
     case Kernel::Avx2:
       if (!cpu_has_avx2())
         throw std::invalid_argument(
@@ -59,20 +77,34 @@ Kernel resolve_kernel(const MDParams& p) {
   }
 }
 
+// The tile kernel of a cluster path, with or without the energy and virial.
+static ClusterKernel pick_kernel(Kernel k, bool energy) {
+  switch (k) {
+    case Kernel::Avx512:
+      return energy ? cluster_energy_avx512 : cluster_forces_avx512;
+    case Kernel::Avx2:
+      return energy ? cluster_energy_avx2 : cluster_forces_avx2;
+    default:
+      return energy ? cluster_energy_scalar : cluster_forces_scalar;
+  }
+}
+
 // One pass of the tile kernel: each thread's range of entries into its own packed buffer, then
 // (store_forces) each atom's force summed over the buffers in thread order 0..T-1. gather_pos:
 // the positions are first copied into the clusters in the same parallel region (one fork and
 // join a step less; only compute_forces, which may change the clusters, passes them).
 void Simulation::cluster_pass(bool energy, bool store_forces, const double* gather_pos) const {
-  const bool avx2 = kernel_ == Kernel::Avx2;
-  const ClusterKernel kern = energy ? (avx2 ? cluster_energy_avx2 : cluster_energy_scalar)
-                                    : (avx2 ? cluster_forces_avx2 : cluster_forces_scalar);
+  const ClusterKernel kern = pick_kernel(kernel_, energy);
   const ClusterList& cl = clusters_;
   const int T = nthreads_;
   const std::size_t nq = 12 * static_cast<std::size_t>(cl.clusters());
   for (auto& b : cbuf_) b.resize(nq);
   const bool cross_on = cross();
-  double* out = const_cast<double*>(force_.data());  // store_forces: only from compute_forces
+  // store_forces: only from compute_forces. The packed forces are the integrator's inside
+  // run()/step(); outside them the atom-order copy is written too.
+  double* out = const_cast<double*>(force_.data());
+  double* fq = fq_.data();
+  const bool to_atoms = !in_slots_;
 #pragma omp parallel num_threads(T)
   {
 #ifdef _OPENMP
@@ -120,7 +152,8 @@ void Simulation::cluster_pass(bool energy, bool store_forces, const double* gath
         for (int d = 0; d < 3; ++d) {
           double sum = cl.touched(0)[b] ? cbuf_[0][k + 4 * d] : 0.0;
           for (int u = 1; u < T; ++u) sum += cl.touched(u)[b] ? cbuf_[u][k + 4 * d] : 0.0;
-          out[3 * static_cast<std::size_t>(at) + d] = sum;
+          fq[k + 4 * d] = sum;
+          if (to_atoms) out[3 * static_cast<std::size_t>(at) + d] = sum;
         }
       }
     }

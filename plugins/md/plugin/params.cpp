@@ -16,15 +16,23 @@ const Choices<md::Kernel>& kernels() {
   static const Choices<md::Kernel> c{{"auto", md::Kernel::Auto},
                                      {"atom", md::Kernel::Atom},
                                      {"cluster", md::Kernel::Cluster},
-                                     {"avx2", md::Kernel::Avx2}};
+                                     {"avx2", md::Kernel::Avx2},
+                                     {"avx512", md::Kernel::Avx512}};
   return c;
 }
 
 void check_kernel(const Params& p) {
-  if (p.choice("kernel", kernels()) == md::Kernel::Avx2 && !md::cpu_has_avx2())
+  const md::Kernel k = p.choice("kernel", kernels());
+  if (k == md::Kernel::Avx2 && !md::cpu_has_avx2())
     throw InputError(p.value("kernel").where(),
                      "kernel: avx2 needs an x86-64 CPU with AVX2 and FMA, which this machine "
                      "lacks; allowed here: auto, atom, cluster");
+  if (k == md::Kernel::Avx512 && !md::cpu_has_avx512())
+    throw InputError(p.value("kernel").where(),
+                     std::string("kernel: avx512 needs an x86-64 CPU with AVX-512F, AVX2 and "
+                                 "FMA, which this machine lacks; allowed here: auto, atom, "
+                                 "cluster") +
+                         (md::cpu_has_avx2() ? ", avx2" : ""));
 }
 
 }  // namespace
@@ -111,9 +119,10 @@ std::vector<ParamSpec> common_params() {
           .optional(),
       Param::choice(
           "kernel", kernels(),
-          "Pair-force kernel (docs/performance.md, \"MD force kernels\"): avx2 (cluster-pair "
-          "lists, AVX2 + FMA), cluster (the same lists, portable scalar code), atom "
-          "(the atom Verlet list), auto (avx2 where the CPU has it, else atom). The "
+          "Pair-force kernel (docs/performance.md, \"MD force kernels\"): avx512 (cluster-pair "
+          "lists, AVX-512), avx2 (the same lists, AVX2 + FMA), cluster (the same lists, "
+          "portable scalar code), atom (the atom Verlet list), auto (avx512, else avx2, "
+          "where the CPU has it, else atom). The "
           "physics is the same; the bits differ between kernels (summation order), "
           "and the kernel run is in each table's meta")
           .def("auto"),

@@ -1,0 +1,159 @@
+// Simulation's state in the clusters' slot order (core.hpp, "Cluster paths"; cluster_list.hpp).
+//
+// Why: the caller's atom order is not the spatial order of the clusters, so when the velocity
+// Verlet update ran over atom indices and the force pass over clusters, each step moved an
+// atom's position, velocity and force between the two cores' caches three times (the update,
+// the gather into the clusters, the reduction out of them); on the 2 x 1004 deck the update
+// and the gather and reduction took 3-4x their one-thread CPU time on two threads. Inside
+// run() and step() the positions stay in the list's packed coordinates, and the velocities and
+// forces are packed the same way, and every per-atom loop gives each thread the slots of its
+// own work range (ClusterList::owned_slots), so a core mostly touches lines it wrote itself.
+// Each element sees the same operations in the same order as in the atom-order loops, so the
+// results are the same bits.
+#include <algorithm>
+
+#include "engine/core.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace maic::md {
+
+namespace {
+
+int this_thread() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+// Index of coordinate d of slot s in a packed array (12 doubles a cluster: x0..x3 y0..y3 z0..z3).
+inline std::size_t packed(int s, int d) {
+  return 12 * static_cast<std::size_t>(s / kClusterSize) + 4 * d + s % kClusterSize;
+}
+
+}  // namespace
+
+// After a search: the velocities into the new slots, the reference positions of the
+// displacement tests, and zero forces (the force pass follows; fillers keep zero velocity and
+// force, so the update leaves them where they are parked).
+void Simulation::reset_slot_state() {
+  const std::size_t nq = 12 * static_cast<std::size_t>(clusters_.clusters());
+  vq_.resize(nq);
+  fq_.resize(nq);
+  xbq_.resize(nq);
+  xpq_.resize(nq);
+  const int* perm = clusters_.perm();
+  const double* xq = clusters_.coords();
+#pragma omp parallel num_threads(nthreads_)
+  {
+    const auto [s0, s1] = clusters_.owned_slots(this_thread());
+    const std::size_t k0 = 3 * static_cast<std::size_t>(s0), k1 = 3 * static_cast<std::size_t>(s1);
+    std::fill(vq_.begin() + k0, vq_.begin() + k1, 0.0);
+    std::fill(fq_.begin() + k0, fq_.begin() + k1, 0.0);
+    std::copy(xq + k0, xq + k1, xbq_.begin() + k0);
+    std::copy(xq + k0, xq + k1, xpq_.begin() + k0);
+    for (int s = s0; s < s1; ++s)
+      if (perm[s] >= 0)
+        for (int d = 0; d < 3; ++d)
+          vq_[packed(s, d)] = vel_[3 * static_cast<std::size_t>(perm[s]) + d];
+  }
+}
+
+// Atom order -> slots: the caller may have written positions or velocities since the last call
+// (FIRE sets velocities, tests move atoms).
+void Simulation::enter_slots() {
+  if (kernel_ == Kernel::Atom) return;
+  const int* perm = clusters_.perm();
+  double* xq = clusters_.coords();
+#pragma omp parallel num_threads(nthreads_)
+  {
+    const auto [s0, s1] = clusters_.owned_slots(this_thread());
+    for (int s = s0; s < s1; ++s) {
+      const int at = perm[s];
+      if (at < 0) continue;
+      for (int d = 0; d < 3; ++d) {
+        const std::size_t k = packed(s, d), a = 3 * static_cast<std::size_t>(at) + d;
+        xq[k] = pos_[a];
+        vq_[k] = vel_[a];
+      }
+    }
+  }
+  in_slots_ = true;
+}
+
+// Slots -> atom order: positions, velocities and forces, for the caller and for the search.
+void Simulation::leave_slots() const {
+  if (kernel_ == Kernel::Atom) return;
+  const int* perm = clusters_.perm();
+  const double* xq = clusters_.coords();
+  double* x = const_cast<double*>(pos_.data());
+  double* v = const_cast<double*>(vel_.data());
+  double* f = const_cast<double*>(force_.data());
+#pragma omp parallel num_threads(nthreads_)
+  {
+    const auto [s0, s1] = clusters_.owned_slots(this_thread());
+    for (int s = s0; s < s1; ++s) {
+      const int at = perm[s];
+      if (at < 0) continue;
+      for (int d = 0; d < 3; ++d) {
+        const std::size_t k = packed(s, d), a = 3 * static_cast<std::size_t>(at) + d;
+        x[a] = xq[k];
+        v[a] = vq_[k];
+        f[a] = fq_[k];
+      }
+    }
+  }
+}
+
+// kick_drift (core.cpp) on the packed arrays: the same operations on each element, the same
+// squared displacements (summed over x, y, z in that order), their maximum exact in any order.
+int Simulation::kick_drift_slots(double h, double dt, bool close_kick) {
+  const double lim_b = 0.25 * outer_skin() * outer_skin(), lim_p = 0.25 * p_.skin * p_.skin;
+  double mb = 0.0, mp = 0.0;
+  double* x = clusters_.coords();
+  double* v = vq_.data();
+  const double* f = fq_.data();
+  const double* xb = xbq_.data();
+  const double* xp = xpq_.data();
+#pragma omp parallel num_threads(nthreads_) reduction(max : mb, mp)
+  {
+    const auto [s0, s1] = clusters_.owned_slots(this_thread());
+    for (int c = s0 / kClusterSize; c < s1 / kClusterSize; ++c) {
+      const std::size_t q = 12 * static_cast<std::size_t>(c);
+      for (int k = 0; k < 12; ++k) {
+        if (close_kick) v[q + k] += h * f[q + k];
+        v[q + k] += h * f[q + k];
+        x[q + k] += dt * v[q + k];
+      }
+      for (int p = 0; p < kClusterSize; ++p) {
+        double db = 0.0, dp = 0.0;
+        for (int d = 0; d < 3; ++d) {
+          const std::size_t k = q + 4 * d + p;
+          const double u = x[k] - xb[k], w = x[k] - xp[k];
+          db += u * u;
+          dp += w * w;
+        }
+        mb = std::max(mb, db);
+        mp = std::max(mp, dp);
+      }
+    }
+  }
+  return mb > lim_b ? 2 : (mp > lim_p ? 1 : 0);
+}
+
+void Simulation::closing_kick_slots(double h) {
+  double* v = vq_.data();
+  const double* f = fq_.data();
+#pragma omp parallel num_threads(nthreads_)
+  {
+    const auto [s0, s1] = clusters_.owned_slots(this_thread());
+    const std::size_t k0 = 3 * static_cast<std::size_t>(s0), k1 = 3 * static_cast<std::size_t>(s1);
+    for (std::size_t k = k0; k < k1; ++k) v[k] += h * f[k];
+  }
+}
+
+}  // namespace maic::md

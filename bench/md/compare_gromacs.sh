@@ -14,7 +14,7 @@
 # GROMACS: see gromacs() below.
 set -euo pipefail
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
-BENCH=${1:-$SRC/build/bench/md/maic_bench_md}
+BENCH=$(realpath "${1:-$SRC/build/bench/md/maic_bench_md}")  # the runs cd into their folders
 DECKS=$SRC/bench/md/decks/gromacs
 GMX=${GMX:-gmx}
 LMP=${LMP-lmp}
@@ -42,11 +42,18 @@ fi
 # 1000 are both computed), so wall / (atoms * Force calls) is the cost of one atom-step.
 # -ntmpi 1: one thread-MPI rank (no domain decomposition), -ntomp T OpenMP threads, -nb cpu,
 # -pin on (maic: OMP_PROC_BIND=true), -noconfout: no final coordinates written.
-# No rdtscp shim: Debian's binary is built with RDTSCP usage on and refuses to start on a CPU
-# whose CPUID hides the rdtscp flag; this machine lists it (grep rdtscp /proc/cpuinfo).
+# Debian's binary is built with RDTSCP timing and refuses to start on a CPU whose CPUID hides the
+# rdtscp flag (some VMs do, although the instruction runs): there, gromacs_shim/rdtscp_feature.cpp
+# is built and preloaded, which only adds that flag to what GROMACS detects.
+PRELOAD=
+if ! grep -qw rdtscp /proc/cpuinfo; then
+  g++ -O2 -shared -fPIC -o "$tmp/rdtscp_feature.so" "$SRC/bench/md/gromacs_shim/rdtscp_feature.cpp" -ldl
+  PRELOAD=$tmp/rdtscp_feature.so
+  echo "this CPU hides rdtscp: mdrun runs with bench/md/gromacs_shim/rdtscp_feature.cpp preloaded"
+fi
 gromacs() {
   local t=$1 d; d=$(mktemp -d "$tmp/gromacs.$t.XXXX")
-  if ! (cd "$d" && "$GMX" -quiet mdrun -s "$tmp/bulk.tpr" -deffnm md -ntmpi 1 -ntomp "$t" -nb cpu \
+  if ! (cd "$d" && LD_PRELOAD=$PRELOAD "$GMX" -quiet mdrun -s "$tmp/bulk.tpr" -deffnm md -ntmpi 1 -ntomp "$t" -nb cpu \
       -pin on -nsteps "$NSTEPS" -resethway -noconfout) >"$d/out.txt" 2>&1; then
     tail -20 "$d/out.txt" >&2
     grep -qi rdtscp "$d/out.txt" && echo "gmx stops because this CPU does not report rdtscp" >&2

@@ -45,9 +45,24 @@ row() {  # name atoms steps sf "lammps deck+vars" -- ours args
       n,a,s,m1,l1,m1/l1,m2,l2,m2/l2,m1/m2}'
 }
 S1=$(q 20000); S2=$(q 2000); S3=$(q 1000)
+# What two cores give at all: one-thread runs of the small deck alone and two at once. On a VM
+# whose two vCPUs share a physical core (or its caches) with other guests, two copies run slower
+# than one, and no code can scale beyond that ratio; it is printed with the tables.
+on_cpu() {  # cpu -> us/atom-step of a one-thread run of the small deck pinned to that cpu
+  OMP_NUM_THREADS=1 taskset -c "$1" "$BENCH" spheres 3.93 9 "$S1" |
+    awk '{for(i=1;i<=NF;i++) if($i=="us_per_atom_step") print $(i+1)}'
+}
+capacity() {
+  local alone pair
+  alone=$(on_cpu 0)
+  pair=$( (on_cpu 0 >"$tmp/c0") & on_cpu 1; wait; cat "$tmp/c0")
+  echo $alone $pair | awk '{printf "two cores: one 1-thread run alone %.3f us/atom-step, two at once %.3f and %.3f: capacity %.2f of 2\n", $1, $2, $3, 2 * $1 / (($2 + $3) / 2)}'
+}
+capacity
 row "2x1004 collision" 2008 "$S1" "" in.md_spheres -var NSTEPS "$S1" -- spheres 3.93 9 "$S1"
 row "2x25096 collision" 50192 "$S2" "" in.md_spheres -var R 11.44 -var SHIFT 24 -var NSTEPS "$S2" -- spheres 11.44 24 "$S2"
 row "bulk 32k (LAMMPS -sf opt)" 32000 "$S3" opt in.md_bulk -var NSTEPS "$S3" -- bulk 20 "$S3"
 kernel=$(OMP_NUM_THREADS=1 "$BENCH" bulk 6 1 | awk '{for (i = 1; i <= NF; i++) if ($i == "kernel") print $(i + 1)}')
 echo "maic kernel: $kernel (MAIC_MD_KERNEL to choose; bench/md/md_bench.cpp)"
+capacity
 echo "load average at end: $(load)"

@@ -3,7 +3,7 @@
 //   maic_bench_md spheres R SHIFT NSTEPS   two fcc(0.8442) spheres of radius R lattice units,
 //                                          centres SHIFT apart, sphere 2 at vx = -0.5
 //   maic_bench_md bulk N NSTEPS            periodic N^3-cell fcc(0.8442) block, T* = 3.0
-// Threads: OMP_NUM_THREADS. Kernel: MAIC_MD_KERNEL = auto (default) | atom | cluster | avx2
+// Threads: OMP_NUM_THREADS. Kernel: MAIC_MD_KERNEL = auto (default) | atom | cluster | avx2 | avx512
 // (core.hpp). Prints one line: atoms steps seconds us/atom-step builds pairs kernel dE/E state
 // (a hash of the final positions and velocities: the same bits, the same hash).
 #include <chrono>

@@ -21,8 +21,10 @@
 // GCC 12's AVX-512 intrinsics start many operations from a self-initialised "undefined" register
 // and then warn that it may be used uninitialised (GCC bug 105593, fixed in GCC 13): a false
 // alarm in the system header, silenced for this file only.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic ignored "-Wuninitialized"
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <immintrin.h>
 
 namespace maic::md {

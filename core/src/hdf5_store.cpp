@@ -13,6 +13,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <limits>
 
 #include <algorithm>
 #include <mutex>
@@ -270,6 +271,69 @@ void write_prov_table(Writer& w, hid_t parent, const ProvTable& t) {
   }
 }
 
+// results.h5 format 2 (docs/writing-workflows.md, "results.h5"): every output is a row of the
+// table /outputs, a scalar's value and unit in the row itself, a table's data in the group
+// /nodes/<node>/<port>. Format 1 (maic before 2026-12-21, no format attribute) made each scalar
+// a dataset with two attributes in a group per node: four HDF5 objects a node, 60 % of the
+// per-node cost of a run of small nodes; the index is a fixed number of objects.
+constexpr const char* kFormatAttr = "maic_results_format";
+constexpr std::int64_t kResultsFormat = 2;
+// The `kind` of a row of /outputs. A finished node without outputs has one row of kind "none"
+// (empty port), so that a reader can tell it from a node that did not finish.
+constexpr const char* kScalarRow = "scalar";
+constexpr const char* kTableRow = "table";
+constexpr const char* kNoOutputsRow = "none";
+
+// /outputs: node, port, kind, value (a scalar's, NaN for a table) and unit (a scalar's, "" for a
+// table), one row per output in the order of the nodes' and ports' names.
+ProvTable outputs_table(const std::map<std::string, DatumMap>& outputs) {
+  std::vector<std::string> node, port, kind, unit;
+  std::vector<double> value;
+  auto row = [&](const std::string& n, const std::string& p, const char* k, double v,
+                 const std::string& u) {
+    node.push_back(n);
+    port.push_back(p);
+    kind.emplace_back(k);
+    value.push_back(v);
+    unit.push_back(u);
+  };
+  const double no_value = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& [n, datums] : outputs) {
+    checked_name(n, "node");
+    if (datums.empty()) row(n, "", kNoOutputsRow, no_value, "");
+    for (const auto& [p, datum] : datums) {
+      checked_name(p, "port");
+      if (const auto* s = std::get_if<Scalar>(&datum)) {
+        if (s->unit.find('\0') != std::string::npos)
+          throw Error("the unit of '" + n + "." + p + "' contains a NUL byte");
+        row(n, p, kScalarRow, s->value, s->unit);
+      } else {
+        row(n, p, kTableRow, no_value, "");
+      }
+    }
+  }
+  return {"outputs",
+          {{"node", "", std::move(node)},
+           {"port", "", std::move(port)},
+           {"kind", "", std::move(kind)},
+           {"value", "1", std::move(value)},  // in the row's unit
+           {"unit", "", std::move(unit)}}};
+}
+
+// /nodes/<node>/<port> for the table outputs only: a node with none has no group.
+void write_output_tables(Writer& w, hid_t file, const std::map<std::string, DatumMap>& outputs) {
+  Group nodes = w.group(file, "nodes");
+  for (const auto& [node, datums] : outputs) {
+    const bool has_table = std::any_of(datums.begin(), datums.end(), [](const auto& d) {
+      return std::holds_alternative<Table>(d.second);
+    });
+    if (!has_table) continue;
+    Group g = w.group(nodes, node);
+    for (const auto& [port, datum] : datums)
+      if (std::holds_alternative<Table>(datum)) write_datum(w, g, port, datum);
+  }
+}
+
 // Writes `bytes` to `path`, or throws with the system's reason (ENOSPC, EFBIG, EIO, ...).
 void write_file_bytes(const fs::path& path, const std::string& bytes) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
@@ -513,19 +577,93 @@ Provenance::Attr read_attr(hid_t obj, const std::string& name) {
   malformed(obj, "attribute '" + name + "' is neither a string nor a number");
 }
 
+// The results format of an open file: 1 when it has no format attribute (maic before
+// 2026-12-21).
+std::int64_t results_format(hid_t f) {
+  const htri_t has = H5Aexists(f, kFormatAttr);
+  if (has < 0) fail("cannot read the attributes of the file");
+  if (has == 0) return 1;
+  const Provenance::Attr attr = read_attr(f, kFormatAttr);
+  const auto* v = std::get_if<std::int64_t>(&attr);
+  if (!v) malformed(f, std::string("attribute '") + kFormatAttr + "' is not an integer");
+  return *v;
+}
+
+// Format 1: /nodes/<node>/<port> holds every output, a scalar as a 0-d dataset.
+std::map<std::string, DatumMap> read_outputs_format1(hid_t f, const std::string* wanted) {
+  Group g(H5Gopen2(f, "/nodes", H5P_DEFAULT), "no group '/nodes'");
+  std::map<std::string, DatumMap> out;
+  for (const std::string& name : child_names(g)) {
+    if (wanted && name != *wanted) continue;
+    Group node(H5Gopen2(g, name.c_str(), H5P_DEFAULT), "cannot open", g, name);
+    out.emplace(name, read_children(node));
+  }
+  return out;
+}
+
+// One text column of /outputs, checked to have `rows` rows.
+const std::vector<std::string>& text_column(const ProvColumn& c, hid_t table, std::size_t rows) {
+  const auto* v = std::get_if<std::vector<std::string>>(&c.data);
+  if (!v || v->size() != rows)
+    malformed(table, "column '" + c.name + "' must be text with one row per output");
+  return *v;
+}
+
+// Format 2: the rows of /outputs (see outputs_table), tables read from /nodes/<node>/<port>.
+std::map<std::string, DatumMap> read_outputs_format2(hid_t f, const std::string* wanted) {
+  Group index(H5Gopen2(f, "/outputs", H5P_DEFAULT), "no table '/outputs'");
+  const ProvColumn node_col = read_prov_column(index, "node");
+  const ProvColumn value_col = read_prov_column(index, "value");
+  const auto* node = std::get_if<std::vector<std::string>>(&node_col.data);
+  const auto* value = std::get_if<std::vector<double>>(&value_col.data);
+  if (!node) malformed(index, "column 'node' must be text");
+  const std::size_t rows = node->size();
+  if (!value || value->size() != rows)
+    malformed(index, "column 'value' must be float64 with one row per output");
+  const ProvColumn port_col = read_prov_column(index, "port");
+  const ProvColumn kind_col = read_prov_column(index, "kind");
+  const ProvColumn unit_col = read_prov_column(index, "unit");
+  const auto& port = text_column(port_col, index, rows);
+  const auto& kind = text_column(kind_col, index, rows);
+  const auto& unit = text_column(unit_col, index, rows);
+  std::map<std::string, DatumMap> out;
+  std::optional<Group> tables;
+  for (std::size_t i = 0; i < rows; ++i) {
+    if (wanted && (*node)[i] != *wanted) continue;
+    DatumMap& datums = out[(*node)[i]];
+    if (kind[i] == kScalarRow) {
+      datums.emplace(port[i], Scalar{(*value)[i], unit[i]});
+    } else if (kind[i] == kTableRow) {
+      if (!tables) tables.emplace(H5Gopen2(f, "/nodes", H5P_DEFAULT), "no group '/nodes'");
+      Group g(H5Gopen2(*tables, (*node)[i].c_str(), H5P_DEFAULT), "cannot open", *tables,
+              (*node)[i]);
+      datums.emplace(port[i], read_datum(g, port[i]));
+    } else if (kind[i] != kNoOutputsRow) {
+      malformed(index, "row " + std::to_string(i) + " has kind '" + kind[i] +
+                           "' (expected scalar, table or none)");
+    }
+  }
+  return out;
+}
+
+// Every output of the file (of node `wanted` only, when given), in either format.
+std::map<std::string, DatumMap> read_outputs(hid_t f, const std::string* wanted) {
+  const std::int64_t format = results_format(f);
+  if (format == 1) return read_outputs_format1(f, wanted);
+  if (format == kResultsFormat) return read_outputs_format2(f, wanted);
+  throw Error("results format " + std::to_string(format) + ": this maic reads formats 1 and " +
+              std::to_string(kResultsFormat) + " (a newer maic wrote the file)");
+}
+
 }  // namespace
 
 void write_results(const fs::path& file, const std::map<std::string, DatumMap>& outputs,
                    const RunRecord& run, const std::function<void()>& before_provenance) {
   Session session;
   write_atomically(file, "results file", true, [&](Writer& w, hid_t f) {
-    {
-      Group nodes = w.group(f, "nodes");
-      for (const auto& [node, datums] : outputs) {
-        Group g = w.group(nodes, checked_name(node, "node"));
-        for (const auto& [port, datum] : datums) write_datum(w, g, port, datum);
-      }
-    }
+    w.attr_num(f, kFormatAttr, kResultsFormat);
+    write_prov_table(w, f, outputs_table(outputs));
+    write_output_tables(w, f, outputs);
     if (before_provenance) before_provenance();
     Group prov = w.group(f, "provenance");
     w.strings(prov, "workflow", &run.workflow_text, std::nullopt);
@@ -571,13 +709,7 @@ std::map<std::string, DatumMap> read_nodes(const fs::path& results) {
   Session session;
   try {
     File f = open_results(results);
-    Group g(H5Gopen2(f, "/nodes", H5P_DEFAULT), "no group '/nodes'");
-    std::map<std::string, DatumMap> out;
-    for (const std::string& name : child_names(g)) {
-      Group node(H5Gopen2(g, name.c_str(), H5P_DEFAULT), "cannot open", g, name);
-      out.emplace(name, read_children(node));
-    }
-    return out;
+    return read_outputs(f, nullptr);
   } catch (const std::exception& e) {
     throw Error("cannot read '" + results.string() + "': " + e.what());
   }
@@ -587,9 +719,11 @@ DatumMap read_node(const fs::path& results, const std::string& node) {
   Session session;
   try {
     File f = open_results(results);
-    std::string path = "/nodes/" + checked_name(node, "node");
-    Group g(H5Gopen2(f, path.c_str(), H5P_DEFAULT), ("no group '" + path + "'").c_str());
-    return read_children(g);
+    auto outputs = read_outputs(f, &checked_name(node, "node"));
+    if (outputs.empty())
+      throw Error("the file has no outputs of node '" + node +
+                  "' (it did not finish, or is not a node of this run)");
+    return std::move(outputs.begin()->second);
   } catch (const std::exception& e) {
     throw Error("cannot read node '" + node + "' from '" + results.string() + "': " + e.what());
   }

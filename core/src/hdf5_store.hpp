@@ -2,7 +2,9 @@
 //  - a Table is a group with attribute kind="table", attribute columns (the column names in
 //    order, one string), one 1-d dataset per column with a `unit` attribute, and one string
 //    attribute "meta:<key>" per metadata entry;
-//  - a Scalar is a 0-d float64 dataset with attribute kind="scalar" and a `unit` attribute.
+//  - a Scalar of a cache entry is a 0-d float64 dataset with attribute kind="scalar" and a
+//    `unit` attribute; results.h5 (format 2) holds its scalars as rows of the table /outputs
+//    instead, which lists every output (docs/writing-workflows.md, "results.h5").
 // Files are written deterministically (no object timestamps), so identical data gives
 // identical datasets, and always to a temporary name renamed into place when complete.
 #pragma once
@@ -84,7 +86,8 @@ struct RunRecord {
   std::vector<NodeRecord> nodes;
 };
 
-// Writes DIR/results.h5 via a temporary file: /nodes/<node>/<port> and /provenance.
+// Writes DIR/results.h5 (format 2) via a temporary file: the index /outputs (every output, a
+// scalar's value in its row), the tables /nodes/<node>/<port> and /provenance.
 // before_provenance, when given, runs after /nodes is written and before `run` is read: the
 // executor completes the record there (the cache writer's failures) while HDF5 writes the
 // outputs.
@@ -98,8 +101,10 @@ void write_entry(const std::filesystem::path& file, const DatumMap& outputs,
 // Throws maic::Error when the file is missing, unreadable or its key differs.
 DatumMap read_entry(const std::filesystem::path& file, const std::string& key);
 
-// Reads every datum under /nodes/<node> of a results file (for tests and `maic show`). The
-// file is checked against its checksum first (seal.hpp): a damaged file is a maic::Error.
+// Reads every output of one node of a results file (for tests and `maic show`), of format 2 or
+// of format 1 (maic before 2026-12-21: /nodes/<node>/<port> only); a node with no outputs in
+// the file (not finished, not a node of the run) is a maic::Error. The file is checked against its
+// checksum first (seal.hpp): a damaged file is a maic::Error, as is a format newer than 2.
 DatumMap read_node(const std::filesystem::path& results, const std::string& node);
 // Every node's data, node name -> port -> datum, the file checked once.
 std::map<std::string, DatumMap> read_nodes(const std::filesystem::path& results);

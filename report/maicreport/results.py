@@ -1,9 +1,13 @@
 """Reading a maic results.h5 into plain Python objects.
 
-The layout is the core's (core/src/hdf5_store.hpp): /nodes/<node>/<port> is either a table (a
-group with attribute kind="table", attribute `columns` = the column names joined by newlines,
-one 1-d dataset per column with a `unit` attribute, and `meta:<key>` string attributes) or a
-scalar (a 0-d float64 dataset with kind="scalar" and `unit`). /provenance holds the run's
+The layout is the core's (core/src/hdf5_store.hpp, format 2, the root's attribute
+`maic_results_format`): the table /outputs has one row per output (node, port, kind, value,
+unit), a scalar's value and unit in its row; a table output is the group /nodes/<node>/<port>
+(attribute kind="table", attribute `columns` = the column names joined by newlines, one 1-d
+dataset per column with a `unit` attribute, and `meta:<key>` string attributes). Format 1
+(maic before 2026-12-21, no format attribute) had every output under /nodes/<node>/<port>, a
+scalar as a 0-d float64 dataset with kind="scalar" and `unit`; it is still read. /provenance
+holds the run's
 attributes, the verbatim workflow and five tables in the same form as an output table
 (core/src/provenance_tables.hpp): `nodes` (one row per node: component, status, error,
 joined, ...), `instances` (node, instance, seed as uint64, cache_key), `warnings` (node,
@@ -157,7 +161,8 @@ def _read_table(group, node, port, sweep_names):
 
 
 def _read_rows(prov, name):
-    """The rows of the provenance table /provenance/<name> as dicts of Python values."""
+    """The rows of the table prov/<name> (a provenance table, or /outputs) as dicts of Python
+    values."""
     if name not in prov:
         return []
     group = prov[name]
@@ -263,8 +268,8 @@ def _load_h5py(path):
     except OSError as e:
         raise ReportError(f"{path}: not a readable HDF5 file ({e})") from None
     with f:
-        if "nodes" not in f or "provenance" not in f:
-            raise ReportError(f"{path}: no /nodes or /provenance group: not a maic results file")
+        if "provenance" not in f:
+            raise ReportError(f"{path}: no /provenance group: not a maic results file")
         res = Results(path)
         prov = f["provenance"]
         res.run = _attrs(prov)
@@ -276,17 +281,75 @@ def _load_h5py(path):
             res.nodes = _node_records(lambda table: _read_rows(prov, table))
         except (KeyError, ValueError, TypeError) as e:
             raise ReportError(f"{path}: malformed provenance tables ({e})") from None
-        for node, group in f["nodes"].items():
-            rec = res.nodes.get(node)
-            sweep_names = [s[0] for s in rec.sweep] if rec else []
-            for port, obj in group.items():
-                kind = _text(obj.attrs.get("kind", ""))
-                if kind == "scalar" and isinstance(obj, h5py.Dataset):
-                    res.scalars.append(
-                        Scalar(node, port, float(obj[()]), _text(obj.attrs.get("unit", "1"))))
-                elif kind == "table" and isinstance(obj, h5py.Group):
-                    res.tables.append(_read_table(obj, node, port, sweep_names))
-                else:
-                    raise ReportError(f"{path}: /nodes/{node}/{port} is neither a table nor a "
-                                      f"scalar (kind '{kind}')")
+        fmt = _results_format(f, path)
+        if fmt == 1:
+            _outputs_format1(f, path, res)
+        else:
+            _outputs_format2(f, path, res)
         return res
+
+
+# The format of results.h5 this program reads (the attribute `maic_results_format` of the file's
+# root, docs/writing-workflows.md "results.h5"); a file without it is format 1.
+RESULTS_FORMAT = 2
+
+
+def _results_format(f, path):
+    value = f.attrs.get("maic_results_format", 1)
+    try:
+        fmt = int(value)
+    except (TypeError, ValueError):
+        raise ReportError(f"{path}: attribute maic_results_format is {value!r}, not an integer") \
+            from None
+    if fmt not in (1, RESULTS_FORMAT):
+        raise ReportError(f"{path}: results format {fmt}: this program reads formats 1 and "
+                          f"{RESULTS_FORMAT} (a newer maic wrote the file)")
+    return fmt
+
+
+def _sweep_names(res, node):
+    rec = res.nodes.get(node)
+    return [s[0] for s in rec.sweep] if rec else []
+
+
+def _outputs_format2(f, path, res):
+    """Format 2: one row of the table /outputs per output (a scalar's value and unit in the row),
+    a table's data in the group /nodes/<node>/<port>."""
+    if "outputs" not in f:
+        raise ReportError(f"{path}: no table /outputs: not a maic results file of format 2")
+    try:
+        rows = _read_rows(f, "outputs")
+    except KeyError as e:
+        raise ReportError(f"{path}: /outputs lists a column it does not have ({e})") from None
+    for row in rows:
+        node, port, kind = row["node"], row["port"], row["kind"]
+        if kind == "scalar":
+            res.scalars.append(Scalar(node, port, float(row["value"]), row["unit"]))
+        elif kind == "table":
+            obj = f.get(f"nodes/{node}/{port}")
+            if not isinstance(obj, h5py.Group):
+                raise ReportError(f"{path}: /outputs lists the table {node}.{port} but "
+                                  f"/nodes/{node}/{port} is not a group")
+            res.tables.append(_read_table(obj, node, port, _sweep_names(res, node)))
+        elif kind != "none":
+            raise ReportError(f"{path}: /outputs: {node}.{port} has kind '{kind}' (expected "
+                              f"scalar, table or none)")
+
+
+def _outputs_format1(f, path, res):
+    """Format 1 (maic before 2026-12-21): every output under /nodes/<node>/<port>, a scalar as a
+    0-d dataset with attributes kind and unit."""
+    if "nodes" not in f:
+        raise ReportError(f"{path}: no /nodes group: not a maic results file")
+    for node, group in f["nodes"].items():
+        sweep_names = _sweep_names(res, node)
+        for port, obj in group.items():
+            kind = _text(obj.attrs.get("kind", ""))
+            if kind == "scalar" and isinstance(obj, h5py.Dataset):
+                res.scalars.append(
+                    Scalar(node, port, float(obj[()]), _text(obj.attrs.get("unit", "1"))))
+            elif kind == "table" and isinstance(obj, h5py.Group):
+                res.tables.append(_read_table(obj, node, port, sweep_names))
+            else:
+                raise ReportError(f"{path}: /nodes/{node}/{port} is neither a table nor a "
+                                  f"scalar (kind '{kind}')")

@@ -64,14 +64,16 @@ inline std::string read_attr_text(hid_t obj, const char* name) {
 
 }  // namespace detail
 
-// Every row of /provenance/<table>; empty when the file or the table is missing.
-inline std::vector<ProvRow> provenance_rows(const std::filesystem::path& results,
-                                            const std::string& table) {
+// Every row of the table at `path` (a group with a `columns` attribute and a dataset per column,
+// as /outputs and the /provenance tables); empty when the file or the table is missing.
+inline std::vector<ProvRow> table_rows(const std::filesystem::path& results,
+                                       const std::string& path) {
   std::vector<ProvRow> rows;
   const hid_t f = H5Fopen(results.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) return rows;
-  const std::string path = "/provenance/" + table;
-  if (H5Lexists(f, "/provenance", H5P_DEFAULT) > 0 && H5Lexists(f, path.c_str(), H5P_DEFAULT) > 0) {
+  const std::string parent = path.substr(0, path.rfind('/'));
+  if ((parent.empty() || H5Lexists(f, parent.c_str(), H5P_DEFAULT) > 0) &&
+      H5Lexists(f, path.c_str(), H5P_DEFAULT) > 0) {
     const hid_t g = H5Gopen2(f, path.c_str(), H5P_DEFAULT);
     std::istringstream names(detail::read_attr_text(g, "columns"));
     for (std::string name; std::getline(names, name);) {
@@ -88,6 +90,12 @@ inline std::vector<ProvRow> provenance_rows(const std::filesystem::path& results
   }
   H5Fclose(f);
   return rows;
+}
+
+// Every row of /provenance/<table>; empty when the file or the table is missing.
+inline std::vector<ProvRow> provenance_rows(const std::filesystem::path& results,
+                                            const std::string& table) {
+  return table_rows(results, "/provenance/" + table);
 }
 
 // The rows whose cells equal every (column, text) of `match`.

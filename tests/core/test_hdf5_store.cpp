@@ -20,6 +20,7 @@
 #include "hdf5_store.hpp"
 #include "maic/errors.hpp"
 #include "provenance_rows.hpp"
+#include "seal.hpp"
 
 namespace fs = std::filesystem;
 namespace test = maic::test;
@@ -262,7 +263,7 @@ TEST_F(Hdf5Store, EmptyTablesRoundTrip) {
 }
 
 // The layout of results.h5, read with the HDF5 C API as an outside tool (h5py, h5dump) would:
-// here the outputs, a table as a group of 1-d column datasets and a scalar as a 0-d dataset.
+// here the outputs, a table as a group of 1-d column datasets, a scalar as a row of /outputs.
 TEST_F(Hdf5Store, ResultsLayoutOfTablesAndScalars) {
   fs::path file = write_sample_results(dir_);
   EXPECT_EQ(files(), std::vector<std::string>{"results.h5"});
@@ -297,12 +298,118 @@ TEST_F(Hdf5Store, ResultsLayoutOfTablesAndScalars) {
   EXPECT_EQ(H5Tget_cset(lt), H5T_CSET_UTF8);
   EXPECT_EQ(raw_attr(label, "unit"), "1");
 
-  Id e{H5Dopen2(f, "/nodes/dem/energy", H5P_DEFAULT), H5Dclose};
-  EXPECT_EQ(raw_rank(e), 0);
-  EXPECT_TRUE(raw_type_is(e, H5T_IEEE_F64LE));
-  EXPECT_EQ(raw_attr(e, "kind"), "scalar");
-  EXPECT_EQ(raw_attr(e, "unit"), "J");
-  EXPECT_GT(H5Lexists(f, "/nodes/empty", H5P_DEFAULT), 0);
+  // Only tables have groups under /nodes: the scalar is a row of /outputs, and a node without
+  // outputs has no group but a row of kind "none".
+  EXPECT_EQ(H5Lexists(f, "/nodes/dem/energy", H5P_DEFAULT), 0);
+  EXPECT_EQ(H5Lexists(f, "/nodes/empty", H5P_DEFAULT), 0);
+}
+
+// The index /outputs of results format 2: one row per output, a scalar's value and unit in its
+// row, a table's at /nodes/<node>/<port>; the format in an int64 attribute of the root.
+TEST_F(Hdf5Store, ResultsLayoutOfTheOutputsIndex) {
+  fs::path file = write_sample_results(dir_);
+  Id f{H5Fopen(file.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose};
+  ASSERT_GE(f, 0);
+  EXPECT_TRUE(raw_type_is(f, H5T_STD_I64LE, true, "maic_results_format"));
+  std::int64_t format = 0;
+  Id a{H5Aopen(f, "maic_results_format", H5P_DEFAULT), H5Aclose};
+  ASSERT_GE(H5Aread(a, H5T_NATIVE_INT64, &format), 0);
+  EXPECT_EQ(format, 2);
+
+  Id index{H5Gopen2(f, "/outputs", H5P_DEFAULT), H5Gclose};
+  ASSERT_GE(index, 0);
+  EXPECT_EQ(raw_attr(index, "kind"), "table");
+  EXPECT_EQ(raw_attr(index, "columns"), "node\nport\nkind\nvalue\nunit");
+  Id value{H5Dopen2(index, "value", H5P_DEFAULT), H5Dclose};
+  EXPECT_TRUE(raw_type_is(value, H5T_IEEE_F64LE));
+  std::vector<double> values(3);
+  ASSERT_GE(H5Dread(value, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, values.data()), 0);
+  EXPECT_EQ(bits(values[0]), bits(-0.0));                       // dem.energy, its sign kept
+  EXPECT_TRUE(std::isnan(values[1]) && std::isnan(values[2]));  // a table, a node without any
+
+  const auto rows = test::table_rows(file, "/outputs");
+  ASSERT_EQ(rows.size(), 3u);
+  auto cells = [](const test::ProvRow& r) {
+    return std::vector<std::string>{r.at("node"), r.at("port"), r.at("kind"), r.at("unit")};
+  };
+  EXPECT_EQ(cells(rows[0]), (std::vector<std::string>{"dem", "energy", "scalar", "J"}));
+  EXPECT_EQ(cells(rows[1]), (std::vector<std::string>{"dem", "particles", "table", ""}));
+  EXPECT_EQ(cells(rows[2]), (std::vector<std::string>{"empty", "", "none", ""}));
+}
+
+// Writes a results file of format 1 (maic before 2026-12-21) by hand, as its documentation
+// describes it: every output under /nodes/<node>/<port>, a scalar a 0-d float64 dataset with
+// attributes kind and unit, a table a group; sealed as maic sealed it.
+namespace {
+void write_format1_results(const fs::path& file) {
+  Id fcpl{H5Pcreate(H5P_FILE_CREATE), H5Pclose};
+  ASSERT_GE(H5Pset_userblock(fcpl, maic::h5::kSealBlock), 0);
+  {
+    Id f{H5Fcreate(file.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT), H5Fclose};
+    Id nodes{H5Gcreate2(f, "/nodes", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    Id dem{H5Gcreate2(nodes, "dem", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    Id empty{H5Gcreate2(nodes, "empty", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    Id str{H5Tcopy(H5T_C_S1), H5Tclose};
+    H5Tset_size(str, H5T_VARIABLE);
+    H5Tset_cset(str, H5T_CSET_UTF8);
+    Id scalar{H5Screate(H5S_SCALAR), H5Sclose};
+    auto text_attr = [&](hid_t obj, const char* name, const char* value) {
+      Id at{H5Acreate2(obj, name, str, scalar, H5P_DEFAULT, H5P_DEFAULT), H5Aclose};
+      H5Awrite(at, str, &value);
+    };
+    const double energy = 2.5;
+    Id e{H5Dcreate2(dem, "energy", H5T_IEEE_F64LE, scalar, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+         H5Dclose};
+    H5Dwrite(e, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, &energy);
+    text_attr(e, "kind", "scalar");
+    text_attr(e, "unit", "J");
+    Id t{H5Gcreate2(dem, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose};
+    text_attr(t, "kind", "table");
+    text_attr(t, "columns", "x");
+    const hsize_t n = 2;
+    const double x[2] = {0.5, 1.5};
+    Id space{H5Screate_simple(1, &n, nullptr), H5Sclose};
+    Id xs{H5Dcreate2(t, "x", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
+          H5Dclose};
+    H5Dwrite(xs, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, x);
+    text_attr(xs, "unit", "m");
+  }
+  h5::reseal_file(file);
+}
+}  // namespace
+
+// A file of format 1 is still read; one of a format this maic does not know is refused, naming
+// the format.
+TEST_F(Hdf5Store, ResultsOfFormat1AreReadAndUnknownFormatsRefused) {
+  const fs::path old = dir_ / "old.h5";
+  write_format1_results(old);
+  const auto nodes = h5::read_nodes(old);
+  ASSERT_EQ(nodes.size(), 2u);
+  EXPECT_TRUE(nodes.at("empty").empty());
+  expect_same(Scalar{2.5, "J"}, nodes.at("dem").at("energy"));
+  EXPECT_EQ(std::get<Table>(h5::read_node(old, "dem").at("particles")).f64("x"),
+            (std::vector<double>{0.5, 1.5}));
+  EXPECT_THROW(h5::read_node(old, "nope"), maic::Error);
+
+  const fs::path future = write_sample_results(dir_);
+  {
+    Id f{H5Fopen(future.c_str(), H5F_ACC_RDWR, H5P_DEFAULT), H5Fclose};
+    Id a{H5Aopen(f, "maic_results_format", H5P_DEFAULT), H5Aclose};
+    const std::int64_t three = 3;
+    ASSERT_GE(H5Awrite(a, H5T_NATIVE_INT64, &three), 0);
+  }
+  h5::reseal_file(future);
+  for (auto read : {+[](const fs::path& p) { h5::read_nodes(p); },
+                    +[](const fs::path& p) { h5::read_node(p, "dem"); }}) {
+    try {
+      read(future);
+      ADD_FAILURE() << "a file of format 3 was read";
+    } catch (const maic::Error& e) {
+      EXPECT_NE(std::string(e.what()).find("results format 3: this maic reads formats 1 and 2"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 // The run's provenance: its string attributes, the unsigned seed, the verbatim workflow.

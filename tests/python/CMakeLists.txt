@@ -3,7 +3,7 @@
 if(NOT MAIC_WITH_PYTHON)
   return()
 endif()
-foreach(suite run errors interrupt report components)
+foreach(suite run errors interrupt report components layout)
   add_test(NAME python.${suite}
            COMMAND ${Python3_EXECUTABLE} -B -m unittest -v test_${suite}
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

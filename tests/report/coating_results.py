@@ -1,5 +1,5 @@
-"""Adds coating outputs written by hand, in the core's layout (core/src/hdf5_store.hpp,
-core/src/provenance_tables.hpp), to a
+"""Adds coating outputs written by hand, in the core's layout (results format 2,
+core/src/hdf5_store.hpp, core/src/provenance_tables.hpp), to a
 copy of a results.h5: a dense Q(t) whose exact inverse is known, to check the report's levels of
 Q, and a file the report did not see written by maic; and an impact.sticking_law ladder fit
 (the sticking-ladder plot).
@@ -65,10 +65,60 @@ def _table(parent, name, columns, meta=None):
         _string_attr(ds, "unit", unit)
 
 
-def _scalar(parent, name, value, unit):
-    ds = parent.create_dataset(name, data=np.float64(value))
-    _string_attr(ds, "kind", "scalar")
-    _string_attr(ds, "unit", unit)
+# The layout version the core writes (attribute maic_results_format of the file's root) and
+# the columns of its index /outputs, as (dtype, unit), one row per output.
+RESULTS_FORMAT = 2
+OUTPUT_COLUMNS = {"node": (h5py.string_dtype(), ""), "port": (h5py.string_dtype(), ""),
+                  "kind": (h5py.string_dtype(), ""), "value": (np.dtype("float64"), "1"),
+                  "unit": (h5py.string_dtype(), "")}
+
+
+def output_rows(f):
+    """The rows of /outputs of results file `f` as dicts: node, port, kind (scalar | table |
+    none), value and unit (a scalar's)."""
+    return provenance_rows(f, "outputs")[0]
+
+
+def scalar_output(f, node, port):
+    """The value of the scalar output node.port of results file `f`, from its row of /outputs."""
+    found = [r for r in output_rows(f) if (r["node"], r["port"], r["kind"]) ==
+             (node, port, "scalar")]
+    assert len(found) == 1, f"{node}.{port}: {len(found)} scalar rows in /outputs"
+    return float(found[0]["value"])
+
+
+def add_outputs(f, new_rows):
+    """Adds rows to /outputs of `f` (made, and the file marked format 2, when missing)."""
+    if "outputs" not in f:
+        f.attrs["maic_results_format"] = np.int64(RESULTS_FORMAT)
+        set_provenance_rows(f, "outputs", [], OUTPUT_COLUMNS)
+    _add_rows(f, "outputs", new_rows)
+
+
+def output_table(f, node, port, columns, meta=None):
+    """A table output node.port of `f`: the group /nodes/<node>/<port> and its row of /outputs."""
+    _table(f.require_group(f"nodes/{node}"), port, columns, meta)
+    add_outputs(f, [{"node": node, "port": port, "kind": "table", "value": float("nan"),
+                     "unit": ""}])
+
+
+def scalar(f, node, port, value, unit):
+    """A scalar output node.port of `f`: its row of /outputs."""
+    add_outputs(f, [{"node": node, "port": port, "kind": "scalar", "value": float(value),
+                     "unit": unit}])
+
+
+def copy_outputs(src, dst, sources):
+    """Copies the outputs "node.port" (`sources`) of results file `src` into `dst`: their rows
+    of /outputs, and a table's group."""
+    wanted = set(sources)
+    rows = [r for r in output_rows(src) if f"{r['node']}.{r['port']}" in wanted]
+    assert len(rows) == len(wanted), f"{sorted(wanted)}: only {len(rows)} in the source"
+    for r in rows:
+        if r["kind"] == "table":
+            key = f"nodes/{r['node']}/{r['port']}"
+            src.copy(src[key], dst.require_group(f"nodes/{r['node']}"), name=r["port"])
+    add_outputs(dst, rows)
 
 
 def provenance_rows(prov, table):
@@ -87,7 +137,8 @@ def provenance_rows(prov, table):
 def set_provenance_rows(prov, table, rows, kinds, dtypes=None):
     """Rewrites /provenance/<table> with `rows`, each column as `kinds` has it, or with the dtype
     in `dtypes` (e.g. the seeds as a signed writer stores them)."""
-    del prov[table]
+    if table in prov:
+        del prov[table]
     g = prov.create_group(table)
     _string_attr(g, "kind", "table")
     _string_attr(g, "columns", "\n".join(kinds))
@@ -128,14 +179,13 @@ def write(source, target):
     shutil.copyfile(source, target)
     t = np.linspace(0.0, T_END, SAMPLES)
     with h5py.File(target, "r+") as f:
-        nodes, prov = f["nodes"], f["provenance"]
+        prov = f["provenance"]
 
-        area = nodes.create_group("synthetic_area")
-        _scalar(area, "coating_time", COATING_TIME, "s")
-        _table(area, "terms", [("window", [0.1], "s"), ("host_area", [1.256e-4], "m^2"),
-                               ("contact_area", [1.288e-7], "m^2"),
-                               ("count", ["one host per patch"], "1"),
-                               ("coating_time", [COATING_TIME], "s")])
+        scalar(f, "synthetic_area", "coating_time", COATING_TIME, "s")
+        output_table(f, "synthetic_area", "terms", [
+            ("window", [0.1], "s"), ("host_area", [1.256e-4], "m^2"),
+            ("contact_area", [1.288e-7], "m^2"), ("count", ["one host per patch"], "1"),
+            ("coating_time", [COATING_TIME], "s")])
         _record(prov, "synthetic_area", "coating.contact_area_time")
 
         rows = {k: [] for k in ("t", "Q", "N", "P_t", "gamma_t", "lambda")}
@@ -148,16 +198,14 @@ def write(source, target):
             rows["gamma_t"] += [GAMMA_T] * SAMPLES
             rows["lambda"] += [lam] * SAMPLES
         units = {"t": "s", "gamma_t": "1/s"}
-        quality = nodes.create_group("synthetic_quality")
-        _table(quality, "quality", [(k, v, units.get(k, "1")) for k, v in rows.items()])
+        output_table(f, "synthetic_quality", "quality",
+                     [(k, v, units.get(k, "1")) for k, v in rows.items()])
         _record(prov, "synthetic_quality", "coating.alonso_quality", sweep={"lambda": LAMBDAS})
 
-        const = nodes.create_group("synthetic_quality_const")
-        _table(const, "quality", [("t", list(t), "s"),
-                                  ("Q", list(alonso_q(t, P_T_CONSTANT, GAMMA_T, N_CONSTANT)), "1"),
-                                  ("N", [N_CONSTANT] * SAMPLES, "1"),
-                                  ("P_t", [P_T_CONSTANT] * SAMPLES, "1"),
-                                  ("gamma_t", [GAMMA_T] * SAMPLES, "1/s")])
+        output_table(f, "synthetic_quality_const", "quality", [
+            ("t", list(t), "s"), ("Q", list(alonso_q(t, P_T_CONSTANT, GAMMA_T, N_CONSTANT)), "1"),
+            ("N", [N_CONSTANT] * SAMPLES, "1"), ("P_t", [P_T_CONSTANT] * SAMPLES, "1"),
+            ("gamma_t", [GAMMA_T] * SAMPLES, "1/s")])
         _record(prov, "synthetic_quality_const", "coating.alonso_quality")
 
         # impact.sticking_law's ladder_fit: v_law = Thornton-Ning's D^(-5/6), the MD a factor
@@ -166,13 +214,10 @@ def write(source, target):
         law = [10.0 * (x / d[0]) ** (-5.0 / 6.0) for x in d]
         md = [v * f for v, f in zip(law, (1.1, 0.8, 1.3, 0.9))]
         fitted = [1.02 * v for v in law]
-        ladder = nodes.create_group("synthetic_ladder")
-        _table(ladder, "ladder_fit", [("molecules", [135, 430, 1400, 4400], "1"),
-                                      ("diameter", d, "m"),
-                                      ("adhesion_size", [200.0, 290.0, 420.0, 600.0], "1"),
-                                      ("v_md", md, "m/s"), ("v_md_ln_error", [0.3] * 4, "1"),
-                                      ("seeds", [2] * 4, "1"), ("v_law", law, "m/s"),
-                                      ("ratio", [m / v for m, v in zip(md, law)], "1"),
-                                      ("v_fit", fitted, "m/s"),
-                                      ("residual", [0.1, -0.3, 0.4, -0.2], "1")])
+        output_table(f, "synthetic_ladder", "ladder_fit", [
+            ("molecules", [135, 430, 1400, 4400], "1"), ("diameter", d, "m"),
+            ("adhesion_size", [200.0, 290.0, 420.0, 600.0], "1"), ("v_md", md, "m/s"),
+            ("v_md_ln_error", [0.3] * 4, "1"), ("seeds", [2] * 4, "1"), ("v_law", law, "m/s"),
+            ("ratio", [m / v for m, v in zip(md, law)], "1"), ("v_fit", fitted, "m/s"),
+            ("residual", [0.1, -0.3, 0.4, -0.2], "1")])
         _record(prov, "synthetic_ladder", "impact.sticking_law")

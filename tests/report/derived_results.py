@@ -13,6 +13,12 @@ import coating_results
 from harness import seal
 
 
+def _outputs_of(f, nodes):
+    """Every output "node.port" of the nodes `nodes` in results file `f`."""
+    return [f"{r['node']}.{r['port']}" for r in coating_results.output_rows(f)
+            if r["node"] in nodes and r["kind"] != "none"]
+
+
 @contextlib.contextmanager
 def _derived_results(a, full, name):
     """A fresh folder WORK/<name> and a results file written there from parts of FULL's:
@@ -30,8 +36,8 @@ def _no_coverage_column_file(a, full):
     """WORK/no-coverage-column: WORK/full's bonds_shared and log nodes, with the bonds tables as
     impact.guest_host wrote them before coverage levels (no coverage column); sealed."""
     with _derived_results(a, full, "no-coverage-column") as (d, src, dst):
-        for key in ("provenance", "nodes/bonds_shared", "nodes/log"):
-            src.copy(src[key], dst, name=key)
+        src.copy(src["provenance"], dst, name="provenance")
+        coating_results.copy_outputs(src, dst, _outputs_of(src, ("bonds_shared", "log")))
         for port in ("bonds", "bond_summary"):
             g = dst["nodes/bonds_shared"][port]
             names = g.attrs["columns"]
@@ -66,14 +72,13 @@ def _extras_file(a, full):
     quality, RUN_SEED as the run's)."""
     with _derived_results(a, full, "extras") as (d, src, dst):
         # (not the coverage nodes' transfer curves, nor quality_constant: time)
-        for key in ("provenance", "nodes/log/table", "nodes/quality/quality",
-                    "nodes/synthetic_quality/quality", "nodes/area_counts/coating_time"):
-            src.copy(src[key], dst, name=key)
-        for node in ("coverage", "coverage_plain"):
-            for port in ("coverage", "comparison", "headline"):
-                src.copy(src[f"nodes/{node}/{port}"], dst, name=f"nodes/{node}/{port}")
+        src.copy(src["provenance"], dst, name="provenance")
+        coating_results.copy_outputs(src, dst, [
+            "log.table", "quality.quality", "synthetic_quality.quality",
+            "area_counts.coating_time"] + [f"{node}.{port}" for node in ("coverage", "coverage_plain")
+                                           for port in ("coverage", "comparison", "headline")])
         n = len(EXTRA_PAIRS)
-        coating_results._table(dst["nodes"].create_group("synthetic_log"), "table", [
+        coating_results.output_table(dst, "synthetic_log", "table", [
             ("pair", EXTRA_PAIRS, "1"), ("normal_velocity", list(np.geomspace(0.01, 1, n)), "m/s"),
             ("max_normal_force", list(np.geomspace(1e-5, 1e-2, n)), "N")])
         prov = dst["provenance"]

@@ -91,8 +91,7 @@ def _errors(a, d):
     odd.mkdir()
     coating_results.write(a.work / "small" / "results.h5", odd / "results.h5")
     with h5py.File(odd / "results.h5", "r+") as f:
-        g = f["nodes"].create_group("odd")
-        coating_results._table(g, "number_density", [
+        coating_results.output_table(f, "odd", "number_density", [
             ("time", [0.0, 1.0], "s"), ("species", ["host", "host"], "1"),
             ("cell", [0, 1], "1"), ("fraction", ["half", "half"], "1")])
     seal(a, odd)

@@ -56,9 +56,10 @@ def step_page(a):
 
 def _check_inventory(f, text):
     """Every output is listed in the inventory."""
-    for node in f["nodes"]:
-        for port in f["nodes"][node]:
-            check(f"{node}.{port}" in text, f"{node}.{port} is not on the page")
+    for row in coating_results.output_rows(f):
+        if row["kind"] != "none":
+            source = f"{row['node']}.{row['port']}"
+            check(source in text, f"{source} is not on the page")
 
 
 def _page_expectations(f):
@@ -78,7 +79,7 @@ def _page_expectations(f):
         summary["theory"].asstr()[()], summary["vdw_separation"][()],
         summary["fraction_bonded"][()])}
     w.pairs = list(f["nodes/log/table/pair"].asstr()[()])
-    w.coating_times = {f"{n}.coating_time": float(f[f"nodes/{n}/coating_time"][()])
+    w.coating_times = {f"{n}.coating_time": coating_results.scalar_output(f, n, "coating_time")
                        for n in ("area", "kinetic")}
     swept = f["nodes/area_counts/coating_time"]
     w.swept_times = dict(zip(swept["patch_count"].asstr()[()], swept["coating_time"][()]))

@@ -116,6 +116,21 @@ dataset() {
   tr -d ' \n' <run/data.txt | tr ',' '\n'
   echo
 }
+# One dataset of names (no spaces or commas in them), one per line.
+names() {
+  dataset "$1" | tr -d '"'
+}
+# A scalar output's value: the `value` of its row of the index /outputs (results format 2; a
+# scalar has no dataset of its own).
+scalar_output() { # NODE PORT
+  # one after the other: dataset() writes run/data.txt
+  names /outputs/node >run/outputs-node.txt
+  names /outputs/port >run/outputs-port.txt
+  dataset /outputs/value >run/outputs-value.txt
+  paste -d ' ' run/outputs-node.txt run/outputs-port.txt run/outputs-value.txt |
+    awk -v n="$1" -v p="$2" '$1 == n && $2 == p { print $3; found = 1 } END { exit !found }' ||
+    fail "no row $1.$2 in /outputs"
+}
 # Compares numbers (stdin) with the expected ones (args): same count, each within 1e-12 relative.
 expect() {
   awk -v want="$*" 'NF {
@@ -139,8 +154,8 @@ want_y=$(awk -v v="$value_mm" -v n="$rows" -v f="$factor" -v o="$offset_mm" \
 echo "expected y: $want_y"
 dataset /nodes/scaled/out/x | expect "$want_x" || fail "/nodes/scaled/out/x"
 dataset /nodes/scaled/out/y | expect "$want_y" || fail "/nodes/scaled/out/y"
-dataset /nodes/ramp/value | expect "$(awk -v v="$value_mm" 'BEGIN { printf "%.17g", v * 1e-3 }')" ||
-  fail "/nodes/ramp/value"
+scalar_output ramp value | expect "$(awk -v v="$value_mm" 'BEGIN { printf "%.17g", v * 1e-3 }')" ||
+  fail "ramp.value in /outputs"
 
 # ---- the installed plugin dir, found with no --plugin-path --------------------------------------
 plugdir=$prefix/lib/maic/plugins

@@ -274,8 +274,9 @@ void write_prov_table(Writer& w, hid_t parent, const ProvTable& t) {
 // results.h5 format 2 (docs/writing-workflows.md, "results.h5"): every output is a row of the
 // table /outputs, a scalar's value and unit in the row itself, a table's data in the group
 // /nodes/<node>/<port>. Format 1 (maic before 2026-12-21, no format attribute) made each scalar
-// a dataset with two attributes in a group per node: four HDF5 objects a node, 60 % of the
-// per-node cost of a run of small nodes; the index is a fixed number of objects.
+// a dataset with two attributes in a group per node: four HDF5 objects a node, half of the
+// instructions a node of a run of small nodes took (docs/performance.md); the index is a fixed
+// number of objects however many nodes there are.
 constexpr const char* kFormatAttr = "maic_results_format";
 constexpr std::int64_t kResultsFormat = 2;
 // The `kind` of a row of /outputs. A finished node without outputs has one row of kind "none"

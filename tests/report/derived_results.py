@@ -73,10 +73,11 @@ def _extras_file(a, full):
     with _derived_results(a, full, "extras") as (d, src, dst):
         # (not the coverage nodes' transfer curves, nor quality_constant: time)
         src.copy(src["provenance"], dst, name="provenance")
-        coating_results.copy_outputs(src, dst, [
-            "log.table", "quality.quality", "synthetic_quality.quality",
-            "area_counts.coating_time"] + [f"{node}.{port}" for node in ("coverage", "coverage_plain")
-                                           for port in ("coverage", "comparison", "headline")])
+        coverage = [f"{node}.{port}" for node in ("coverage", "coverage_plain")
+                    for port in ("coverage", "comparison", "headline")]
+        coating_results.copy_outputs(src, dst, ["log.table", "quality.quality",
+                                                "synthetic_quality.quality",
+                                                "area_counts.coating_time"] + coverage)
         n = len(EXTRA_PAIRS)
         coating_results.output_table(dst, "synthetic_log", "table", [
             ("pair", EXTRA_PAIRS, "1"), ("normal_velocity", list(np.geomspace(0.01, 1, n)), "m/s"),

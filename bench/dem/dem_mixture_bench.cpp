@@ -6,9 +6,11 @@
 // f 60 Hz; gravity, collision log on: the engine settings the dem.device component uses.
 //
 //   maic_bench_dem_mixture [--dt S] [--t-on S] [--duration S] [--window S]
-//                          [--threads T1,T2,...] [--rotate-all 0|1]
+//                          [--threads T1,T2,...] [--rotate-all 0|1] [--save F] [--load F]
 // --rotate-all 1: integrate the hosts' orientations too, as dem.device does when it writes
-// trajectory frames (default 0, as the workflow runs).
+// trajectory frames (default 0, as the workflow runs). --save F: write the final state (System's
+// checkpoint) to F; --load F: start from such a state instead of the insertion, and run
+// --duration beyond its time (a late window of the run, e.g. for callgrind, without its start).
 // For each thread count, runs from the insertion to --duration (simulated seconds) and prints,
 // per --window of simulated time, the wall and CPU time per step; then the totals, the wall
 // time projected to 1 s of simulated time, and a hash of the final state (equal for every
@@ -86,6 +88,7 @@ int main(int argc, char** argv) {
   double dt = 0.5e-6, t_on = 0.1, duration = 0.2, window = 0.02;
   std::vector<int> threads{1, 2};
   bool rotate_all = false;  // as dem.device without trajectory frames (device_params.cpp)
+  std::string save_path, load_path;
   for (int k = 1; k < argc; ++k) {
     const std::string a = argv[k];
     auto next = [&]() -> std::string {
@@ -110,6 +113,10 @@ int main(int argc, char** argv) {
       while (std::getline(ss, t, ',')) threads.push_back(std::stoi(t));
     } else if (a == "--rotate-all") {
       rotate_all = std::stoi(next()) != 0;
+    } else if (a == "--save") {
+      save_path = next();
+    } else if (a == "--load") {
+      load_path = next();
     } else {
       std::cerr << "unknown argument " << a << "\n";
       return 2;
@@ -121,7 +128,16 @@ int main(int argc, char** argv) {
     Params p = mixture_params(dt, t_on, rotate_all);
     p.threads = th;
     System sys(p);
-    insert_random_below(sys, {}, {50, 1000}, 1, 0.01);
+    if (load_path.empty()) {
+      insert_random_below(sys, {}, {50, 1000}, 1, 0.01);
+    } else {
+      std::ifstream in(load_path, std::ios::binary);
+      if (!in) {
+        std::cerr << "cannot read " << load_path << "\n";
+        return 1;
+      }
+      sys.load(in);
+    }
     double wall = 0.0, cpu = 0.0;
     for (long done = 0; done < ntotal;) {
       const long n = std::min(nwin, ntotal - done);
@@ -151,6 +167,10 @@ int main(int argc, char** argv) {
         sys.neighbour_builds(), sys.collisions().size(),
         static_cast<unsigned long long>(state_hash(sys)), loadavg().c_str());
     std::fflush(stdout);
+    if (!save_path.empty()) {
+      std::ofstream out(save_path, std::ios::binary);
+      sys.save(out);
+    }
   }
   return 0;
 }

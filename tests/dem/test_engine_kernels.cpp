@@ -6,9 +6,11 @@
 
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <utility>
 #include <vector>
 
+#include "engine/cube_root.hpp"
 #include "engine/dipole_pairs.hpp"
 #include "engine/neighbour_search.hpp"
 #include "engine/system.hpp"
@@ -287,6 +289,62 @@ TEST(DemKernels, VectorisedParticleLoopEqualsScalarPath) {
   }
 }
 
+TEST(DemKernels, FloorKernelEqualsScalarWalls) {
+  // Inside a run, the Walton–Braun contacts of particles resting on the floor alone go four at
+  // a time through floor_kernel.hpp; a run's first and last steps take the scalar wall loop
+  // (system_walls.hpp). n runs of one step against one run of n steps: the same bits, in the
+  // whole checkpoint (histories, collision records) as in the state. Hosts on the floor with
+  // slides, spins and bounces (friction at its cap, reversals, turning points, contacts that
+  // close and open), some in the corners (two walls: the scalar path), and magnets in the field.
+  auto make = [] {
+    Params p = magnets_and_hosts();
+    p.model = NormalModel::WaltonBraun;
+    p.hamaker = 0.0;  // the kernel's case: no vdW
+    p.collision_log = true;
+    p.field.mode = FieldMode::Solenoid;
+    p.field.turns_per_m = 5600.0;
+    p.field.current = 5.0;
+    p.field.frequency = 60.0;
+    System s(p);
+    std::vector<ParticleInit> init;
+    for (int k = 0; k < 4; ++k)
+      init.push_back({0, Vector3d(0.002 + 0.002 * k, 0.005, 0.0017), Vector3d::Zero(),
+                      Vector3d::Zero(), Vector3d(std::sin(k), std::cos(k), 0.3).normalized()});
+    const double R = 2e-4;
+    for (int a = 0; a < 20; ++a)
+      for (int b = 0; b < 20; ++b) {
+        const int k = 20 * a + b;
+        const double x = a == 0 ? R : 0.5 * R + 2.4 * R * (a + 0.5);  // a = 0: on the x- wall
+        const double z = R - 1e-7 * (1 + k % 5) + (k % 7 == 0 ? 2e-6 : 0.0);  // some above
+        init.push_back(
+            {1, Vector3d(x, 0.5 * R + 2.4 * R * (b + 0.5), z),
+             Vector3d(0.02 * std::sin(1.3 * k), 0.02 * std::cos(2.1 * k), k % 3 == 0 ? -0.01 : 0.0),
+             (k % 4 == 0 ? 300.0 : 20.0) * Vector3d(std::cos(0.9 * k), std::sin(1.7 * k), 0.5)});
+      }
+    init.push_back(
+        {1, Vector3d(0.01 - R, 0.01 - R, R - 1e-7), Vector3d(0.01, 0.0, 0.0)});  // a corner
+    s.insert(init);
+    return s;
+  };
+  System one = make(), steps = make();
+  one.run(1500);
+  for (int k = 0; k < 1500; ++k) steps.run(1);
+  ASSERT_GT(one.collisions().size(), 20u);
+  ASSERT_EQ(one.collisions().size(), steps.collisions().size());
+  for (int i = 0; i < one.size(); ++i) {
+    EXPECT_EQ(one.position(i), steps.position(i)) << i;
+    EXPECT_EQ(one.velocity(i), steps.velocity(i)) << i;
+    EXPECT_EQ(one.omega(i), steps.omega(i)) << i;
+    EXPECT_EQ(one.force(i), steps.force(i)) << i;
+    EXPECT_EQ(one.torque(i), steps.torque(i)) << i;
+  }
+  std::ostringstream a, b;
+  one.save(a);
+  steps.save(b);
+  EXPECT_TRUE(a.str() == b.str());  // histories and open records too
+  EXPECT_EQ(one.max_friction_ratio(), steps.max_friction_ratio());
+}
+
 namespace {
 
 // The contact laws skip a square root by comparing squares first (engine/contact.hpp): the
@@ -313,6 +371,44 @@ TEST(DemKernels, SquareRootShortcutDecidesExactlyAsTheRoot) {
   EXPECT_FALSE(sqrt_exceeds(0.0, 0.0));
   EXPECT_TRUE(sqrt_exceeds(1e-300, 0.0));
   EXPECT_FALSE(sqrt_exceeds(std::nan(""), 1.0));
+}
+
+// Walton's friction law takes its x^(1/3) from cube_root (engine/cube_root.hpp, our scheme: a
+// line and two Halley steps): within 2 ulp of the root (the long double root as the reference)
+// on 2 M values over the whole normal range, the friction law's range [0, 1), and mantissas at
+// both ends; exact where the root is exact (cubes of small integers and of powers of two); and
+// std::cbrt's answer for what it leaves to std::cbrt (0, subnormals, negatives, inf, NaN).
+TEST(DemKernels, CubeRootIsWithinTwoUlpOfTheRoot) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> mant(0.5, 1.0);
+  std::uniform_int_distribution<int> expo(-1021, 1024);
+  std::vector<double> xs = {1.0,
+                            0.5,
+                            0x1p-1022,
+                            0x1.fffffffffffffp1023,
+                            0.99999999999999989,
+                            1.0000000000000002,
+                            7.999999999999999,
+                            1e-300,
+                            1e300};
+  for (int k = 0; k < 2000000; ++k) xs.push_back(std::ldexp(mant(rng), expo(rng)));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < 200000; ++k) xs.push_back(unit(rng));
+  for (const double x : xs) {
+    const double r = detail::cube_root(x);
+    const long double e = std::cbrt(static_cast<long double>(x));
+    ASSERT_LE(std::fabs(static_cast<long double>(r) - e),
+              2.0L * std::ldexp(1.0L, std::ilogb(r) - 52))
+        << std::hexfloat << x;
+  }
+  for (int k = 1; k <= 100; ++k)
+    EXPECT_EQ(detail::cube_root(static_cast<double>(k * k * k)), k) << k;
+  for (int e = -340; e <= 340; ++e)
+    EXPECT_EQ(detail::cube_root(std::ldexp(1.0, 3 * e)), std::ldexp(1.0, e)) << e;
+  for (const double x : {0.0, -0.0, 1e-310, 0x1p-1074, -8.0, HUGE_VAL, std::nan("")}) {
+    const double want = std::cbrt(x), got = detail::cube_root(x);
+    EXPECT_TRUE(got == want || (std::isnan(got) && std::isnan(want))) << x;
+  }
 }
 
 }  // namespace

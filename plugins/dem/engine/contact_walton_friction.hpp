@@ -11,17 +11,18 @@
 #include <cmath>
 
 #include "engine/contact_base.hpp"
+#include "engine/cube_root.hpp"
 
 namespace maic::dem {
 
 namespace detail {
 
-// x^gamma for x in [0, 1]: the thesis's gamma = 1/3 by cbrt (the exact cube root, and cheaper
-// than pow), the ends without a call
+// x^gamma for x in [0, 1]: the thesis's gamma = 1/3 by cube_root (inline, cube_root.hpp;
+// cheaper than pow and than a call to cbrt), the ends without a call
 inline double power(double x, double gamma) {
   if (x == 1.0 || gamma == 0.0) return 1.0;
   if (x == 0.0) return 0.0;
-  if (gamma == 1.0 / 3.0) return std::cbrt(x);
+  if (gamma == 1.0 / 3.0) return cube_root(x);
   return std::pow(x, gamma);
 }
 

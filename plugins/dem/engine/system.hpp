@@ -171,6 +171,8 @@ class System {
   void wall_forces(const StepConstants& c, int i, long stepno, double t,
                    std::vector<EndedContact>& ended, double& ratio, Eigen::Vector3d& F,
                    Eigen::Vector3d& T);
+  // i rests on the floor alone, its contact open (floor_kernel.hpp's case); alpha: the overlap
+  bool on_floor_only(const StepConstants& c, int i, double& alpha) const;
   template <class M>  // wall_forces of a particle near the walls
   void wall_contacts(const StepConstants& c, int i, long stepno, double t,
                      std::vector<EndedContact>& ended, double& ratio, Eigen::Vector3d& F,

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 #include "engine/particle_kernel.hpp"
 #include "engine/system.hpp"
@@ -92,6 +93,7 @@ System::StepConstants System::step_constants() const {
   c.field_on = field_.active();
   c.field_uniform = field_.uniform();
   c.rotate_all = p.rotate_all;
+  c.floor_lanes = p.model == NormalModel::WaltonBraun && p.walton_gamma == 1.0 / 3.0 && !c.vdw;
   return c;
 }
 
@@ -99,6 +101,7 @@ void System::prepare_run(const StepConstants& c) {
   const std::size_t nt = c.threads;
   if (scratch_.ended.size() < nt) scratch_.ended.resize(nt);
   if (scratch_.near.size() < nt) scratch_.near.resize(nt);
+  if (scratch_.floor.size() < nt) scratch_.floor.resize(nt);
   scratch_.friction_ratio.assign(nt, 0.0);
   scratch_.first_nonfinite.assign(nt, c.n);
   scratch_.moved.assign(nt, 0);
@@ -225,7 +228,8 @@ inline void System::prefetch_wall(int i) const {
 
 // finish_particle and drift for the non-magnets [b, e), with the same bits: first, per particle
 // near a wall, its wall forces added to its pair sums (walled: its torque is then complete), in
-// the order of finish_particle; then the rest vectorised (gravity, kicks, drift, rotation).
+// the order of finish_particle (Walton–Braun contacts resting on the floor alone four at a time,
+// floor_kernel.hpp); then the rest vectorised (gravity, kicks, drift, rotation).
 template <class M>
 void System::finish_plain(const StepConstants& c, int b, int e, long stepno, double t,
                           std::size_t tid, std::vector<EndedContact>& ended, double& ratio) {
@@ -241,22 +245,55 @@ void System::finish_plain(const StepConstants& c, int b, int e, long stepno, dou
                                 {c.box_lo.x(), c.box_lo.y(), c.box_lo.z()},
                                 {c.box_hi.x(), c.box_hi.y(), c.box_hi.z()},
                                 c.vdw ? c.vdw_cutoff : 0.0};
+  const auto soa = [](detail::Soa3& v) {
+    return detail::Lanes3{v.x.data(), v.y.data(), v.z.data()};
+  };
   std::vector<int>& near = scratch_.near[tid];
   near.resize(static_cast<std::size_t>(c.n));
   const int nn = detail::near_walls(reach, b, e, sums.walled.data(), near.data());
-  for (int k = 0; k < nn; ++k) {  // their walls (walled: the torque is then complete)
-    const int i = near[static_cast<std::size_t>(k)];
-    if (k + 4 < nn) prefetch_wall(near[static_cast<std::size_t>(k + 4)]);
+  const auto walls_of = [&](int i) {  // walled: the torque is then complete
     Eigen::Vector3d F = sums.force_sum(i);
     Eigen::Vector3d T = pp.radius[i] * sums.tangential_sum(i);
     wall_contacts<M>(c, i, stepno, t, ended, ratio, F, T);
     sums.force.set(i, F);
     sums.tangential.set(i, T);
     sums.touched[i] = 1;
-  }
-  const auto soa = [](detail::Soa3& v) {
-    return detail::Lanes3{v.x.data(), v.y.data(), v.z.data()};
   };
+  if (std::is_same_v<M, WaltonBraun> && c.floor_lanes) {
+    // those resting on the floor alone four at a time, the rest one by one (each particle's
+    // sums are its own, and the largest friction ratio is a maximum: the order is free)
+    std::vector<detail::FloorEntry>& floor = scratch_.floor[tid];
+    floor.clear();
+    for (int k = 0; k < nn; ++k) {
+      const int i = near[static_cast<std::size_t>(k)];
+      double alpha;
+      if (on_floor_only(c, i, alpha))
+        floor.push_back({i, alpha, &pair_coeffs(particles_.species[i], -1)});
+      else
+        walls_of(i);
+    }
+    const detail::FloorContacts fc{floor.data(),
+                                   static_cast<int>(floor.size()),
+                                   soa(rs.velocity),
+                                   soa(rs.omega),
+                                   soa(sums.force),
+                                   soa(sums.tangential),
+                                   sums.touched.data(),
+                                   pp.radius.data(),
+                                   walls_.history.data(),
+                                   c.collision_log ? walls_.log.data() : nullptr,
+                                   c.dt,
+                                   t + c.dt};
+    for (std::size_t k = static_cast<std::size_t>(detail::floor_contacts(fc, ratio));
+         k < floor.size(); ++k)
+      walls_of(floor[k].i);
+  } else {
+    for (int k = 0; k < nn; ++k) {
+      const int i = near[static_cast<std::size_t>(k)];
+      if (k + 4 < nn) prefetch_wall(near[static_cast<std::size_t>(k + 4)]);
+      walls_of(i);
+    }
+  }
   const detail::PlainParticles a{soa(sums.force),
                                  soa(sums.tangential),
                                  sums.touched.data(),

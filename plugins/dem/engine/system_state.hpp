@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/contact.hpp"
+#include "engine/floor_kernel.hpp"
 #include "engine/params.hpp"
 #include "engine/soa.hpp"
 
@@ -118,6 +119,7 @@ struct alignas(64) ThreadBusy {
 struct ThreadScratch {
   std::vector<std::vector<EndedContact>> ended;  // contacts that ended, merged after the run
   std::vector<std::vector<int>> near;            // scratch: the particles near a wall
+  std::vector<std::vector<FloorEntry>> floor;    // scratch: those resting on the floor alone
 
   std::vector<double> friction_ratio;  // largest |F_t| / (mu F_N)
   std::vector<int> first_nonfinite;    // first particle with a non-finite state (n: none)
@@ -145,6 +147,8 @@ struct StepConstants {
   bool field_on;             // an external field
   bool field_uniform;        // ... that is uniform (no gradient force; B once a step)
   bool rotate_all;           // integrate every orientation, not only the magnets'
+  // floor contacts four at a time (floor_kernel.hpp): Walton–Braun with gamma = 1/3, no vdW
+  bool floor_lanes;
 };
 
 }  // namespace maic::dem::detail

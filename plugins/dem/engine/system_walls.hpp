@@ -5,6 +5,7 @@
 #pragma once
 
 #include "engine/contact_touch.hpp"
+#include "engine/floor_kernel.hpp"
 #include "engine/system.hpp"
 
 namespace maic::dem {
@@ -27,6 +28,27 @@ template <class M>
                                                        double& ratio, Eigen::Vector3d& F,
                                                        Eigen::Vector3d& T) {
   if (near_walls(c, i)) wall_contacts<M>(c, i, stepno, t, ended, ratio, F, T);
+}
+
+// The outward normal of wall w (x-, x+, y-, y+, z-, z+): from the particle towards the wall.
+inline constexpr double kWallNormal[6][3] = {{-1.0, 0.0, 0.0}, {1.0, 0.0, 0.0},  {0.0, -1.0, 0.0},
+                                             {0.0, 1.0, 0.0},  {0.0, 0.0, -1.0}, {0.0, 0.0, 1.0}};
+
+// Particle i touches the floor and no other wall, its floor contact open since the last step,
+// and there is no vdW (the common case of a resting particle, which floor_kernel.hpp takes four
+// at a time); alpha: its overlap with the floor, as wall_contacts computes it.
+[[gnu::always_inline]] inline bool System::on_floor_only(const StepConstants& c, int i,
+                                                         double& alpha) const {
+  constexpr int kFloor = 4;
+  if (c.vdw || walls_.active_mask[i] != (1u << kFloor)) return false;
+  const double R = properties_.radius[i];
+  const double x = run_.position.x[i], y = run_.position.y[i], z = run_.position.z[i];
+  const Eigen::Vector3d& lo = c.box_lo;
+  const Eigen::Vector3d& hi = c.box_hi;
+  alpha = R - (z - lo.z());
+  // the other walls' overlaps R - dist, as wall_contacts computes them, all <= 0
+  return alpha > 0.0 && !(R - (x - lo.x()) > 0.0) && !(R - (hi.x() - x) > 0.0) &&
+         !(R - (y - lo.y()) > 0.0) && !(R - (hi.y() - y) > 0.0) && !(R - (hi.z() - z) > 0.0);
 }
 
 // The walls of a particle near them, in the order x-, x+, y-, y+, z-, z+ (the order of the sums):
@@ -54,13 +76,12 @@ template <class M>
   }
   for (; visit != 0; visit &= visit - 1) {
     const int w = __builtin_ctz(visit);
-    const int ax = w / 2;
-    const bool up = (w % 2) == 1;
     const double alpha = alphas[w];
     const bool on = (mask >> w) & 1;
     const bool near = c.vdw && -alpha < c.vdw_cutoff;
-    Eigen::Vector3d nrm = Eigen::Vector3d::Zero();
-    nrm[ax] = up ? 1.0 : -1.0;  // towards the wall
+    // towards the wall; from a table, not set by index in a zeroed vector: that stored the
+    // vector by halves and loaded it whole (a store-forwarding stall, ~9 % of a late mixture step)
+    const Eigen::Vector3d nrm(kWallNormal[w][0], kWallNormal[w][1], kWallNormal[w][2]);
     const PairCoeffs& cw = pair_coeffs(particles_.species[i], -1);
     const std::size_t slot = 6 * static_cast<std::size_t>(i) + static_cast<std::size_t>(w);
     ContactHistory& h = walls_.history[slot];

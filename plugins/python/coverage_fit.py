@@ -15,12 +15,16 @@ deterministic.
 
 import math
 
-import numpy as np
+# numpy is imported inside the functions that use it, not here: every `maic plugins`, `validate`
+# and `run` imports this module to read COMPONENTS, and numpy's import alone (~0.1 s) would then
+# be most of their time.
 
 VERSION = "1"
 
 
 def _best_theta_inf(t, y, tau):
+    import numpy as np
+
     f = 1.0 - np.exp(-t / tau)
     ff = float(np.dot(f, f))
     theta_inf = float(np.dot(f, y)) / ff if ff > 0 else 0.0
@@ -30,6 +34,8 @@ def _best_theta_inf(t, y, tau):
 
 def fit_first_order(t, y):
     """(theta_inf, tau, sse) of the least-squares fit of theta_inf (1 - exp(-t/tau)) to (t, y)."""
+    import numpy as np
+
     t = np.asarray(t, dtype=float)
     y = np.asarray(y, dtype=float)
     span = float(t.max())
@@ -55,6 +61,8 @@ def fit_first_order(t, y):
 
 
 def run(params, inputs):
+    import numpy as np
+
     curve = inputs["coverage"]
     t = np.asarray(curve[params["time_column"]], dtype=float)
     y = np.asarray(curve[params["coverage_column"]], dtype=float)

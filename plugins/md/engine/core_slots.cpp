@@ -63,50 +63,50 @@ void Simulation::reset_slot_state() {
   }
 }
 
+namespace {
+
+// Calls fn(k, a) for every coordinate of every atom in the slots of each thread's own clusters:
+// k its index in the packed arrays, a in the atom-order ones.
+template <class Fn>
+void for_each_owned_coordinate(const ClusterList& cl, int nthreads, Fn&& fn) {
+  const int* perm = cl.perm();
+#pragma omp parallel num_threads(nthreads)
+  {
+    const auto [s0, s1] = cl.owned_slots(this_thread());
+    for (int s = s0; s < s1; ++s) {
+      const int at = perm[s];
+      if (at < 0) continue;
+      for (int d = 0; d < 3; ++d) fn(packed(s, d), 3 * static_cast<std::size_t>(at) + d);
+    }
+  }
+}
+
+}  // namespace
+
 // Atom order -> slots: the caller may have written positions or velocities since the last call
 // (FIRE sets velocities, tests move atoms).
 void Simulation::enter_slots() {
   if (kernel_ == Kernel::Atom) return;
-  const int* perm = clusters_.perm();
   double* xq = clusters_.coords();
-#pragma omp parallel num_threads(nthreads_)
-  {
-    const auto [s0, s1] = clusters_.owned_slots(this_thread());
-    for (int s = s0; s < s1; ++s) {
-      const int at = perm[s];
-      if (at < 0) continue;
-      for (int d = 0; d < 3; ++d) {
-        const std::size_t k = packed(s, d), a = 3 * static_cast<std::size_t>(at) + d;
-        xq[k] = pos_[a];
-        vq_[k] = vel_[a];
-      }
-    }
-  }
+  for_each_owned_coordinate(clusters_, nthreads_, [&](std::size_t k, std::size_t a) {
+    xq[k] = pos_[a];
+    vq_[k] = vel_[a];
+  });
   in_slots_ = true;
 }
 
 // Slots -> atom order: positions, velocities and forces, for the caller and for the search.
 void Simulation::leave_slots() const {
   if (kernel_ == Kernel::Atom) return;
-  const int* perm = clusters_.perm();
   const double* xq = clusters_.coords();
   double* x = const_cast<double*>(pos_.data());
   double* v = const_cast<double*>(vel_.data());
   double* f = const_cast<double*>(force_.data());
-#pragma omp parallel num_threads(nthreads_)
-  {
-    const auto [s0, s1] = clusters_.owned_slots(this_thread());
-    for (int s = s0; s < s1; ++s) {
-      const int at = perm[s];
-      if (at < 0) continue;
-      for (int d = 0; d < 3; ++d) {
-        const std::size_t k = packed(s, d), a = 3 * static_cast<std::size_t>(at) + d;
-        x[a] = xq[k];
-        v[a] = vq_[k];
-        f[a] = fq_[k];
-      }
-    }
-  }
+  for_each_owned_coordinate(clusters_, nthreads_, [&](std::size_t k, std::size_t a) {
+    x[a] = xq[k];
+    v[a] = vq_[k];
+    f[a] = fq_[k];
+  });
 }
 
 // kick_drift (core.cpp) on the packed arrays: the same operations on each element, the same

@@ -7,8 +7,8 @@
 //   y0 = (a + b m) 2^(r/3): a line through m^(1/3) at the two Chebyshev points of [1, 2]
 //        (relative error below 0.9 %);
 //   two Halley steps for y^3 = z, y <- y + y (z - y^3) / (2y^3 + z), whose error falls cubically
-//        (9e-3 -> 5e-7 -> rounding; Halley's method, e.g. Press et al., Numerical Recipes,
-//        3rd ed., sec. 9.4);
+//        (9e-3 -> 5e-7 -> rounding; Halley's third-order method, e.g. J. F. Traub, Iterative
+//        Methods for the Solution of Equations, 1964);
 //   the result times 2^q (exact: a change of the exponent).
 // Not correctly rounded: within 2 ulp of the exact root (tests/dem:
 // DemKernels.CubeRootIsWithinTwoUlpOfTheRoot); its last bit differs from libm's cbrt for some x,

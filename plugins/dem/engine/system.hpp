@@ -152,6 +152,9 @@ class System {
 
   // --- pair forces (system_pair_forces.hpp, per normal model M) and their thread split
   // (system_pairs.cpp) ---
+  // whether pair k can exert a force this step: within contact or vdW reach, or with a contact
+  // history still open (system_pair_forces.hpp)
+  bool pair_in_reach(int k) const;
   // one pair's force (false: none this step)
   template <class M>
   bool pair_force(int k, long stepno, double t, std::vector<EndedContact>& ended, double& ratio,

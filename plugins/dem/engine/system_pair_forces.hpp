@@ -13,6 +13,21 @@
 
 namespace maic::dem {
 
+// Inline in the pair loops, so that a far pair (three in four of a dense bed's listed pairs)
+// costs its distance test and not a call: measured by callgrind, ~95 instructions a far pair
+// with the test inside the out-of-line pair_force.
+// The history is read for every pair, far ones too: a sequential stream that the hardware
+// prefetches (a separate "active" byte array, reading only the histories in range, measured
+// 1.6x slower on the dense 20,000-sphere case).
+[[gnu::always_inline]] inline bool System::pair_in_reach(int k) const {
+  const detail::Soa3& x = run_.position;
+  const int i = pairs_.i[k], j = pairs_.j[k];
+  const double dx = x.x[j] - x.x[i], dy = x.y[j] - x.y[i], dz = x.z[j] - x.z[i];
+  const double r2 = (dx * dx + dy * dy) + dz * dz;  // Eigen's squaredNorm order
+  const double rc = properties_.radius[i] + properties_.radius[j] + vdw_range_;
+  return r2 < rc * rc || pairs_.history[k].active;
+}
+
 // One neighbour pair: contact (history, collision record) and vdW. Returns false when the pair
 // exerts no force this step (fo, to untouched).
 template <class M>
@@ -27,11 +42,8 @@ inline bool System::pair_force(int k, long stepno, double t, std::vector<EndedCo
   const double r2 = d.squaredNorm();
   const double rs = rad[i] + rad[j];
   const double rc = rs + vdw_range_;
-  // the history is read for every pair, far ones too: a sequential stream that the hardware
-  // prefetches (a separate "active" byte array, reading only the histories in range, measured
-  // 1.6x slower on the dense 20,000-sphere case)
   ContactHistory& h = pairs_.history[k];
-  if (!(r2 < rc * rc) && !h.active) return false;
+  if (!(r2 < rc * rc) && !h.active) return false;  // pair_in_reach, for callers that did not ask
   fo.setZero();
   to.setZero();
   const double r = std::sqrt(r2);
@@ -78,8 +90,9 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
   detail::Soa3& sT = pair_sums_.tangential;
   // cross pairs into slots ordered by (j, k): the receiving thread reads them in sequence
   for (const detail::CrossPair& c : sched.cross_pairs[tid])
-    sched.cross_on[c.slot] = pair_force<M>(c.k, stepno, t, ended, ratio, sched.cross_force[c.slot],
-                                           sched.cross_tangential[c.slot]);
+    sched.cross_on[c.slot] =
+        pair_in_reach(c.k) && pair_force<M>(c.k, stepno, t, ended, ratio, sched.cross_force[c.slot],
+                                            sched.cross_tangential[c.slot]);
   barrier_.wait();
   scratch_.busy[tid].start = detail::now_seconds();
   const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
@@ -114,7 +127,7 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
       }
       continue;
     }
-    if (pair_force<M>(k, stepno, t, ended, ratio, fo, to)) {
+    if (pair_in_reach(k) && pair_force<M>(k, stepno, t, ended, ratio, fo, to)) {
       pair_sums_.touch(i);
       pair_sums_.touch(j);
       sF.add(i, fo);

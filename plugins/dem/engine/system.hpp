@@ -155,9 +155,9 @@ class System {
   // whether pair k can exert a force this step: within contact or vdW reach, or with a contact
   // history still open (system_pair_forces.hpp)
   bool pair_in_reach(int k) const;
-  // one pair's force (false: none this step)
+  // one pair's force, for a pair in reach
   template <class M>
-  bool pair_force(int k, long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
+  void pair_force(int k, long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                   Eigen::Vector3d& fo, Eigen::Vector3d& to);
   // pair forces summed into pair_sums_ (orphaned: called by every thread of advance's region)
   template <class M>

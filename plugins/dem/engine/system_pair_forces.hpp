@@ -28,10 +28,9 @@ namespace maic::dem {
   return r2 < rc * rc || pairs_.history[k].active;
 }
 
-// One neighbour pair: contact (history, collision record) and vdW. Returns false when the pair
-// exerts no force this step (fo, to untouched).
+// One neighbour pair in reach (pair_in_reach): contact (history, collision record) and vdW.
 template <class M>
-inline bool System::pair_force(int k, long stepno, double t, std::vector<EndedContact>& ended,
+inline void System::pair_force(int k, long stepno, double t, std::vector<EndedContact>& ended,
                                double& ratio, Eigen::Vector3d& fo, Eigen::Vector3d& to) {
   const detail::Soa3& x = run_.position;
   const detail::Soa3& v = run_.velocity;
@@ -41,9 +40,9 @@ inline bool System::pair_force(int k, long stepno, double t, std::vector<EndedCo
   const Eigen::Vector3d d(x.x[j] - x.x[i], x.y[j] - x.y[i], x.z[j] - x.z[i]);  // x_j - x_i
   const double r2 = d.squaredNorm();
   const double rs = rad[i] + rad[j];
-  const double rc = rs + vdw_range_;
+  // callers test pair_in_reach first: that one test decides, so no second distance computed in
+  // another order can disagree with it at the boundary
   ContactHistory& h = pairs_.history[k];
-  if (!(r2 < rc * rc) && !h.active) return false;  // pair_in_reach, for callers that did not ask
   fo.setZero();
   to.setZero();
   const double r = std::sqrt(r2);
@@ -71,7 +70,6 @@ inline bool System::pair_force(int k, long stepno, double t, std::vector<EndedCo
     const double z = std::max(-alpha, params_.vdw_min_sep);
     fo += params_.hamaker * c.r_eff / (6.0 * z * z) * nrm;
   }
-  return true;
 }
 
 // Pair forces summed per particle into pair_sums_ in ONE order for any thread count: the order
@@ -89,10 +87,12 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
   detail::Soa3& sF = pair_sums_.force;
   detail::Soa3& sT = pair_sums_.tangential;
   // cross pairs into slots ordered by (j, k): the receiving thread reads them in sequence
-  for (const detail::CrossPair& c : sched.cross_pairs[tid])
-    sched.cross_on[c.slot] =
-        pair_in_reach(c.k) && pair_force<M>(c.k, stepno, t, ended, ratio, sched.cross_force[c.slot],
-                                            sched.cross_tangential[c.slot]);
+  for (const detail::CrossPair& c : sched.cross_pairs[tid]) {
+    sched.cross_on[c.slot] = pair_in_reach(c.k);
+    if (sched.cross_on[c.slot])
+      pair_force<M>(c.k, stepno, t, ended, ratio, sched.cross_force[c.slot],
+                    sched.cross_tangential[c.slot]);
+  }
   barrier_.wait();
   scratch_.busy[tid].start = detail::now_seconds();
   const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
@@ -127,7 +127,8 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
       }
       continue;
     }
-    if (pair_in_reach(k) && pair_force<M>(k, stepno, t, ended, ratio, fo, to)) {
+    if (pair_in_reach(k)) {
+      pair_force<M>(k, stepno, t, ended, ratio, fo, to);
       pair_sums_.touch(i);
       pair_sums_.touch(j);
       sF.add(i, fo);

@@ -2,6 +2,10 @@
 // line is an operation of the scalar path (system_walls.hpp, contact_touch.hpp, contact.hpp,
 // contact_walton_friction.hpp) with the floor's normal n = (0, 0, -1) as lane constants, so that
 // products with its zeros keep their signs as there.
+
+// V4 values cross only inlined calls here (see particle_lanes.hpp), the headers' too
+#pragma GCC diagnostic ignored "-Wpsabi"
+
 #include "engine/floor_kernel.hpp"
 
 #include <cmath>
@@ -10,37 +14,11 @@
 #include "engine/cube_root.hpp"
 #include "engine/particle_lanes.hpp"
 
-// V4 values cross only inlined calls here (see particle_lanes.hpp)
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace maic::dem::detail {
 
 namespace {
 
 constexpr int kFloor = 4;  // wall z- (system_walls.hpp's numbering)
-
-[[gnu::always_inline]] inline V4 dot(const Vec3<V4>& a, const Vec3<V4>& b) {
-  return (a.x * b.x + a.y * b.y) + a.z * b.z;  // Eigen's order for a Vector3d
-}
-[[gnu::always_inline]] inline Vec3<V4> cross(const Vec3<V4>& a, const Vec3<V4>& b) {
-  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};  // Eigen's
-}
-[[gnu::always_inline]] inline Vec3<V4> select3(M4 m, const Vec3<V4>& a, const Vec3<V4>& b) {
-  return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
-}
-// std::max(a, 0.0), which is (a < 0) ? 0 : a (std::max(0.0, a) differs for -0 and NaN)
-[[gnu::always_inline]] inline V4 max0(V4 a) {
-  return select(a < 0.0, V4{} + 0.0, a);
-}
-[[gnu::always_inline]] inline V4 sqrt4(V4 a) {
-  return V4{std::sqrt(a[0]), std::sqrt(a[1]), std::sqrt(a[2]), std::sqrt(a[3])};
-}
-// sqrt_exceeds(b, a) lane by lane (contact_base.hpp): the roots only when a lane may need one
-[[gnu::always_inline]] inline M4 sqrt_exceeds4(V4 b, V4 a) {
-  const M4 may = b > a * a * (1.0 - 1e-15);
-  if (!any(may)) return may;
-  return may & (sqrt4(b) > a);
-}
 
 // detail::power(x, 1/3) (contact_walton_friction.hpp) for x = clamp(...) in [0, 1] or NaN: the
 // ends by selects, x in [2^-128, 1) by cube_root's operations in lanes, anything else (tiny,
@@ -131,16 +109,16 @@ constexpr int kFloor = 4;  // wall z- (system_walls.hpp's numbering)
 
   // Walton's friction (thesis eqs 4.6–4.15; contact_walton_friction.hpp step by step)
   const Vec3<V4> ds{vt.x * a.dt, vt.y * a.dt, vt.z * a.dt};
-  const V4 tmag = sqrt4(dot(tt, tt));
+  const V4 tmag = sqrtv(dot(tt, tt));
   const V4 nt = dot(n, tt);
   const Vec3<V4> tv{tt.x - n.x * nt, tt.y - n.y * nt, tt.z - n.z * nt};  // eq 7
   M4 flat = nt == 0.0;
-  const V4 pn = all(flat) ? tmag : select(flat, tmag, sqrt4(dot(tv, tv)));
+  const V4 pn = all(flat) ? tmag : select(flat, tmag, sqrtv(dot(tv, tv)));
   const M4 have = (pn > 0.0) & (tmag > 0.0);
   Vec3<V4> that{zero, zero, zero};
   if (any(have)) that = {tv.x / pn, tv.y / pn, tv.z / pn};
   if (!all(have)) {  // no friction yet: the direction of the displacement
-    const V4 dsn = sqrt4(dot(ds, ds));
+    const V4 dsn = sqrtv(dot(ds, ds));
     const M4 some = dsn > 0.0;
     const Vec3<V4> dhat =
         select3(some, Vec3<V4>{ds.x / dsn, ds.y / dsn, ds.z / dsn}, Vec3<V4>{zero, zero, zero});
@@ -172,9 +150,9 @@ constexpr int kFloor = 4;  // wall z- (system_walls.hpp's numbering)
   Vec3<V4> tn{tpar * that.x + k0 * dperp.x, tpar * that.y + k0 * dperp.y,
               tpar * that.z + k0 * dperp.z};  // eqs 14, 15
   V4 ft2 = dot(tn, tn);
-  const M4 cap = sqrt_exceeds4(ft2, limit);
+  const M4 cap = sqrt_exceeds_lanes(ft2, limit);
   if (any(cap)) {  // back to the cap |T'| = mu F_N
-    const V4 tnn = sqrt4(ft2);
+    const V4 tnn = sqrtv(ft2);
     const V4 s = select(tnn > 0.0, limit / tnn, zero);
     tn = select3(cap, Vec3<V4>{tn.x * s, tn.y * s, tn.z * s}, tn);
     ft2 = select(cap, dot(tn, tn), ft2);

@@ -129,6 +129,9 @@ struct Params {
   // LAMMPS' nve/sphere do not track it. false saves ~10 % of a step of non-magnetic spheres and
   // leaves their orientation() at its initial value.
   bool rotate_all = true;
+  // Every pair force by the scalar code (system_pair_forces.hpp), not Hertz–Mindlin's lanes
+  // (pair_kernel.hpp): the same bits, slower; for the tests that compare the two.
+  bool scalar_pairs = false;
 };
 
 // Explicit placement of one particle.

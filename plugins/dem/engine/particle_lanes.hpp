@@ -5,6 +5,7 @@
 // lane has the scalar result's bits (no FMA: none is asked for).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -65,6 +66,36 @@ template <class T, class S>
 }
 [[gnu::always_inline]] inline bool all(M4 m) {
   return ((m[0] & m[1]) & (m[2] & m[3])) != 0;
+}
+
+// lane by lane square roots (IEEE: the scalar's bits; GCC makes one vector instruction of them)
+[[gnu::always_inline]] inline V4 sqrtv(V4 a) {
+  return V4{std::sqrt(a[0]), std::sqrt(a[1]), std::sqrt(a[2]), std::sqrt(a[3])};
+}
+// --- the contact laws' vector algebra in lanes (floor_kernel.cpp, pair_kernel.cpp) ---
+template <class V>
+[[gnu::always_inline]] inline V dot(const Vec3<V>& a, const Vec3<V>& b) {
+  return (a.x * b.x + a.y * b.y) + a.z * b.z;  // Eigen's order for a Vector3d
+}
+template <class V>
+[[gnu::always_inline]] inline Vec3<V> cross(const Vec3<V>& a, const Vec3<V>& b) {
+  return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};  // Eigen's
+}
+template <class V, class M>
+[[gnu::always_inline]] inline Vec3<V> select3(M m, const Vec3<V>& a, const Vec3<V>& b) {
+  return {select(m, a.x, b.x), select(m, a.y, b.y), select(m, a.z, b.z)};
+}
+// std::max(a, 0.0), which is (a < 0) ? 0 : a (std::max(0.0, a) differs for -0 and NaN)
+template <class V>
+[[gnu::always_inline]] inline V max0(V a) {
+  return select(a < 0.0, V{} + 0.0, a);
+}
+// sqrt_exceeds(b, a) lane by lane (contact_base.hpp): the roots only when a lane may need one
+template <class V>
+[[gnu::always_inline]] inline auto sqrt_exceeds_lanes(V b, V a) {
+  const auto may = b > a * a * (1.0 - 1e-15);
+  if (!any(may)) return may;
+  return may & (sqrtv(b) > a);
 }
 
 // --- one particle i, or four: i .. i + 3 ---

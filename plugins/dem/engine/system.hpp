@@ -163,6 +163,14 @@ class System {
   template <class M>
   void pair_forces(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                    std::size_t tid);
+  template <class M>  // pair_forces' part after the cross terms: the thread's own pairs
+  void own_pairs(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
+                 std::size_t tid);
+  // own_pairs of Hertz–Mindlin, its contacts four at a time (pair_kernel.hpp)
+  void own_pairs_lanes(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
+                       std::size_t tid);
+  void add_pair(int i, int j, const Eigen::Vector3d& fo, const Eigen::Vector3d& to);
+  void add_cross_pair(const detail::CrossPair& c);
   void partition_pairs(int nth);
   void estimate_costs();                  // schedule_.cost from the last step's contacts
   void correct_costs_by_timing(int nth);  // ... scaled by each thread's measured time

@@ -137,6 +137,7 @@ void System::load(std::istream& is) {
     if (ps.species[i] < 0 || ps.species[i] >= species_count_)
       throw std::runtime_error("dem: corrupt checkpoint");
   derive_per_particle();
+  pairs_.derive_open();
   schedule_.threads = 0;
   std::uint64_t nl = 0;
   read_pod(is, nl);

@@ -102,6 +102,7 @@ void System::prepare_run(const StepConstants& c) {
   if (scratch_.ended.size() < nt) scratch_.ended.resize(nt);
   if (scratch_.near.size() < nt) scratch_.near.resize(nt);
   if (scratch_.floor.size() < nt) scratch_.floor.resize(nt);
+  if (scratch_.chunks.size() < nt) scratch_.chunks.resize(nt);
   scratch_.friction_ratio.assign(nt, 0.0);
   scratch_.first_nonfinite.assign(nt, c.n);
   scratch_.moved.assign(nt, 0);
@@ -245,9 +246,6 @@ void System::finish_plain(const StepConstants& c, int b, int e, long stepno, dou
                                 {c.box_lo.x(), c.box_lo.y(), c.box_lo.z()},
                                 {c.box_hi.x(), c.box_hi.y(), c.box_hi.z()},
                                 c.vdw ? c.vdw_cutoff : 0.0};
-  const auto soa = [](detail::Soa3& v) {
-    return detail::Lanes3{v.x.data(), v.y.data(), v.z.data()};
-  };
   std::vector<int>& near = scratch_.near[tid];
   near.resize(static_cast<std::size_t>(c.n));
   const int nn = detail::near_walls(reach, b, e, sums.walled.data(), near.data());
@@ -274,10 +272,10 @@ void System::finish_plain(const StepConstants& c, int b, int e, long stepno, dou
     }
     const detail::FloorContacts fc{floor.data(),
                                    static_cast<int>(floor.size()),
-                                   soa(rs.velocity),
-                                   soa(rs.omega),
-                                   soa(sums.force),
-                                   soa(sums.tangential),
+                                   detail::lanes(rs.velocity),
+                                   detail::lanes(rs.omega),
+                                   detail::lanes(sums.force),
+                                   detail::lanes(sums.tangential),
                                    sums.touched.data(),
                                    pp.radius.data(),
                                    walls_.history.data(),
@@ -294,20 +292,20 @@ void System::finish_plain(const StepConstants& c, int b, int e, long stepno, dou
       walls_of(i);
     }
   }
-  const detail::PlainParticles a{soa(sums.force),
-                                 soa(sums.tangential),
+  const detail::PlainParticles a{detail::lanes(sums.force),
+                                 detail::lanes(sums.tangential),
                                  sums.touched.data(),
                                  sums.walled.data(),
                                  pp.radius.data(),
                                  pp.mass.data(),
                                  pp.inv_mass.data(),
                                  pp.inv_inertia.data(),
-                                 soa(rs.position_at_build),
-                                 soa(rs.position),
-                                 soa(rs.velocity),
-                                 soa(rs.omega),
-                                 soa(rs.force),
-                                 soa(rs.torque),
+                                 detail::lanes(rs.position_at_build),
+                                 detail::lanes(rs.position),
+                                 detail::lanes(rs.velocity),
+                                 detail::lanes(rs.omega),
+                                 detail::lanes(rs.force),
+                                 detail::lanes(rs.torque),
                                  {rs.orientation.x.data(), rs.orientation.y.data(),
                                   rs.orientation.z.data(), rs.orientation.w.data()},
                                  c.gravity.x(),

@@ -30,6 +30,7 @@ void System::build_neighbours() {
       next.log[k] = pairs_.log[o];
     }
   }
+  next.derive_open();
   std::swap(pairs_, next);  // the old list's buffers become the next build's
   schedule_.threads = 0;    // thread ranges and cross pairs follow the list
   particles_.position_at_build = particles_.position;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "engine/contact_touch.hpp"
 #include "engine/system.hpp"
@@ -16,16 +17,35 @@ namespace maic::dem {
 // Inline in the pair loops, so that a far pair (three in four of a dense bed's listed pairs)
 // costs its distance test and not a call: measured by callgrind, ~95 instructions a far pair
 // with the test inside the out-of-line pair_force.
-// The history is read for every pair, far ones too: a sequential stream that the hardware
-// prefetches (a separate "active" byte array, reading only the histories in range, measured
-// 1.6x slower on the dense 20,000-sphere case).
+// An open contact is read from PairList::open, a byte per pair, and the histories only for the
+// pairs in reach.
 [[gnu::always_inline]] inline bool System::pair_in_reach(int k) const {
   const detail::Soa3& x = run_.position;
   const int i = pairs_.i[k], j = pairs_.j[k];
   const double dx = x.x[j] - x.x[i], dy = x.y[j] - x.y[i], dz = x.z[j] - x.z[i];
   const double r2 = (dx * dx + dy * dy) + dz * dz;  // Eigen's squaredNorm order
   const double rc = properties_.radius[i] + properties_.radius[j] + vdw_range_;
-  return r2 < rc * rc || pairs_.history[k].active;
+  return r2 < rc * rc || pairs_.open[k];
+}
+
+// A pair's force fo on i and n x F_t (to) into the pair sums: i receives fo, j -fo.
+inline void System::add_pair(int i, int j, const Eigen::Vector3d& fo, const Eigen::Vector3d& to) {
+  pair_sums_.touch(i);
+  pair_sums_.touch(j);
+  pair_sums_.force.add(i, fo);
+  pair_sums_.tangential.add(i, to);
+  pair_sums_.force.sub(j, fo);
+  pair_sums_.tangential.add(j, to);
+}
+
+// A cross pair's term for its first particle (its slot written before pair_forces' barrier).
+inline void System::add_cross_pair(const detail::CrossPair& c) {
+  const int x = c.slot;
+  if (!schedule_.cross_on[x]) return;
+  const int i = pairs_.i[c.k];
+  pair_sums_.touch(i);
+  pair_sums_.force.add(i, schedule_.cross_force[x]);
+  pair_sums_.tangential.add(i, schedule_.cross_tangential[x]);
 }
 
 // One neighbour pair in reach (pair_in_reach): contact (history, collision record) and vdW.
@@ -57,6 +77,7 @@ inline void System::pair_force(int k, long stepno, double t, std::vector<EndedCo
         detail::touch<M>(params_, c, h, logc ? &pairs_.log[k] : nullptr, nrm, alpha, vc, t, ratio);
     fo = res.force_i;
     to = nrm.cross(res.ft);
+    pairs_.open[k] = 1;
   } else if (h.active) {
     if (logc) {
       const Eigen::Vector3d vc =
@@ -64,6 +85,7 @@ inline void System::pair_force(int k, long stepno, double t, std::vector<EndedCo
       end_contact(ended, stepno, t, i, j, -1, pairs_.log[k], vc.dot(nrm), c);
     }
     h = ContactHistory{};
+    pairs_.open[k] = 0;
   }
   if (params_.hamaker > 0.0 && -alpha < params_.vdw_cutoff) {
     // thesis eq 4.3 (Hamaker 1937): F = A R1 R2 / (6 z^2 (R1 + R2)), attractive [N]
@@ -114,27 +136,95 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
       sT.set(j, T);
     }
   }
+  if constexpr (std::is_same_v<M, HertzMindlin>) {
+    if (!params_.scalar_pairs) {
+      own_pairs_lanes(stepno, t, ended, ratio, tid);
+      return;
+    }
+  }
+  own_pairs<M>(stepno, t, ended, ratio, tid);
+}
+
+// Thread tid's own pairs, k ascending, after the cross terms (pair_forces).
+template <class M>
+void System::own_pairs(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
+                       std::size_t tid) {
+  detail::PairSchedule& sched = schedule_;
+  const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
   Eigen::Vector3d fo, to;
   const detail::CrossPair* cross = sched.cross_pairs[tid].data();  // this thread's, k ascending
   for (int k = pairs_.own_begin[i0]; k < pairs_.own_begin[i1]; ++k) {
     const int i = pairs_.i[k], j = pairs_.j[k];
     if (j >= i1) {  // cross: evaluated before the barrier
-      const int x = (cross++)->slot;
-      if (sched.cross_on[x]) {
-        pair_sums_.touch(i);
-        sF.add(i, sched.cross_force[x]);
-        sT.add(i, sched.cross_tangential[x]);
-      }
+      add_cross_pair(*cross++);
       continue;
     }
     if (pair_in_reach(k)) {
       pair_force<M>(k, stepno, t, ended, ratio, fo, to);
-      pair_sums_.touch(i);
-      pair_sums_.touch(j);
-      sF.add(i, fo);
-      sT.add(i, to);
-      sF.sub(j, fo);
-      sT.add(j, to);
+      add_pair(i, j, fo, to);
+    }
+  }
+}
+
+// own_pairs for Hertz–Mindlin, its contacts four at a time (pair_kernel.hpp): chunk by chunk,
+// the pairs in reach are listed, go through the kernel (those it leaves, through pair_force), and
+// are summed with the cross terms in the order of own_pairs.
+inline void System::own_pairs_lanes(long stepno, double t, std::vector<EndedContact>& ended,
+                                    double& ratio, std::size_t tid) {
+  detail::PairSchedule& sched = schedule_;
+  detail::PairChunk& ch = scratch_.chunks[tid];
+  const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
+  const int kend = pairs_.own_begin[i1];
+  const Params& p = params_;
+  detail::PairContacts a{ch.pairs.data(),
+                         0,
+                         pairs_.i.data(),
+                         pairs_.j.data(),
+                         detail::lanes(run_.position),
+                         detail::lanes(run_.velocity),
+                         detail::lanes(run_.omega),
+                         properties_.radius.data(),
+                         particles_.species.data(),
+                         coeff_table_.data(),
+                         species_count_,
+                         pairs_.history.data(),
+                         pairs_.open.data(),
+                         p.collision_log ? pairs_.log.data() : nullptr,
+                         p.dt,
+                         t,
+                         p.hamaker,
+                         p.vdw_cutoff,
+                         p.vdw_min_sep,
+                         detail::lanes(ch.force),
+                         detail::lanes(ch.tangential),
+                         ch.scalar.data()};
+  const detail::CrossPair* cross = sched.cross_pairs[tid].data();  // this thread's, k ascending
+  for (int k = pairs_.own_begin[i0]; k < kend;) {
+    int n = 0, m = 0;  // entries in pairs, in order
+    for (; k < kend && m < detail::PairChunk::kSize; ++k)
+      if (pairs_.j[k] >= i1)
+        ch.order[m++] = -1;
+      else if (pair_in_reach(k)) {
+        ch.order[m++] = n;
+        ch.pairs[n++] = k;
+      }
+    a.count = n;
+    for (int e = detail::pair_contacts(a, ratio); e < n; ++e) ch.scalar[e] = 1;
+    Eigen::Vector3d fo, to;
+    for (int x = 0; x < m; ++x) {
+      const int e = ch.order[x];
+      if (e < 0) {
+        add_cross_pair(*cross++);
+        continue;
+      }
+      const int q = ch.pairs[e];
+      if (ch.scalar[e]) {
+        pair_force<HertzMindlin>(q, stepno, t, ended, ratio, fo, to);
+      } else {
+        fo = ch.force[e];
+        to = ch.tangential[e];
+      }
+      add_pair(pairs_.i[q], pairs_.j[q], fo, to);
     }
   }
 }

@@ -12,10 +12,16 @@
 
 #include "engine/contact.hpp"
 #include "engine/floor_kernel.hpp"
+#include "engine/pair_kernel.hpp"
 #include "engine/params.hpp"
 #include "engine/soa.hpp"
 
 namespace maic::dem::detail {
+
+// The kernels' view of a structure-of-arrays copy (particle_kernel.hpp's Lanes3).
+inline Lanes3 lanes(Soa3& v) {
+  return {v.x.data(), v.y.data(), v.z.data()};
+}
 
 // Dynamic state of every particle, indexed by particle (checkpointed).
 struct ParticleState {
@@ -56,6 +62,15 @@ struct PairList {
   std::vector<ContactHistory> history;  // per pair
   std::vector<ContactLog> log;          // per pair, collision-log accumulators
   std::vector<int> own_begin;  // pairs with first particle i: [own_begin[i], own_begin[i + 1])
+  // per pair, history[k].active (derived): the range test of every listed pair at every step
+  // reads these bytes, not the 56-byte histories (a dense bed's list of histories is ~10 MB, and
+  // streaming it bound the pair loop by memory bandwidth)
+  std::vector<std::uint8_t> open;
+
+  void derive_open() {
+    open.resize(history.size());
+    for (std::size_t k = 0; k < history.size(); ++k) open[k] = history[k].active != 0;
+  }
 };
 
 // Per particle sums of the pair forces of one step (System::pair_forces).
@@ -108,6 +123,22 @@ struct EndedContact {
   CollisionRecord record;
 };
 
+// A thread's next own pairs for pair_kernel.hpp (System::own_pairs_lanes): those in reach, and
+// the order in which their results and the cross pairs' are summed.
+struct PairChunk {
+  static constexpr int kSize = 64;  // entries: their histories stay in the L1 cache
+  std::vector<int> pairs;           // the pairs in reach, k ascending
+  // in k order, per pair that acts: its entry in `pairs`, or -1 for the thread's next cross pair
+  std::vector<int> order;
+  Soa3 force, tangential;            // per entry of `pairs`: pair_force's fo, to
+  std::vector<std::uint8_t> scalar;  // per entry: 1 if pair_force computes it
+
+  PairChunk() : pairs(kSize), order(kSize), scalar(kSize) {
+    force.resize(kSize);
+    tangential.resize(kSize);
+  }
+};
+
 // Time a thread spent on its own range (one cache line each) [s].
 struct alignas(64) ThreadBusy {
   double start = 0.0;  // when the current step's work began
@@ -120,6 +151,7 @@ struct ThreadScratch {
   std::vector<std::vector<EndedContact>> ended;  // contacts that ended, merged after the run
   std::vector<std::vector<int>> near;            // scratch: the particles near a wall
   std::vector<std::vector<FloorEntry>> floor;    // scratch: those resting on the floor alone
+  std::vector<PairChunk> chunks;                 // scratch: pairs for pair_kernel.hpp
 
   std::vector<double> friction_ratio;  // largest |F_t| / (mu F_N)
   std::vector<int> first_nonfinite;    // first particle with a non-finite state (n: none)

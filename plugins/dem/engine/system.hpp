@@ -155,6 +155,8 @@ class System {
   // whether pair k can exert a force this step: within contact or vdW reach, or with a contact
   // history still open (system_pair_forces.hpp)
   bool pair_in_reach(int k) const;
+  bool pair_near(int k) const;  // its distance test alone (pair_in_reach without the history)
+  detail::ReachTest reach_test() const;  // pair_near's test on views of the arrays
   // one pair's force, for a pair in reach
   template <class M>
   void pair_force(int k, long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
@@ -169,8 +171,7 @@ class System {
   // own_pairs of Hertz–Mindlin, its contacts four at a time (pair_kernel.hpp)
   void own_pairs_lanes(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                        std::size_t tid);
-  void add_pair(int i, int j, const Eigen::Vector3d& fo, const Eigen::Vector3d& to);
-  void add_cross_pair(const detail::CrossPair& c);
+  void add_cross_pair(detail::PairSums::View& sums, const detail::CrossPair& c);
   void partition_pairs(int nth);
   void estimate_costs();                  // schedule_.cost from the last step's contacts
   void correct_costs_by_timing(int nth);  // ... scaled by each thread's measured time

@@ -19,33 +19,34 @@ namespace maic::dem {
 // with the test inside the out-of-line pair_force.
 // An open contact is read from PairList::open, a byte per pair, and the histories only for the
 // pairs in reach.
-[[gnu::always_inline]] inline bool System::pair_in_reach(int k) const {
+[[gnu::always_inline]] inline detail::ReachTest System::reach_test() const {
   const detail::Soa3& x = run_.position;
-  const int i = pairs_.i[k], j = pairs_.j[k];
-  const double dx = x.x[j] - x.x[i], dy = x.y[j] - x.y[i], dz = x.z[j] - x.z[i];
-  const double r2 = (dx * dx + dy * dy) + dz * dz;  // Eigen's squaredNorm order
-  const double rc = properties_.radius[i] + properties_.radius[j] + vdw_range_;
-  return r2 < rc * rc || pairs_.open[k];
+  return {pairs_.i.data(), pairs_.j.data(),           x.x.data(), x.y.data(),
+          x.z.data(),      properties_.radius.data(), vdw_range_};
+}
+[[gnu::always_inline]] inline bool System::pair_near(int k) const {
+  return reach_test().near(k);
+}
+[[gnu::always_inline]] inline bool System::pair_in_reach(int k) const {
+  return pair_near(k) || pairs_.open[k];
 }
 
 // A pair's force fo on i and n x F_t (to) into the pair sums: i receives fo, j -fo.
-inline void System::add_pair(int i, int j, const Eigen::Vector3d& fo, const Eigen::Vector3d& to) {
-  pair_sums_.touch(i);
-  pair_sums_.touch(j);
-  pair_sums_.force.add(i, fo);
-  pair_sums_.tangential.add(i, to);
-  pair_sums_.force.sub(j, fo);
-  pair_sums_.tangential.add(j, to);
+[[gnu::always_inline]] inline void add_pair(detail::PairSums::View& s, int i, int j,
+                                            const Eigen::Vector3d& fo, const Eigen::Vector3d& to) {
+  s.touch(i);
+  s.touch(j);
+  s.add(i, fo, to);
+  s.add_reaction(j, fo, to);
 }
 
 // A cross pair's term for its first particle (its slot written before pair_forces' barrier).
-inline void System::add_cross_pair(const detail::CrossPair& c) {
+inline void System::add_cross_pair(detail::PairSums::View& s, const detail::CrossPair& c) {
   const int x = c.slot;
   if (!schedule_.cross_on[x]) return;
   const int i = pairs_.i[c.k];
-  pair_sums_.touch(i);
-  pair_sums_.force.add(i, schedule_.cross_force[x]);
-  pair_sums_.tangential.add(i, schedule_.cross_tangential[x]);
+  s.touch(i);
+  s.add(i, schedule_.cross_force[x], schedule_.cross_tangential[x]);
 }
 
 // One neighbour pair in reach (pair_in_reach): contact (history, collision record) and vdW.
@@ -152,16 +153,17 @@ void System::own_pairs(long stepno, double t, std::vector<EndedContact>& ended, 
   detail::PairSchedule& sched = schedule_;
   const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
   Eigen::Vector3d fo, to;
+  detail::PairSums::View sums = pair_sums_.view();
   const detail::CrossPair* cross = sched.cross_pairs[tid].data();  // this thread's, k ascending
   for (int k = pairs_.own_begin[i0]; k < pairs_.own_begin[i1]; ++k) {
     const int i = pairs_.i[k], j = pairs_.j[k];
     if (j >= i1) {  // cross: evaluated before the barrier
-      add_cross_pair(*cross++);
+      add_cross_pair(sums, *cross++);
       continue;
     }
     if (pair_in_reach(k)) {
       pair_force<M>(k, stepno, t, ended, ratio, fo, to);
-      add_pair(i, j, fo, to);
+      add_pair(sums, i, j, fo, to);
     }
   }
 }
@@ -199,32 +201,45 @@ inline void System::own_pairs_lanes(long stepno, double t, std::vector<EndedCont
                          detail::lanes(ch.tangential),
                          ch.scalar.data()};
   const detail::CrossPair* cross = sched.cross_pairs[tid].data();  // this thread's, k ascending
+  const bool logc = p.collision_log;
+  const detail::ReachTest reach = reach_test();
+  const std::uint8_t* open = pairs_.open.data();
+  int* const pairs = ch.pairs.data();
+  int* const order = ch.order.data();
+  detail::PairSums::View sums = pair_sums_.view();
   for (int k = pairs_.own_begin[i0]; k < kend;) {
     int n = 0, m = 0;  // entries in pairs, in order
-    for (; k < kend && m < detail::PairChunk::kSize; ++k)
-      if (pairs_.j[k] >= i1)
-        ch.order[m++] = -1;
-      else if (pair_in_reach(k)) {
-        ch.order[m++] = n;
-        ch.pairs[n++] = k;
-      }
+    // without branches: whether a pair is in reach is as good as random in a dense bed (one in
+    // four), and its branch mispredicted (a quarter of the loop's time, perf)
+    for (; k < kend && m < detail::PairChunk::kSize; ++k) {
+      const bool cross = reach.j[k] >= i1;
+      const bool on = !cross && (reach.near(k) | (open[k] != 0));  // pair_in_reach
+      order[m] = cross ? -1 : n;
+      pairs[n] = k;
+      m += cross | on;
+      n += on;
+    }
+    // their histories (and records) for the kernel: lines the range test no longer reads
+    for (int e = 0; e < n; ++e) __builtin_prefetch(&pairs_.history[pairs[e]]);
+    if (logc)
+      for (int e = 0; e < n; ++e) __builtin_prefetch(&pairs_.log[pairs[e]]);
     a.count = n;
     for (int e = detail::pair_contacts(a, ratio); e < n; ++e) ch.scalar[e] = 1;
     Eigen::Vector3d fo, to;
     for (int x = 0; x < m; ++x) {
-      const int e = ch.order[x];
+      const int e = order[x];
       if (e < 0) {
-        add_cross_pair(*cross++);
+        add_cross_pair(sums, *cross++);
         continue;
       }
-      const int q = ch.pairs[e];
+      const int q = pairs[e];
       if (ch.scalar[e]) {
         pair_force<HertzMindlin>(q, stepno, t, ended, ratio, fo, to);
       } else {
         fo = ch.force[e];
         to = ch.tangential[e];
       }
-      add_pair(pairs_.i[q], pairs_.j[q], fo, to);
+      add_pair(sums, reach.i[q], reach.j[q], fo, to);
     }
   }
 }

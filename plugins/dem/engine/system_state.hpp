@@ -73,6 +73,23 @@ struct PairList {
   }
 };
 
+// The range test of a neighbour pair (System::pair_near) on views of the arrays, so that a pair
+// loop holds the pointers in registers.
+struct ReachTest {
+  const std::int32_t *i, *j;  // PairList::i, j
+  const double *x, *y, *z;    // positions [m]
+  const double* radius;       // [m]
+  double extra;               // vdW range beyond contact [m]
+
+  [[gnu::always_inline]] bool near(int k) const {
+    const int a = i[k], b = j[k];
+    const double dx = x[b] - x[a], dy = y[b] - y[a], dz = z[b] - z[a];
+    const double r2 = (dx * dx + dy * dy) + dz * dz;  // Eigen's squaredNorm order
+    const double rc = radius[a] + radius[b] + extra;
+    return r2 < rc * rc;
+  }
+};
+
 // Per particle sums of the pair forces of one step (System::pair_forces).
 struct PairSums {
   Soa3 force;       // pair forces on the particle [N]
@@ -89,10 +106,48 @@ struct PairSums {
     touched[i] = 1;
   }
   Eigen::Vector3d force_sum(int i) const { return touched[i] ? force[i] : Eigen::Vector3d::Zero(); }
+  struct View;
+  View view();
   Eigen::Vector3d tangential_sum(int i) const {
     return touched[i] ? tangential[i] : Eigen::Vector3d::Zero();
   }
 };
+
+// PairSums' arrays as pointers, for the pair loops (a store to `touched`, a byte, may alias
+// anything: through a view the loop keeps its pointers in registers).
+struct PairSums::View {
+  std::uint8_t* touched;
+  double *fx, *fy, *fz, *tx, *ty, *tz;
+
+  [[gnu::always_inline]] void touch(int i) {
+    if (touched[i]) return;
+    fx[i] = fy[i] = fz[i] = tx[i] = ty[i] = tz[i] = 0.0;
+    touched[i] = 1;
+  }
+  // f into i's force, t into its n x F_t (Eigen's +=: one add per component)
+  [[gnu::always_inline]] void add(int i, const Eigen::Vector3d& f, const Eigen::Vector3d& t) {
+    fx[i] += f.x();
+    fy[i] += f.y();
+    fz[i] += f.z();
+    tx[i] += t.x();
+    ty[i] += t.y();
+    tz[i] += t.z();
+  }
+  // -f into j's force, t into its n x F_t
+  [[gnu::always_inline]] void add_reaction(int j, const Eigen::Vector3d& f,
+                                           const Eigen::Vector3d& t) {
+    fx[j] -= f.x();
+    fy[j] -= f.y();
+    fz[j] -= f.z();
+    tx[j] += t.x();
+    ty[j] += t.y();
+    tz[j] += t.z();
+  }
+};
+inline PairSums::View PairSums::view() {
+  return {touched.data(),      force.x.data(),      force.y.data(),     force.z.data(),
+          tangential.x.data(), tangential.y.data(), tangential.z.data()};
+}
 
 // A pair whose second particle belongs to a later thread's range (System::pair_forces).
 struct CrossPair {

@@ -171,6 +171,9 @@ class System {
   // own_pairs of Hertz–Mindlin, its contacts four at a time (pair_kernel.hpp)
   void own_pairs_lanes(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                        std::size_t tid);
+  int scan_chunk(detail::PairChunk& ch, int k, int kend, int i1) const;  // own_pairs_lanes' parts
+  void sum_chunk(detail::PairChunk& ch, const detail::PairContacts& views, long stepno, double t,
+                 std::vector<EndedContact>& ended, double& ratio, const detail::CrossPair*& cross);
   void add_cross_pair(detail::PairSums::View& sums, const detail::CrossPair& c);
   void partition_pairs(int nth);
   void estimate_costs();                  // schedule_.cost from the last step's contacts

@@ -102,7 +102,7 @@ void System::prepare_run(const StepConstants& c) {
   if (scratch_.ended.size() < nt) scratch_.ended.resize(nt);
   if (scratch_.near.size() < nt) scratch_.near.resize(nt);
   if (scratch_.floor.size() < nt) scratch_.floor.resize(nt);
-  if (scratch_.chunks.size() < nt) scratch_.chunks.resize(nt);
+  if (scratch_.chunks.size() < 2 * nt) scratch_.chunks.resize(2 * nt);
   scratch_.friction_ratio.assign(nt, 0.0);
   scratch_.first_nonfinite.assign(nt, c.n);
   scratch_.moved.assign(nt, 0);

@@ -168,79 +168,114 @@ void System::own_pairs(long stepno, double t, std::vector<EndedContact>& ended, 
   }
 }
 
-// own_pairs for Hertz–Mindlin, its contacts four at a time (pair_kernel.hpp): chunk by chunk,
-// the pairs in reach are listed, go through the kernel (those it leaves, through pair_force), and
-// are summed with the cross terms in the order of own_pairs.
-inline void System::own_pairs_lanes(long stepno, double t, std::vector<EndedContact>& ended,
-                                    double& ratio, std::size_t tid) {
-  detail::PairSchedule& sched = schedule_;
-  detail::PairChunk& ch = scratch_.chunks[tid];
-  const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
-  const int kend = pairs_.own_begin[i1];
-  const Params& p = params_;
-  detail::PairContacts a{ch.pairs.data(),
-                         0,
-                         pairs_.i.data(),
-                         pairs_.j.data(),
-                         detail::lanes(run_.position),
-                         detail::lanes(run_.velocity),
-                         detail::lanes(run_.omega),
-                         properties_.radius.data(),
-                         particles_.species.data(),
-                         coeff_table_.data(),
-                         species_count_,
-                         pairs_.history.data(),
-                         pairs_.open.data(),
-                         p.collision_log ? pairs_.log.data() : nullptr,
-                         p.dt,
-                         t,
-                         p.hamaker,
-                         p.vdw_cutoff,
-                         p.vdw_min_sep,
-                         detail::lanes(ch.force),
-                         detail::lanes(ch.tangential),
-                         ch.scalar.data()};
-  const detail::CrossPair* cross = sched.cross_pairs[tid].data();  // this thread's, k ascending
-  const bool logc = p.collision_log;
+// The pairs from k on into chunk ch until it is full (PairChunk), in reach by pair_in_reach's
+// test, and their histories (and records) prefetched for the kernel: lines the range test no
+// longer reads. Returns the first pair not scanned.
+inline int System::scan_chunk(detail::PairChunk& ch, int k, int kend, int i1) const {
   const detail::ReachTest reach = reach_test();
   const std::uint8_t* open = pairs_.open.data();
   int* const pairs = ch.pairs.data();
   int* const order = ch.order.data();
+  int n = 0, m = 0;
+  // without branches: whether a pair is in reach is as good as random in a dense bed (one in
+  // four), and its branch mispredicted (a quarter of the loop's time, perf)
+  for (; k < kend && m < detail::PairChunk::kSize; ++k) {
+    const bool cross = reach.j[k] >= i1;
+    const bool on = !cross && (reach.near(k) | (open[k] != 0));  // pair_in_reach
+    order[m] = cross ? -1 : n;
+    pairs[n] = k;
+    m += cross | on;
+    n += on;
+  }
+  for (int e = 0; e < n; ++e) {  // a history is 56 bytes: its first and last byte's lines
+    const char* h = reinterpret_cast<const char*>(&pairs_.history[pairs[e]]);
+    __builtin_prefetch(h);
+    __builtin_prefetch(h + sizeof(ContactHistory) - 1);
+  }
+  if (params_.collision_log)
+    for (int e = 0; e < n; ++e) {  // and a record's 48
+      const char* r = reinterpret_cast<const char*>(&pairs_.log[pairs[e]]);
+      __builtin_prefetch(r);
+      __builtin_prefetch(r + sizeof(ContactLog) - 1);
+    }
+  ch.n = n;
+  ch.m = m;
+  return k;
+}
+
+// Chunk ch's pairs through the kernel (those it leaves through pair_force), summed with the
+// thread's cross terms in k order; cross: the thread's next cross pair.
+inline void System::sum_chunk(detail::PairChunk& ch, const detail::PairContacts& views, long stepno,
+                              double t, std::vector<EndedContact>& ended, double& ratio,
+                              const detail::CrossPair*& cross) {
+  detail::PairContacts a = views;
+  a.pairs = ch.pairs.data();
+  a.count = ch.n;
+  a.force = detail::lanes(ch.force);
+  a.tangential = detail::lanes(ch.tangential);
+  a.scalar = ch.scalar.data();
+  for (int e = detail::pair_contacts(a, ratio); e < ch.n; ++e) ch.scalar[e] = 1;
   detail::PairSums::View sums = pair_sums_.view();
-  for (int k = pairs_.own_begin[i0]; k < kend;) {
-    int n = 0, m = 0;  // entries in pairs, in order
-    // without branches: whether a pair is in reach is as good as random in a dense bed (one in
-    // four), and its branch mispredicted (a quarter of the loop's time, perf)
-    for (; k < kend && m < detail::PairChunk::kSize; ++k) {
-      const bool cross = reach.j[k] >= i1;
-      const bool on = !cross && (reach.near(k) | (open[k] != 0));  // pair_in_reach
-      order[m] = cross ? -1 : n;
-      pairs[n] = k;
-      m += cross | on;
-      n += on;
+  const std::int32_t *pi = pairs_.i.data(), *pj = pairs_.j.data();
+  Eigen::Vector3d fo, to;
+  for (int x = 0; x < ch.m; ++x) {
+    const int e = ch.order[x];
+    if (e < 0) {
+      add_cross_pair(sums, *cross++);
+      continue;
     }
-    // their histories (and records) for the kernel: lines the range test no longer reads
-    for (int e = 0; e < n; ++e) __builtin_prefetch(&pairs_.history[pairs[e]]);
-    if (logc)
-      for (int e = 0; e < n; ++e) __builtin_prefetch(&pairs_.log[pairs[e]]);
-    a.count = n;
-    for (int e = detail::pair_contacts(a, ratio); e < n; ++e) ch.scalar[e] = 1;
-    Eigen::Vector3d fo, to;
-    for (int x = 0; x < m; ++x) {
-      const int e = order[x];
-      if (e < 0) {
-        add_cross_pair(sums, *cross++);
-        continue;
-      }
-      const int q = pairs[e];
-      if (ch.scalar[e]) {
-        pair_force<HertzMindlin>(q, stepno, t, ended, ratio, fo, to);
-      } else {
-        fo = ch.force[e];
-        to = ch.tangential[e];
-      }
-      add_pair(sums, reach.i[q], reach.j[q], fo, to);
+    const int q = ch.pairs[e];
+    if (ch.scalar[e]) {
+      pair_force<HertzMindlin>(q, stepno, t, ended, ratio, fo, to);
+    } else {
+      fo = ch.force[e];
+      to = ch.tangential[e];
     }
+    add_pair(sums, pi[q], pj[q], fo, to);
+  }
+}
+
+// own_pairs for Hertz–Mindlin, its contacts four at a time (pair_kernel.hpp): chunk by chunk,
+// the pairs in reach are listed (scan_chunk), and each chunk is evaluated and summed in the
+// order of own_pairs (sum_chunk) after the next one is listed, so that its histories arrive
+// meanwhile.
+inline void System::own_pairs_lanes(long stepno, double t, std::vector<EndedContact>& ended,
+                                    double& ratio, std::size_t tid) {
+  detail::PairSchedule& sched = schedule_;
+  const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
+  const int kend = pairs_.own_begin[i1];
+  const Params& p = params_;
+  const detail::PairContacts views{nullptr,
+                                   0,
+                                   pairs_.i.data(),
+                                   pairs_.j.data(),
+                                   detail::lanes(run_.position),
+                                   detail::lanes(run_.velocity),
+                                   detail::lanes(run_.omega),
+                                   properties_.radius.data(),
+                                   particles_.species.data(),
+                                   coeff_table_.data(),
+                                   species_count_,
+                                   pairs_.history.data(),
+                                   pairs_.open.data(),
+                                   p.collision_log ? pairs_.log.data() : nullptr,
+                                   p.dt,
+                                   t,
+                                   p.hamaker,
+                                   p.vdw_cutoff,
+                                   p.vdw_min_sep,
+                                   {},
+                                   {},
+                                   nullptr};
+  const detail::CrossPair* cross = sched.cross_pairs[tid].data();  // this thread's, k ascending
+  detail::PairChunk* now = &scratch_.chunks[2 * tid];
+  detail::PairChunk* next = &scratch_.chunks[2 * tid + 1];
+  int k = scan_chunk(*now, pairs_.own_begin[i0], kend, i1);
+  while (now->m > 0) {
+    next->m = 0;
+    if (k < kend) k = scan_chunk(*next, k, kend, i1);
+    sum_chunk(*now, views, stepno, t, ended, ratio, cross);
+    std::swap(now, next);
   }
 }
 

@@ -179,9 +179,11 @@ struct EndedContact {
 };
 
 // A thread's next own pairs for pair_kernel.hpp (System::own_pairs_lanes): those in reach, and
-// the order in which their results and the cross pairs' are summed.
+// the order in which their results and the cross pairs' are summed. Two per thread: one is
+// evaluated while the next one's histories arrive.
 struct PairChunk {
   static constexpr int kSize = 64;  // entries: their histories stay in the L1 cache
+  int n = 0, m = 0;                 // entries in pairs, in order
   std::vector<int> pairs;           // the pairs in reach, k ascending
   // in k order, per pair that acts: its entry in `pairs`, or -1 for the thread's next cross pair
   std::vector<int> order;

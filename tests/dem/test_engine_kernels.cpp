@@ -349,7 +349,7 @@ TEST(DemKernels, PairKernelEqualsScalarPairs) {
   // Hertz–Mindlin pair contacts go four at a time through pair_kernel.hpp; Params::scalar_pairs
   // sends every pair through the scalar System::pair_force. Both must give the same bits: the
   // state, the histories and open records (the checkpoint), the closed records and the largest
-  // friction ratio. Magnets and hosts of two materials (four pair types) thrown at each other in
+  // friction ratio. Magnets and hosts of two materials (three pair types) thrown at each other in
   // a gradient field, with van der Waals in reach, so that contacts open, stick, slide and close
   // in every lane position; on 1 thread and on 2 (cross pairs, two ranges).
   for (int threads : {1, 2}) {

@@ -353,7 +353,7 @@ TEST(DemKernels, PairKernelEqualsScalarPairs) {
   // a gradient field, with van der Waals in reach, so that contacts open, stick, slide and close
   // in every lane position; on 1 thread and on 2 (cross pairs, two ranges).
   for (int threads : {1, 2}) {
-    auto make = [&](bool scalar) {
+    auto make = [&](bool scalar, bool dense) {
       Params p = magnets_and_hosts();
       p.model = NormalModel::HertzMindlin;
       p.species[0].material.youngs = 2e7;
@@ -367,43 +367,58 @@ TEST(DemKernels, PairKernelEqualsScalarPairs) {
       p.field.frequency = 60.0;
       p.threads = threads;
       p.scalar_pairs = scalar;
+      if (dense) {  // hosts alone, packed: the pruned lists of the kernel, re-pruned as they move
+        p.species = {p.species[1]};
+        p.box_hi = Vector3d(0.004, 0.004, 0.012);
+      }
       System s(p);
-      s.insert_random({10, 601}, 5);
+      if (dense)
+        s.insert_random({1800}, 5, 0.4);
+      else
+        s.insert_random({10, 601}, 5);
       for (int i = 0; i < s.size(); ++i) {
         s.set_velocity(i, 0.6 * Vector3d(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i)));
         s.set_omega(i, 300.0 * Vector3d(std::cos(0.9 * i), std::sin(1.7 * i), 0.5));
       }
-      s.run(2500);
+      s.run(1200);
+      s.run(1300);  // a second run: its lists made again
       return s;
     };
-    const System lanes = make(false), scalar = make(true);
-    ASSERT_GT(lanes.collisions().size(), 100u);
-    ASSERT_EQ(lanes.collisions().size(), scalar.collisions().size());
-    for (std::size_t k = 0; k < lanes.collisions().size(); ++k) {
-      const CollisionRecord &a = lanes.collisions()[k], &b = scalar.collisions()[k];
-      EXPECT_EQ(a.i, b.i);
-      EXPECT_EQ(a.j, b.j);
-      EXPECT_EQ(a.t_start, b.t_start);
-      EXPECT_EQ(a.normal_velocity, b.normal_velocity);
-      EXPECT_EQ(a.rebound_velocity, b.rebound_velocity);
-      EXPECT_EQ(a.max_normal_force, b.max_normal_force);
-      EXPECT_EQ(a.max_tangential_force, b.max_tangential_force);
-      EXPECT_EQ(a.max_overlap, b.max_overlap);
-      EXPECT_EQ(a.duration, b.duration);
+    for (bool dense : {false, true}) {
+      const System lanes = make(false, dense), scalar = make(true, dense);
+      if (dense) {
+        EXPECT_GT(lanes.neighbour_pairs(), 2u * lanes.size());
+        EXPECT_GT(lanes.pair_prunes(), lanes.neighbour_builds() + 2);
+        EXPECT_EQ(scalar.pair_prunes(), 0);
+      }
+      ASSERT_GT(lanes.collisions().size(), 100u);
+      ASSERT_EQ(lanes.collisions().size(), scalar.collisions().size());
+      for (std::size_t k = 0; k < lanes.collisions().size(); ++k) {
+        const CollisionRecord &a = lanes.collisions()[k], &b = scalar.collisions()[k];
+        EXPECT_EQ(a.i, b.i);
+        EXPECT_EQ(a.j, b.j);
+        EXPECT_EQ(a.t_start, b.t_start);
+        EXPECT_EQ(a.normal_velocity, b.normal_velocity);
+        EXPECT_EQ(a.rebound_velocity, b.rebound_velocity);
+        EXPECT_EQ(a.max_normal_force, b.max_normal_force);
+        EXPECT_EQ(a.max_tangential_force, b.max_tangential_force);
+        EXPECT_EQ(a.max_overlap, b.max_overlap);
+        EXPECT_EQ(a.duration, b.duration);
+      }
+      for (int i = 0; i < lanes.size(); ++i) {
+        EXPECT_EQ(lanes.position(i), scalar.position(i)) << i;
+        EXPECT_EQ(lanes.velocity(i), scalar.velocity(i)) << i;
+        EXPECT_EQ(lanes.omega(i), scalar.omega(i)) << i;
+        EXPECT_EQ(lanes.force(i), scalar.force(i)) << i;
+        EXPECT_EQ(lanes.torque(i), scalar.torque(i)) << i;
+      }
+      std::ostringstream a, b;
+      lanes.save(a);
+      scalar.save(b);
+      EXPECT_TRUE(a.str() == b.str());  // histories and open records too
+      EXPECT_EQ(lanes.max_friction_ratio(), scalar.max_friction_ratio());
+      EXPECT_GT(lanes.max_friction_ratio(), 0.99);  // some contacts slid
     }
-    for (int i = 0; i < lanes.size(); ++i) {
-      EXPECT_EQ(lanes.position(i), scalar.position(i)) << i;
-      EXPECT_EQ(lanes.velocity(i), scalar.velocity(i)) << i;
-      EXPECT_EQ(lanes.omega(i), scalar.omega(i)) << i;
-      EXPECT_EQ(lanes.force(i), scalar.force(i)) << i;
-      EXPECT_EQ(lanes.torque(i), scalar.torque(i)) << i;
-    }
-    std::ostringstream a, b;
-    lanes.save(a);
-    scalar.save(b);
-    EXPECT_TRUE(a.str() == b.str());  // histories and open records too
-    EXPECT_EQ(lanes.max_friction_ratio(), scalar.max_friction_ratio());
-    EXPECT_GT(lanes.max_friction_ratio(), 0.99);  // some contacts slid
   }
 }
 

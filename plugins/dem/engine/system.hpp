@@ -103,6 +103,9 @@ class System {
   std::vector<std::pair<int, int>> contact_pairs_brute_force() const;
   double max_friction_ratio() const { return max_friction_ratio_; }  // max |F_t|/(mu F_N) so far
   long neighbour_builds() const { return neighbour_builds_; }
+  // times the pair kernel's lists were pruned (system_state.hpp's PrunedPairs; 0 for a dilute
+  // list, Walton–Braun, or Params::scalar_pairs)
+  long pair_prunes() const { return pair_prunes_; }
   std::size_t neighbour_pairs() const { return pairs_.i.size(); }
 
   // --- collision log ---
@@ -171,7 +174,12 @@ class System {
   // own_pairs of Hertz–Mindlin, its contacts four at a time (pair_kernel.hpp)
   void own_pairs_lanes(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                        std::size_t tid);
-  int scan_chunk(detail::PairChunk& ch, int k, int kend, int i1) const;  // own_pairs_lanes' parts
+  // own_pairs_lanes' parts: the pruned list (prune_pairs when moved_since_prune or stale), and
+  // its chunks
+  bool moved_since_prune(std::size_t tid) const;
+  bool prune_is_stale(std::size_t tid) const;
+  void prune_pairs(std::size_t tid);
+  int scan_chunk(detail::PairChunk& ch, const int* list, int p, int pend, int i1) const;
   void sum_chunk(detail::PairChunk& ch, const detail::PairContacts& views, long stepno, double t,
                  std::vector<EndedContact>& ended, double& ratio, const detail::CrossPair*& cross);
   void add_cross_pair(detail::PairSums::View& sums, const detail::CrossPair& c);
@@ -246,6 +254,7 @@ class System {
   detail::PairList pairs_;                   // neighbour pairs and their contact histories
   std::vector<CollisionRecord> collisions_;  // the collision log
   long neighbour_builds_ = 0;
+  long pair_prunes_ = 0;
   double max_friction_ratio_ = 0.0;
 
   // machinery of the step (not state: rebuilt as needed)
@@ -255,6 +264,7 @@ class System {
   detail::PairSums pair_sums_;     // per particle, written by pair_forces
   detail::RunState run_;           // the particles' state during advance (particles_ between)
   detail::ThreadScratch scratch_;  // per thread results of a run
+  detail::PrunedPairs pruned_;     // the pair kernel's pruned lists
   DipolePairs dipoles_;            // magnet–magnet pairs
   SpinBarrier barrier_;            // the per-step barriers of advance (spin_barrier.hpp)
 };

@@ -103,6 +103,15 @@ void System::prepare_run(const StepConstants& c) {
   if (scratch_.near.size() < nt) scratch_.near.resize(nt);
   if (scratch_.floor.size() < nt) scratch_.floor.resize(nt);
   if (scratch_.chunks.size() < 2 * nt) scratch_.chunks.resize(2 * nt);
+  // the pruned lists: made again at the first step (the state may have changed since the last
+  // run); a buffer of half the skin
+  pruned_.buffer = 0.5 * params_.skin;
+  ++pruned_.generation;
+  pruned_.on = pairs_.i.size() >= 2 * static_cast<std::size_t>(c.n);
+  pruned_.made.assign(nt, -1);
+  pruned_.moved.assign(nt, {});
+  if (pruned_.inner.size() < nt) pruned_.inner.resize(nt);
+  pruned_.position.resize(static_cast<std::size_t>(c.n));
   scratch_.friction_ratio.assign(nt, 0.0);
   scratch_.first_nonfinite.assign(nt, c.n);
   scratch_.moved.assign(nt, 0);

@@ -109,6 +109,10 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
   detail::PairSchedule& sched = schedule_;
   detail::Soa3& sF = pair_sums_.force;
   detail::Soa3& sT = pair_sums_.tangential;
+  constexpr bool kLanesModel = std::is_same_v<M, HertzMindlin>;
+  const bool lanes = kLanesModel && !params_.scalar_pairs;
+  // whether the pruned lists hold: every thread's flag is read after the barrier
+  if (lanes) pruned_.moved[tid].moved = moved_since_prune(tid);
   // cross pairs into slots ordered by (j, k): the receiving thread reads them in sequence
   for (const detail::CrossPair& c : sched.cross_pairs[tid]) {
     sched.cross_on[c.slot] = pair_in_reach(c.k);
@@ -137,8 +141,9 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
       sT.set(j, T);
     }
   }
-  if constexpr (std::is_same_v<M, HertzMindlin>) {
-    if (!params_.scalar_pairs) {
+  if constexpr (kLanesModel) {
+    if (lanes) {
+      if (prune_is_stale(tid)) prune_pairs(tid);
       own_pairs_lanes(stepno, t, ended, ratio, tid);
       return;
     }
@@ -168,10 +173,52 @@ void System::own_pairs(long stepno, double t, std::vector<EndedContact>& ended, 
   }
 }
 
-// The pairs from k on into chunk ch until it is full (PairChunk), in reach by pair_in_reach's
-// test, and their histories (and records) prefetched for the kernel: lines the range test no
-// longer reads. Returns the first pair not scanned.
-inline int System::scan_chunk(detail::PairChunk& ch, int k, int kend, int i1) const {
+// Whether a particle of thread tid's range has moved PrunedPairs::kRedo buffers since the prune
+// (a vectorised loop; its positions are the thread's own, as are the prune's).
+inline bool System::moved_since_prune(std::size_t tid) const {
+  const detail::PrunedPairs& pp = pruned_;
+  if (pp.made[tid] != pp.generation) return true;  // the lists are made again in any case
+  if (!pp.on) return false;                        // a whole list holds until the next build
+  const double lim = (pp.kRedo * pp.buffer) * (pp.kRedo * pp.buffer);
+  const double *x = run_.position.x.data(), *y = run_.position.y.data(),
+               *z = run_.position.z.data();
+  const double *x0 = pp.position.x.data(), *y0 = pp.position.y.data(), *z0 = pp.position.z.data();
+  int moved = 0;
+  for (int i = schedule_.range_begin[tid]; i < schedule_.range_begin[tid + 1]; ++i) {
+    const double dx = x[i] - x0[i], dy = y[i] - y0[i], dz = z[i] - z0[i];
+    moved |= (dx * dx + dy * dy) + dz * dz > lim;
+  }
+  return moved != 0;
+}
+
+// After the barrier of pair_forces: every thread reads every flag, so all prune at one step.
+inline bool System::prune_is_stale(std::size_t tid) const {
+  if (pruned_.made[tid] != pruned_.generation) return true;
+  for (std::size_t t = 0; t < pruned_.moved.size(); ++t)
+    if (pruned_.moved[t].moved) return true;
+  return false;
+}
+
+// Thread tid's pruned list from its own pairs (PrunedPairs), and the positions it holds for.
+inline void System::prune_pairs(std::size_t tid) {
+  detail::PrunedPairs& pp = pruned_;
+  const int i0 = schedule_.range_begin[tid], i1 = schedule_.range_begin[tid + 1];
+  detail::ReachTest wide = reach_test();
+  wide.extra += pp.buffer;
+  std::vector<int>& list = pp.inner[tid];
+  list.clear();
+  for (int k = pairs_.own_begin[i0]; k < pairs_.own_begin[i1]; ++k)
+    if (!pp.on || pairs_.j[k] >= i1 || pairs_.open[k] || wide.near(k)) list.push_back(k);
+  for (int i = i0; i < i1; ++i) pp.position.set(i, run_.position[i]);
+  pp.made[tid] = pp.generation;
+  if (tid == 0 && pp.on) ++pair_prunes_;  // every thread prunes at the same step
+}
+
+// The pairs list[p], list[p + 1], ... into chunk ch until it is full (PairChunk), in reach by
+// pair_in_reach's test, and their histories (and records) prefetched for the kernel: lines the
+// range test no longer reads. Returns the first position not scanned.
+inline int System::scan_chunk(detail::PairChunk& ch, const int* list, int p, int pend,
+                              int i1) const {
   const detail::ReachTest reach = reach_test();
   const std::uint8_t* open = pairs_.open.data();
   int* const pairs = ch.pairs.data();
@@ -179,7 +226,8 @@ inline int System::scan_chunk(detail::PairChunk& ch, int k, int kend, int i1) co
   int n = 0, m = 0;
   // without branches: whether a pair is in reach is as good as random in a dense bed (one in
   // four), and its branch mispredicted (a quarter of the loop's time, perf)
-  for (; k < kend && m < detail::PairChunk::kSize; ++k) {
+  for (; p < pend && m < detail::PairChunk::kSize; ++p) {
+    const int k = list[p];
     const bool cross = reach.j[k] >= i1;
     const bool on = !cross && (reach.near(k) | (open[k] != 0));  // pair_in_reach
     order[m] = cross ? -1 : n;
@@ -200,7 +248,7 @@ inline int System::scan_chunk(detail::PairChunk& ch, int k, int kend, int i1) co
     }
   ch.n = n;
   ch.m = m;
-  return k;
+  return p;
 }
 
 // Chunk ch's pairs through the kernel (those it leaves through pair_force), summed with the
@@ -242,8 +290,7 @@ inline void System::sum_chunk(detail::PairChunk& ch, const detail::PairContacts&
 inline void System::own_pairs_lanes(long stepno, double t, std::vector<EndedContact>& ended,
                                     double& ratio, std::size_t tid) {
   detail::PairSchedule& sched = schedule_;
-  const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
-  const int kend = pairs_.own_begin[i1];
+  const int i1 = sched.range_begin[tid + 1];
   const Params& p = params_;
   const detail::PairContacts views{nullptr,
                                    0,
@@ -270,10 +317,12 @@ inline void System::own_pairs_lanes(long stepno, double t, std::vector<EndedCont
   const detail::CrossPair* cross = sched.cross_pairs[tid].data();  // this thread's, k ascending
   detail::PairChunk* now = &scratch_.chunks[2 * tid];
   detail::PairChunk* next = &scratch_.chunks[2 * tid + 1];
-  int k = scan_chunk(*now, pairs_.own_begin[i0], kend, i1);
+  const std::vector<int>& list = pruned_.inner[tid];
+  const int pend = static_cast<int>(list.size());
+  int q = scan_chunk(*now, list.data(), 0, pend, i1);
   while (now->m > 0) {
     next->m = 0;
-    if (k < kend) k = scan_chunk(*next, k, kend, i1);
+    if (q < pend) q = scan_chunk(*next, list.data(), q, pend, i1);
     sum_chunk(*now, views, stepno, t, ended, ratio, cross);
     std::swap(now, next);
   }

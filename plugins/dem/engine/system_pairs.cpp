@@ -30,6 +30,8 @@ void System::partition_pairs(int nth) {
   for (auto& b : scratch_.busy) b.busy = 0.0;
   assign_cross_pairs(nth);
   sched.threads = nth;
+  ++pruned_.generation;  // the pruned lists follow the ranges (and the list)
+  pruned_.on = pairs_.i.size() >= 2 * static_cast<std::size_t>(n);
 }
 
 // Cumulative estimated cost of the particles' steps, cost[i] for the particles before i [~ns on

@@ -196,6 +196,30 @@ struct PairChunk {
   }
 };
 
+// The pair kernel's pruned lists (System::own_pairs_lanes), in the manner of GROMACS's dynamic
+// pruning (Páll & Hess, Comput. Phys. Commun. 184 (2013) 2641): per thread, its own pairs of the
+// neighbour list that are within reach plus a buffer, those with an open contact, and its cross
+// pairs. Valid while no particle has moved kRedo buffers since the prune: a pair left out was at
+// least reach + buffer apart and had no contact, so it cannot have come within reach (kRedo <
+// 1/2 leaves room for the rounding of the distances). Derived, never checkpointed: made again
+// after every neighbour build, thread split and run start.
+struct PrunedPairs {
+  static constexpr double kRedo = 0.45;
+  long generation = 0;  // bumped when the lists must be made again
+  // prune at all: a dilute list (under 2 pairs a particle) is kept whole, as its pruning would
+  // cost the displacement test of every particle at every step for little (the settled 1050
+  // bed: 6 % slower)
+  bool on = false;
+  double buffer = 0.0;                  // [m]
+  std::vector<long> made;               // per thread: the generation its list was made in
+  std::vector<std::vector<int>> inner;  // per thread: pair indices, ascending
+  Soa3 position;                        // the positions at the prune [m]
+  struct alignas(64) Flag {             // one cache line each: written by one thread a step
+    int moved = 0;                      // a particle of the thread moved kRedo buffers
+  };
+  std::vector<Flag> moved;
+};
+
 // Time a thread spent on its own range (one cache line each) [s].
 struct alignas(64) ThreadBusy {
   double start = 0.0;  // when the current step's work began

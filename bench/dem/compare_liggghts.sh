@@ -10,7 +10,9 @@
 # Same material (E 5e6 Pa, nu 0.3, e 0.8, mu 0.5), walls, gravity, skin 1e-4 m, dt 1e-6 s.
 # Ours at 1 and 2 OpenMP threads (OMP_WAIT_POLICY as in the environment), LIGGGHTS at 1 and 2 MPI
 # ranks. Each timing is the median of REPS runs, the two codes alternating within a repetition;
-# us per particle-step, wall clock of the timed loop (LIGGGHTS: its "Loop time"). The load
+# us per particle-step, wall clock of the timed loop (LIGGGHTS: its "Loop time", which leaves out
+# its setup, the list build and the forces of step 0; ours therefore after one untimed step,
+# maic_bench_dem --untimed-setup, which holds our list build and first forces). The load
 # average is printed with the table and after each repetition.
 #   BUILD=build-dir SETTLE=1000000 NTIME=20000 NDENSE=2000 N50K=500 REPS=3 compare_liggghts.sh
 # SETTLED=file reuses a settled bed (data.small_settled of an earlier run) instead of settling.
@@ -48,7 +50,7 @@ fi
 
 declare -A ALL
 ours() {  # case data ntime: one run at 1 and 2 threads
-  "$BIN" "$2" 0 "$3" 1 2 | tee -a "ours_$1.log" >&2
+  "$BIN" "$2" 0 "$3" --untimed-setup 1 2 | tee -a "ours_$1.log" >&2
   for t in 1 2; do
     ALL[ours_$1_$t]+=" $(grep "^threads=$t " "ours_$1.log" | tail -1 | sed 's/.* us_per_particle_step=\([^ ]*\).*/\1/')"
   done
@@ -89,3 +91,14 @@ for c in small dense d50k; do
 done
 echo "(us per particle-step, wall clock, median of $REPS; contacts per particle in $WORK/ours_*.log;"
 echo " load average before: $l0, after: $l1; OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset})"
+# On a machine whose second core is at times shared (a VM), one slow repetition moves a median
+# of three: every repetition, and the ratio of the fastest of each code, are printed too.
+echo
+echo "| case | ours/LIGGGHTS 1, fastest of each | ours/LIGGGHTS 2, fastest of each | every repetition (ours 1, ours 2, LIGGGHTS 1, LIGGGHTS 2) |"
+echo "|---|---|---|---|"
+minimum() { tr ' ' '\n' | grep -v '^$' | sort -g | head -1; }
+for c in small dense d50k; do
+  m1=$(python3 -c "print(f'{$(echo "${ALL[ours_${c}_1]}" | minimum)/$(echo "${ALL[lig_${c}_1]}" | minimum):.2f}')")
+  m2=$(python3 -c "print(f'{$(echo "${ALL[ours_${c}_2]}" | minimum)/$(echo "${ALL[lig_${c}_2]}" | minimum):.2f}')")
+  echo "| $c | $m1 | $m2 |${ALL[ours_${c}_1]};${ALL[ours_${c}_2]};${ALL[lig_${c}_1]};${ALL[lig_${c}_2]} |"
+done

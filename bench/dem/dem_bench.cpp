@@ -7,7 +7,11 @@
 // LIGGGHTS can start from the same bed (compare_liggghts.sh).
 // Orientations are integrated for the magnets only (Params::rotate_all = false), since LIGGGHTS'
 // nve/sphere does not track them either; --rotate-all integrates every sphere's.
-//   maic_bench_dem DATA NSETTLE NTIME [--write FILE] [--rotate-all] THREADS...
+// --untimed-setup runs one step before the timed ones, untimed: the neighbour build and the
+// first forces after the load then stay out of the time, as LIGGGHTS's and LAMMPS's "Loop
+// time" leaves out their setup (the list build and the forces of step 0, done by Verlet::setup
+// before the loop starts). The hash is then that of NTIME + 1 steps.
+//   maic_bench_dem DATA NSETTLE NTIME [--write FILE] [--rotate-all] [--untimed-setup] THREADS...
 // Output, one line per thread count:
 //   threads=T particles=N steps=S seconds=X us_per_particle_step=Y contacts_per_particle=C
 #include <chrono>
@@ -33,13 +37,14 @@ double cpu_seconds() {  // process CPU time, all threads: less sensitive to othe
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-// The command line: DATA NSETTLE NTIME [--write FILE] [--rotate-all] THREADS...
+// The command line: DATA NSETTLE NTIME [--write FILE] [--rotate-all] [--untimed-setup] THREADS...
 struct Options {
   std::string data;
   long nsettle = 0, ntime = 0;
   std::vector<int> threads;
   std::string write_to;
   bool rotate_all = false;
+  bool untimed_setup = false;
 };
 
 Options parse_options(int argc, char** argv) {
@@ -51,6 +56,8 @@ Options parse_options(int argc, char** argv) {
       o.write_to = argv[++k];
     else if (std::string(argv[k]) == "--rotate-all")
       o.rotate_all = true;
+    else if (std::string(argv[k]) == "--untimed-setup")
+      o.untimed_setup = true;
     else
       o.threads.push_back(std::stoi(argv[k]));
   }
@@ -202,12 +209,14 @@ std::optional<std::string> settle(const Params& p, const Bed& bed, const Options
 }
 
 // Times NTIME steps at `threads` from the checkpoint and prints one line, with the state's hash.
-void time_steps(const Params& p, const std::string& blob, long ntime, int threads) {
+void time_steps(const Params& p, const std::string& blob, long ntime, int threads,
+                bool untimed_setup) {
   Params q = p;
   q.threads = threads;
   System sys(q);
   std::istringstream is(blob);
   sys.load(is);
+  if (untimed_setup) sys.run(1);
   const long b0 = sys.neighbour_builds();
   const double c0 = cpu_seconds();
   const auto t0 = std::chrono::steady_clock::now();
@@ -245,6 +254,6 @@ int main(int argc, char** argv) {
   p.threads = 1;  // settle on one thread (fastest on a loaded 2-core machine)
   const std::optional<std::string> blob = settle(p, bed, o);
   if (!blob) return 2;
-  for (int th : o.threads) time_steps(p, *blob, o.ntime, th);
+  for (int th : o.threads) time_steps(p, *blob, o.ntime, th, o.untimed_setup);
   return 0;
 }

@@ -14,6 +14,10 @@
 
 #include "engine/core.hpp"
 
+#if defined(__x86_64__) || defined(__i386__)
+#include <cpuid.h>
+#endif
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -21,6 +25,28 @@
 namespace maic::md {
 
 namespace {
+
+// PREFETCHW (CPUID 0x80000001 ECX bit 8): a prefetch that asks for the line in a writable
+// state. Not in the x86-64 baseline (GCC's __builtin_prefetch(p, 1) emits it only with
+// -mprfchw), so it is asked for at run time; AMD has it since the K6, Intel since Broadwell.
+bool cpu_has_prefetchw() {
+#if defined(__x86_64__) || defined(__i386__)
+  unsigned a = 0, b = 0, c = 0, d = 0;
+  return __get_cpuid(0x80000001u, &a, &b, &c, &d) && (c & (1u << 8)) != 0;
+#else
+  return false;
+#endif
+}
+const bool kPrefetchW = cpu_has_prefetchw();
+
+// Asks for the line of p to be written soon (no effect on the values, so none on the bits).
+inline void prefetch_for_write(const double* p) {
+#if defined(__x86_64__) || defined(__i386__)
+  if (kPrefetchW) asm volatile("prefetchw %0" ::"m"(*p));
+#else
+  __builtin_prefetch(p, 1);
+#endif
+}
 
 int this_thread() {
 #ifdef _OPENMP
@@ -122,8 +148,16 @@ int Simulation::kick_drift_slots(double h, double dt, bool close_kick) {
 #pragma omp parallel num_threads(nthreads_) reduction(max : mb, mp)
   {
     const auto [s0, s1] = clusters_.owned_slots(this_thread());
-    for (int c = s0 / kClusterSize; c < s1 / kClusterSize; ++c) {
+    const int c1 = s1 / kClusterSize;
+    for (int c = s0 / kClusterSize; c < c1; ++c) {
       const std::size_t q = 12 * static_cast<std::size_t>(c);
+      // the coordinates ahead, for writing: the other thread's kernel read them (the j side of
+      // its tiles across the split), so each line needs an invalidation before our store, and
+      // asked for early these overlap instead of stalling the loop one by one
+      if (c + 8 < c1) {  // cluster c + 8's 96 bytes: two lines
+        prefetch_for_write(x + q + 96);
+        prefetch_for_write(x + q + 104);
+      }
       for (int k = 0; k < 12; ++k) {
         if (close_kick) v[q + k] += h * f[q + k];
         v[q + k] += h * f[q + k];

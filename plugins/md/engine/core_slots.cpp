@@ -13,10 +13,7 @@
 #include <algorithm>
 
 #include "engine/core.hpp"
-
-#if defined(__x86_64__) || defined(__i386__)
-#include <cpuid.h>
-#endif
+#include "engine/prefetch_write.hpp"
 
 #ifdef _OPENMP
 #include <omp.h>
@@ -25,28 +22,6 @@
 namespace maic::md {
 
 namespace {
-
-// PREFETCHW (CPUID 0x80000001 ECX bit 8): a prefetch that asks for the line in a writable
-// state. Not in the x86-64 baseline (GCC's __builtin_prefetch(p, 1) emits it only with
-// -mprfchw), so it is asked for at run time; AMD has it since the K6, Intel since Broadwell.
-bool cpu_has_prefetchw() {
-#if defined(__x86_64__) || defined(__i386__)
-  unsigned a = 0, b = 0, c = 0, d = 0;
-  return __get_cpuid(0x80000001u, &a, &b, &c, &d) && (c & (1u << 8)) != 0;
-#else
-  return false;
-#endif
-}
-const bool kPrefetchW = cpu_has_prefetchw();
-
-// Asks for the line of p to be written soon (no effect on the values, so none on the bits).
-inline void prefetch_for_write(const double* p) {
-#if defined(__x86_64__) || defined(__i386__)
-  if (kPrefetchW) asm volatile("prefetchw %0" ::"m"(*p));
-#else
-  __builtin_prefetch(p, 1);
-#endif
-}
 
 int this_thread() {
 #ifdef _OPENMP

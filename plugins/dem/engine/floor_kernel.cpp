@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "engine/contact_touch.hpp"
 #include "engine/cube_root.hpp"
 #include "engine/particle_lanes.hpp"
 
@@ -175,16 +176,9 @@ constexpr int kFloor = 4;  // wall z- (system_walls.hpp's numbering)
     h.fn_prev = fnp[l];
     h.tstar = tstar[l];
     h.dir = dir[l] > 0.0 ? 1 : -1;
-    if (a.log) {
-      ContactLog& lg = a.log[slot];
-      lg.max_fn = std::max(lg.max_fn, fn[l]);
-      lg.max_overlap = std::max(lg.max_overlap, alpha[l]);
-      if (fn[l] != 0.0) lg.t_force_end = a.t_force_end;
-      if (sqrt_exceeds(ft2[l], lg.max_ft)) lg.max_ft = std::sqrt(ft2[l]);
-    }
-    const double mufn = friction[l] * fn[l];
-    if (mufn > 0.0 && sqrt_exceeds(ft2[l], ratio * mufn))
-      ratio = std::max(ratio, std::sqrt(ft2[l]) / mufn);
+    // (the law computed no root: ftn = -1, as its ContactResult's)
+    if (a.log) record_step(a.log[slot], fn[l], alpha[l], a.t_force_end, -1.0, ft2[l]);
+    raise_friction_ratio(ratio, friction[l], fn[l], -1.0, ft2[l]);
     a.pair_force.x[i] = f.x[l];
     a.pair_force.y[i] = f.y[l];
     a.pair_force.z[i] = f.z[l];

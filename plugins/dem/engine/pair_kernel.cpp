@@ -14,6 +14,7 @@
 #include <cstddef>
 #include <utility>
 
+#include "engine/contact_touch.hpp"
 #include "engine/particle_lanes.hpp"
 
 namespace maic::dem::detail {
@@ -152,11 +153,6 @@ template <class V>
   return r;
 }
 
-// ft_exceeds (contact_base.hpp) of one lane
-[[gnu::always_inline]] inline bool exceeds(double ftn, double ft2, double a) {
-  return ftn >= 0.0 ? ftn > a : sqrt_exceeds(ft2, a);
-}
-
 // Block of entries ks[0 .. W - 1], written at out (inlined into every copy of pair_contacts).
 template <class V>
 [[gnu::always_inline]] inline void pair_block(const PairContacts& a, const int* ks, int out,
@@ -212,17 +208,8 @@ template <class V>
     }
     h.t = Eigen::Vector3d(c.shear.x[l], c.shear.y[l], c.shear.z[l]);
     h.fn_prev = fnp[l];
-    const double fn = c.fn[l], ft2 = c.ft2[l], ftn = c.ftn[l];
-    if (a.log) {
-      ContactLog& lg = a.log[k];
-      lg.max_fn = std::max(lg.max_fn, fn);
-      lg.max_overlap = std::max(lg.max_overlap, alpha[l]);
-      if (fn != 0.0) lg.t_force_end = a.t + a.dt;
-      if (exceeds(ftn, ft2, lg.max_ft)) lg.max_ft = ftn >= 0.0 ? ftn : std::sqrt(ft2);
-    }
-    const double mufn = p.mu[l] * fn;
-    if (mufn > 0.0 && exceeds(ftn, ft2, ratio * mufn))
-      ratio = std::max(ratio, (ftn >= 0.0 ? ftn : std::sqrt(ft2)) / mufn);
+    if (a.log) record_step(a.log[k], c.fn[l], alpha[l], a.t + a.dt, c.ftn[l], c.ft2[l]);
+    raise_friction_ratio(ratio, p.mu[l], c.fn[l], c.ftn[l], c.ft2[l]);
   }
 }
 

@@ -189,6 +189,31 @@ Params magnets_and_hosts() {
   return p;
 }
 
+// The alternating solenoid of the kernel checks: a field with a gradient on the magnets.
+void with_solenoid(Params& p) {
+  p.field.mode = FieldMode::Solenoid;
+  p.field.turns_per_m = 5600.0;
+  p.field.current = 5.0;
+  p.field.frequency = 60.0;
+}
+
+// Two runs that must agree bit for bit: every particle's state and last forces, and (whole)
+// the checkpoint, so the contact histories and open records, and the largest friction ratio.
+void expect_same_bits(const System& a, const System& b) {
+  for (int i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a.position(i), b.position(i)) << i;
+    EXPECT_EQ(a.velocity(i), b.velocity(i)) << i;
+    EXPECT_EQ(a.omega(i), b.omega(i)) << i;
+    EXPECT_EQ(a.force(i), b.force(i)) << i;
+    EXPECT_EQ(a.torque(i), b.torque(i)) << i;
+  }
+  std::ostringstream sa, sb;
+  a.save(sa);
+  b.save(sb);
+  EXPECT_TRUE(sa.str() == sb.str());
+  EXPECT_EQ(a.max_friction_ratio(), b.max_friction_ratio());
+}
+
 }  // namespace
 
 TEST(DemKernels, SkinDoesNotChangeTheTrajectory) {
@@ -257,10 +282,7 @@ TEST(DemKernels, VectorisedParticleLoopEqualsScalarPath) {
   for (bool rotate_all : {true, false}) {
     auto make = [&]() {
       Params p = magnets_and_hosts();
-      p.field.mode = FieldMode::Solenoid;
-      p.field.turns_per_m = 5600.0;
-      p.field.current = 5.0;
-      p.field.frequency = 60.0;
+      with_solenoid(p);
       p.rotate_all = rotate_all;
       System s(p);
       s.insert_random({10, 403}, 4);  // 413: blocks of four and a remainder
@@ -301,10 +323,7 @@ TEST(DemKernels, FloorKernelEqualsScalarWalls) {
     p.model = NormalModel::WaltonBraun;
     p.hamaker = 0.0;  // the kernel's case: no vdW
     p.collision_log = true;
-    p.field.mode = FieldMode::Solenoid;
-    p.field.turns_per_m = 5600.0;
-    p.field.current = 5.0;
-    p.field.frequency = 60.0;
+    with_solenoid(p);
     System s(p);
     std::vector<ParticleInit> init;
     for (int k = 0; k < 4; ++k)
@@ -331,18 +350,7 @@ TEST(DemKernels, FloorKernelEqualsScalarWalls) {
   for (int k = 0; k < 1500; ++k) steps.run(1);
   ASSERT_GT(one.collisions().size(), 20u);
   ASSERT_EQ(one.collisions().size(), steps.collisions().size());
-  for (int i = 0; i < one.size(); ++i) {
-    EXPECT_EQ(one.position(i), steps.position(i)) << i;
-    EXPECT_EQ(one.velocity(i), steps.velocity(i)) << i;
-    EXPECT_EQ(one.omega(i), steps.omega(i)) << i;
-    EXPECT_EQ(one.force(i), steps.force(i)) << i;
-    EXPECT_EQ(one.torque(i), steps.torque(i)) << i;
-  }
-  std::ostringstream a, b;
-  one.save(a);
-  steps.save(b);
-  EXPECT_TRUE(a.str() == b.str());  // histories and open records too
-  EXPECT_EQ(one.max_friction_ratio(), steps.max_friction_ratio());
+  expect_same_bits(one, steps);
 }
 
 TEST(DemKernels, PairKernelEqualsScalarPairs) {
@@ -361,10 +369,7 @@ TEST(DemKernels, PairKernelEqualsScalarPairs) {
       p.species[1].material.friction = 0.3;
       p.wall.youngs = 1e7;
       p.dt = 1e-6;
-      p.field.mode = FieldMode::Solenoid;
-      p.field.turns_per_m = 5600.0;
-      p.field.current = 5.0;
-      p.field.frequency = 60.0;
+      with_solenoid(p);
       p.threads = threads;
       p.scalar_pairs = scalar;
       if (dense) {  // hosts alone, packed: the pruned lists of the kernel, re-pruned as they move
@@ -405,18 +410,7 @@ TEST(DemKernels, PairKernelEqualsScalarPairs) {
         EXPECT_EQ(a.max_overlap, b.max_overlap);
         EXPECT_EQ(a.duration, b.duration);
       }
-      for (int i = 0; i < lanes.size(); ++i) {
-        EXPECT_EQ(lanes.position(i), scalar.position(i)) << i;
-        EXPECT_EQ(lanes.velocity(i), scalar.velocity(i)) << i;
-        EXPECT_EQ(lanes.omega(i), scalar.omega(i)) << i;
-        EXPECT_EQ(lanes.force(i), scalar.force(i)) << i;
-        EXPECT_EQ(lanes.torque(i), scalar.torque(i)) << i;
-      }
-      std::ostringstream a, b;
-      lanes.save(a);
-      scalar.save(b);
-      EXPECT_TRUE(a.str() == b.str());  // histories and open records too
-      EXPECT_EQ(lanes.max_friction_ratio(), scalar.max_friction_ratio());
+      expect_same_bits(lanes, scalar);
       EXPECT_GT(lanes.max_friction_ratio(), 0.99);  // some contacts slid
     }
   }

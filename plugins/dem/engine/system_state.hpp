@@ -197,12 +197,13 @@ struct PairChunk {
 };
 
 // The pair kernel's pruned lists (System::own_pairs_lanes), in the manner of GROMACS's dynamic
-// pruning (Páll & Hess, Comput. Phys. Commun. 184 (2013) 2641): per thread, its own pairs of the
-// neighbour list that are within reach plus a buffer, those with an open contact, and its cross
-// pairs. Valid while no particle has moved kRedo buffers since the prune: a pair left out was at
-// least reach + buffer apart and had no contact, so it cannot have come within reach (kRedo <
-// 1/2 leaves room for the rounding of the distances). Derived, never checkpointed: made again
-// after every neighbour build, thread split and run start.
+// pruning (since GROMACS 2018: an outer list and an inner one within rlistInner, re-pruned at an
+// interval; src/gromacs/nbnxm/pairlistparams.h; ours re-prunes on a displacement instead): per
+// thread, its own pairs of the neighbour list that are within reach plus a buffer, those with an
+// open contact, and its cross pairs. Valid while no particle has moved kRedo buffers since the
+// prune: a pair left out was at least reach + buffer apart and had no contact, so it cannot have
+// come within reach (kRedo < 1/2 leaves room for the rounding of the distances). Derived, never
+// checkpointed: made again after every neighbour build, thread split and run start.
 struct PrunedPairs {
   static constexpr double kRedo = 0.45;
   long generation = 0;  // bumped when the lists must be made again

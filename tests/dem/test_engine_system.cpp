@@ -139,6 +139,27 @@ TEST(DemSystem, OneAndTwoThreadsBitwiseIdentical) {
   }
 }
 
+TEST(DemSystem, ThreadSplitMadeAgainAtEveryStepKeepsTheBits) {
+  // the split among the threads follows their measured times (Params::balance_*) and so differs
+  // from run to run; it must only decide who computes what. A tolerance below zero splits again
+  // at every step of the interval: the state stays that of one thread.
+  for (NormalModel m : {NormalModel::WaltonBraun, NormalModel::HertzMindlin}) {
+    Params p2 = mixture(m, 2);
+    p2.balance_interval = 1;
+    p2.balance_tolerance = -1.0;
+    System a(mixture(m, 1)), b(p2), c(mixture(m, 2));
+    for (System* s : {&a, &b, &c}) {
+      s->insert_random({10, 600}, 9);
+      kick(*s);
+      s->run(1500);
+    }
+    EXPECT_TRUE(same_state(a, b));
+    EXPECT_GT(b.thread_splits(), 1400);  // nearly every step (not those of a neighbour build)
+    EXPECT_LT(c.thread_splits(), 200);   // builds, and splits where the times were unbalanced
+    EXPECT_GT(a.collisions().size(), 0u);
+  }
+}
+
 TEST(DemSystem, CheckpointRestartIsBitwiseIdentical) {
   for (NormalModel m : {NormalModel::WaltonBraun, NormalModel::HertzMindlin}) {
     const Params p = mixture(m, m == NormalModel::WaltonBraun ? 1 : 2);

@@ -123,6 +123,12 @@ struct Params {
   double dt_safety = 20.0;  // dt <= t_c / dt_safety for the stiffest pair
   double skin = 1e-4;       // neighbour-list skin [m]
   int threads = 0;          // OpenMP threads (0: runtime default)
+  // With two threads or more: every balance_interval steps (0: never) the thread split is made
+  // again when a thread's measured time exceeds the mean by more than balance_tolerance (a
+  // fraction; < 0: at every check, for the tests). The split decides who computes what, never
+  // the order of a sum, so neither changes a result.
+  int balance_interval = 50;
+  double balance_tolerance = 0.04;
   bool collision_log = true;
   // Integrate the orientation of every sphere (true) or only of the magnets (false). A sphere's
   // orientation does not enter its dynamics (isotropic inertia, no dipole); LIGGGHTS' and

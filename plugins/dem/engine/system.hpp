@@ -106,6 +106,9 @@ class System {
   // times the pair kernel's lists were pruned (system_state.hpp's PrunedPairs; 0 for a dilute
   // list, Walton–Braun, or Params::scalar_pairs)
   long pair_prunes() const { return pair_prunes_; }
+  // Splits of the particles among the threads (at every neighbour build, and where the measured
+  // times were unbalanced: Params::balance_interval)
+  long thread_splits() const { return thread_splits_; }
   std::size_t neighbour_pairs() const { return pairs_.i.size(); }
 
   // --- collision log ---
@@ -182,11 +185,13 @@ class System {
   int scan_chunk(detail::PairChunk& ch, const int* list, int p, int pend, int i1) const;
   void sum_chunk(detail::PairChunk& ch, const detail::PairContacts& views, long stepno, double t,
                  std::vector<EndedContact>& ended, double& ratio, const detail::CrossPair*& cross);
+  template <bool kTouch>
   void add_cross_pair(detail::PairSums::View& sums, const detail::CrossPair& c);
   void partition_pairs(int nth);
-  void estimate_costs();                  // schedule_.cost from the last step's contacts
-  void correct_costs_by_timing(int nth);  // ... scaled by each thread's measured time
-  void assign_cross_pairs(int nth);       // cross pairs and their slots for the new ranges
+  void estimate_costs();             // schedule_.cost from the last step's contacts
+  void update_slowness(int nth);     // schedule_.slowness from the times since the split
+  bool split_unbalanced() const;     // a thread's time exceeds the mean (Params::balance_*)
+  void assign_cross_pairs(int nth);  // cross pairs and their slots for the new ranges
 
   // --- walls (system_walls.hpp, per normal model M) ---
   bool near_walls(const StepConstants& c, int i) const;  // in contact with or in reach of a wall
@@ -255,6 +260,7 @@ class System {
   std::vector<CollisionRecord> collisions_;  // the collision log
   long neighbour_builds_ = 0;
   long pair_prunes_ = 0;
+  long thread_splits_ = 0;
   double max_friction_ratio_ = 0.0;
 
   // machinery of the step (not state: rebuilt as needed)

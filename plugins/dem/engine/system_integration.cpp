@@ -369,7 +369,9 @@ void System::force_phase(const StepConstants& c, long stepno, double t, bool kic
                                         ? field_.B(Eigen::Vector3d::Zero(), t)
                                         : Eigen::Vector3d::Zero();
   std::vector<EndedContact>& ended = scratch_.ended[tid];
-  double& ratio = scratch_.friction_ratio[tid];
+  // a local copy, stored once at the end: the threads' values share a cache line, and the pair
+  // kernel raises it at every chunk
+  double ratio = scratch_.friction_ratio[tid];
   pair_forces<M>(stepno, t, ended, ratio, tid);
   // No barrier: the thread goes on with its own particles, whose pair sums are complete
   // (their cross terms were added after the barrier in pair_forces, and no other thread adds
@@ -396,7 +398,9 @@ void System::force_phase(const StepConstants& c, long stepno, double t, bool kic
       if (fuse) drift(c, i, tid);
     }
   }
+  scratch_.friction_ratio[tid] = ratio;
   scratch_.busy[tid].busy += detail::now_seconds() - scratch_.busy[tid].start;
+  ++scratch_.busy[tid].steps;
   barrier_.wait();
 }
 
@@ -441,6 +445,10 @@ void System::step_loop(const StepConstants& c, long nsteps, bool init, int team,
         build_neighbours();
         partition_pairs(team);
       }
+    } else if (team > 1 && params_.balance_interval > 0 && stepno % params_.balance_interval == 0) {
+      // every thread takes this branch at the same step; the times are read in the single
+#pragma omp single
+      if (split_unbalanced()) partition_pairs(team);
     }
     const bool last = s + 1 == nsteps;
     force_phase<M>(c, stepno, t, true, !last, tid);

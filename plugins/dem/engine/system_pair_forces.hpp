@@ -31,21 +31,26 @@ namespace maic::dem {
   return pair_near(k) || pairs_.open[k];
 }
 
-// A pair's force fo on i and n x F_t (to) into the pair sums: i receives fo, j -fo.
+// A pair's force fo on i and n x F_t (to) into the pair sums: i receives fo, j -fo. kTouch:
+// whether the sums may be untouched (own_pairs); own_pairs_lanes has touched its whole range.
+template <bool kTouch = true>
 [[gnu::always_inline]] inline void add_pair(detail::PairSums::View& s, int i, int j,
                                             const Eigen::Vector3d& fo, const Eigen::Vector3d& to) {
-  s.touch(i);
-  s.touch(j);
+  if constexpr (kTouch) {
+    s.touch(i);
+    s.touch(j);
+  }
   s.add(i, fo, to);
   s.add_reaction(j, fo, to);
 }
 
 // A cross pair's term for its first particle (its slot written before pair_forces' barrier).
+template <bool kTouch>
 inline void System::add_cross_pair(detail::PairSums::View& s, const detail::CrossPair& c) {
   const int x = c.slot;
   if (!schedule_.cross_on[x]) return;
   const int i = pairs_.i[c.k];
-  s.touch(i);
+  if constexpr (kTouch) s.touch(i);
   s.add(i, schedule_.cross_force[x], schedule_.cross_tangential[x]);
 }
 
@@ -124,11 +129,14 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
   scratch_.busy[tid].start = detail::now_seconds();
   const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
   // a particle's sums start at zero: "untouched" stands for that (most particles of a dilute
-  // system have no acting pair, and their sums are then not written and read at every step)
+  // system have no acting pair, and their sums are then not written and read at every step).
+  // The lanes path writes every sum here instead: a dense bed touches nearly all, and the test
+  // and zeroing at each pair cost more than these stores (an untouched sum reads as the +0.0
+  // written here, so the bits are the same).
   std::uint8_t* touched = pair_sums_.touched.data();
   for (int j = i0; j < i1; ++j) {
     Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
-    bool on = false;
+    bool on = lanes;
     for (int x = sched.cross_begin[j]; x < sched.cross_begin[j + 1]; ++x)
       if (sched.cross_on[x]) {
         F -= sched.cross_force[x];
@@ -163,7 +171,7 @@ void System::own_pairs(long stepno, double t, std::vector<EndedContact>& ended, 
   for (int k = pairs_.own_begin[i0]; k < pairs_.own_begin[i1]; ++k) {
     const int i = pairs_.i[k], j = pairs_.j[k];
     if (j >= i1) {  // cross: evaluated before the barrier
-      add_cross_pair(sums, *cross++);
+      add_cross_pair<true>(sums, *cross++);
       continue;
     }
     if (pair_in_reach(k)) {
@@ -269,7 +277,7 @@ inline void System::sum_chunk(detail::PairChunk& ch, const detail::PairContacts&
   for (int x = 0; x < ch.m; ++x) {
     const int e = ch.order[x];
     if (e < 0) {
-      add_cross_pair(sums, *cross++);
+      add_cross_pair<false>(sums, *cross++);
       continue;
     }
     const int q = ch.pairs[e];
@@ -279,7 +287,7 @@ inline void System::sum_chunk(detail::PairChunk& ch, const detail::PairContacts&
       fo = ch.force[e];
       to = ch.tangential[e];
     }
-    add_pair(sums, pi[q], pj[q], fo, to);
+    add_pair<false>(sums, pi[q], pj[q], fo, to);
   }
 }
 

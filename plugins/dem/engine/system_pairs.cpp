@@ -1,6 +1,6 @@
 // The split of a System's pair forces among the threads: the partition of the particles into
-// thread ranges (balanced by an estimated cost corrected by measured times) with the cross pairs
-// that span two ranges. The pair loop that follows this split is system_pair_forces.hpp.
+// thread ranges (balanced by an estimated cost and each thread's measured slowness) with the cross
+// pairs that span two ranges. The pair loop that follows this split is system_pair_forces.hpp.
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -10,26 +10,35 @@
 
 namespace maic::dem {
 
-// Thread ranges with about equal estimated cost, and the cross pairs (see pair_forces).
+// Thread ranges whose estimated cost is shared in inverse proportion to each thread's measured
+// slowness, and the cross pairs (see pair_forces).
 void System::partition_pairs(int nth) {
   const int n = size();
   const auto nt = static_cast<std::size_t>(nth);
   detail::PairSchedule& sched = schedule_;
   estimate_costs();
-  correct_costs_by_timing(nth);
+  update_slowness(nth);
   const std::vector<double>& cost = sched.cost;
+  const std::vector<double>& slow = sched.slowness;
+  double speed = 0.0;  // the threads' summed speeds, 1 / slowness
+  for (std::size_t t = 0; t < nt; ++t) speed += 1.0 / slow[t];
   sched.range_begin.assign(nt + 1, n);
   sched.range_begin[0] = 0;
+  double share = 0.0;
   for (int t = 1, i = 0; t < nth; ++t) {
-    const double goal = cost[n] * t / nth;
+    share += 1.0 / slow[static_cast<std::size_t>(t - 1)];
+    const double goal = cost[n] * share / speed;
     while (i < n && cost[i] < goal) ++i;
     sched.range_begin[t] = i;
   }
-  sched.previous_range_begin = sched.range_begin;
+  sched.range_cost.resize(nt);
+  for (std::size_t t = 0; t < nt; ++t)
+    sched.range_cost[t] = cost[sched.range_begin[t + 1]] - cost[sched.range_begin[t]];
   if (scratch_.busy.size() < nt) scratch_.busy.resize(nt);
-  for (auto& b : scratch_.busy) b.busy = 0.0;
+  for (auto& b : scratch_.busy) b.busy = 0.0, b.steps = 0;
   assign_cross_pairs(nth);
   sched.threads = nth;
+  ++thread_splits_;
   ++pruned_.generation;  // the pruned lists follow the ranges (and the list)
   pruned_.on = pairs_.i.size() >= 2 * static_cast<std::size_t>(n);
 }
@@ -52,33 +61,49 @@ void System::estimate_costs() {
   }
 }
 
-// Corrects the estimate by the time each thread spent on its range since the last partition
-// (pair sums and particle loop; the waits excluded). The partition only decides who computes
-// what, never the order of any sum, so timing-based balancing keeps the results identical.
-void System::correct_costs_by_timing(int nth) {
-  const int n = size();
+// Each thread's time per unit of estimated cost since the last split (pair sums and particle
+// loop; the waits excluded), relative to the mean, folded into its slowness: damped (the
+// geometric mean of the old value and the new one, each measurement clamped to [1/2, 2]), as
+// one interval's timing may include a preemption. Reset to 1 for a new thread count. The split
+// only decides who computes what, never the order of any sum, so timing-based balancing keeps
+// the results identical.
+void System::update_slowness(int nth) {
   const auto nt = static_cast<std::size_t>(nth);
-  const std::vector<int>& old = schedule_.previous_range_begin;
-  if (!(old.size() == nt + 1 && old[nt] == n && nth > 1)) return;
-  std::vector<double>& cost = schedule_.cost;
-  const std::vector<detail::ThreadBusy>& busy = scratch_.busy;
-  std::vector<double> f(nt, 1.0);
-  double tb = 0.0, tc = 0.0;
-  for (std::size_t t = 0; t < nt; ++t) {
-    tb += busy[t].busy;
-    tc += cost[old[t + 1]] - cost[old[t]];
+  detail::PairSchedule& sched = schedule_;
+  std::vector<double>& slow = sched.slowness;
+  if (slow.size() != nt || sched.threads != nth || sched.range_cost.size() != nt) {
+    slow.assign(nt, 1.0);
+    return;
   }
-  if (tb > 0.0 && tc > 0.0)
-    for (std::size_t t = 0; t < nt; ++t) {
-      const double ct = cost[old[t + 1]] - cost[old[t]];
-      if (ct > 0.0 && busy[t].busy > 0.0)
-        // damped (square root): one interval's timing may include a preemption
-        f[t] = std::clamp(std::sqrt((busy[t].busy / tb) / (ct / tc)), 0.5, 2.0);
-    }
-  std::vector<double> c(cost);
-  for (std::size_t t = 0; t < nt; ++t)
-    for (int i = old[t]; i < old[t + 1]; ++i) c[i + 1] = c[i] + f[t] * (cost[i + 1] - cost[i]);
-  cost.swap(c);
+  const std::vector<detail::ThreadBusy>& busy = scratch_.busy;
+  std::vector<double> q(nt, 0.0);
+  double mean = 0.0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    if (!(busy[t].busy > 0.0 && sched.range_cost[t] > 0.0)) return;  // nothing measured
+    q[t] = busy[t].busy / sched.range_cost[t];
+    mean += q[t] / static_cast<double>(nt);
+  }
+  double norm = 0.0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    slow[t] = std::sqrt(slow[t] * std::clamp(q[t] / mean, 0.5, 2.0));
+    norm += slow[t] / static_cast<double>(nt);
+  }
+  for (double& s : slow) s /= norm;
+}
+
+// Whether a thread's time since the split exceeds the mean by more than
+// Params::balance_tolerance, over at least balance_interval steps.
+bool System::split_unbalanced() const {
+  const auto nt = static_cast<std::size_t>(schedule_.threads);
+  if (nt < 2 || scratch_.busy.size() < nt) return false;
+  double mean = 0.0, most = 0.0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const detail::ThreadBusy& b = scratch_.busy[t];
+    if (b.steps < params_.balance_interval) return false;
+    mean += b.busy / static_cast<double>(nt);
+    most = std::max(most, b.busy);
+  }
+  return most > (1.0 + params_.balance_tolerance) * mean;
 }
 
 // The pairs whose j lies beyond their thread's range, and their slots: each particle's slots

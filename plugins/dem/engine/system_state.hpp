@@ -160,7 +160,11 @@ struct PairSchedule {
   int threads = 0;  // thread count the split was made for (0: stale)
   // thread t owns the particles [range_begin[t], range_begin[t + 1]) and their own pairs
   std::vector<int> range_begin;
-  std::vector<int> previous_range_begin;            // the split before, for the timing correction
+  // per thread: the estimated cost of its range at the split (estimate_costs' units)
+  std::vector<double> range_cost;
+  // per thread: its measured time per unit of estimated cost, relative (mean 1), carried from
+  // split to split (a slower core, or a range the estimate undervalues, gets less)
+  std::vector<double> slowness;
   std::vector<std::vector<CrossPair>> cross_pairs;  // per thread, k ascending
   // particle j's cross-pair slots: [cross_begin[j], cross_begin[j + 1]), ordered by pair
   std::vector<int> cross_begin;
@@ -181,8 +185,12 @@ struct EndedContact {
 // A thread's next own pairs for pair_kernel.hpp (System::own_pairs_lanes): those in reach, and
 // the order in which their results and the cross pairs' are summed. Two per thread: one is
 // evaluated while the next one's histories arrive.
-struct PairChunk {
+// Written at every chunk, so one thread's chunks share no cache line with another's: the struct
+// is aligned, and each array has a cache line unused at its end (the heap places the two
+// threads' arrays side by side).
+struct alignas(64) PairChunk {
   static constexpr int kSize = 64;  // entries: their histories stay in the L1 cache
+  static constexpr int kPad = 64;   // bytes never written after each array
   int n = 0, m = 0;                 // entries in pairs, in order
   std::vector<int> pairs;           // the pairs in reach, k ascending
   // in k order, per pair that acts: its entry in `pairs`, or -1 for the thread's next cross pair
@@ -190,9 +198,10 @@ struct PairChunk {
   Soa3 force, tangential;            // per entry of `pairs`: pair_force's fo, to
   std::vector<std::uint8_t> scalar;  // per entry: 1 if pair_force computes it
 
-  PairChunk() : pairs(kSize), order(kSize), scalar(kSize) {
-    force.resize(kSize);
-    tangential.resize(kSize);
+  PairChunk()
+      : pairs(kSize + kPad / sizeof(int)), order(kSize + kPad / sizeof(int)), scalar(kSize + kPad) {
+    force.resize(kSize + kPad / sizeof(double));
+    tangential.resize(kSize + kPad / sizeof(double));
   }
 };
 
@@ -225,6 +234,7 @@ struct PrunedPairs {
 struct alignas(64) ThreadBusy {
   double start = 0.0;  // when the current step's work began
   double busy = 0.0;   // summed since the last split
+  long steps = 0;      // steps summed in busy
 };
 
 // Per thread results of one run, written by that thread and read by all after a barrier (the

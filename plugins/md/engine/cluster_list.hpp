@@ -149,14 +149,16 @@ class ClusterList {
   // Ranges [r[t], r[t + 1]) of the entries of about equal cost (cluster_tiles.cpp).
   static void split_by_cost(const std::vector<ClusterEntry>& entries, std::size_t tiles,
                             int nranges, std::vector<int>& r);
-  struct TileScratch {  // one thread's part of a list
+  // one thread's part of a list; a cache line each: the vectors' ends move at every entry, and
+  // two threads' parts side by side shared a line (false sharing)
+  struct alignas(64) TileScratch {
     std::vector<ClusterEntry> entries;
     std::vector<int> jc;
   };
   // part_ cleared for n parts, their capacity kept (no allocation at each prune).
   std::vector<TileScratch>& scratch(int n);
   static void join(const std::vector<TileScratch>& part, std::vector<ClusterEntry>& entries,
-                   std::vector<int>& jc);
+                   std::vector<int>& jc, int nthreads);
 
   int nclusters_ = 0;
   std::vector<int> perm_;

@@ -105,9 +105,12 @@ int ClusterList::find_column(std::uint64_t key) const {
   return it != columns_.end() && it->key == key ? static_cast<int>(it - columns_.begin()) : -1;
 }
 
-// Each thread searches a contiguous range of i-clusters into its own scratch; the ranges are
-// joined in order, so the list does not depend on the thread count.
+// The i-clusters in contiguous parts, each searched into a scratch of its own and joined in
+// order, so the list does not depend on the thread count. With threads, kPartsPerThread parts
+// each, taken dynamically: the search's cost per cluster varies (a surface cluster has fewer
+// tiles; on the 2 x 1004 deck equal halves left one thread waiting for a third of the search).
 void ClusterList::find_tiles(const Grid& g, double rlist, int nthreads) {
+  constexpr int kPartsPerThread = 8;
   if (g.periodic) {
     dense_col_.assign(static_cast<std::size_t>(g.m) * g.m, -1);
     for (std::size_t c = 0; c < columns_.size(); ++c)
@@ -115,14 +118,15 @@ void ClusterList::find_tiles(const Grid& g, double rlist, int nthreads) {
   }
   const int nranges = std::max(1, nthreads);
   nthreads = std::max(1, std::min(nthreads, nclusters_));
-  std::vector<TileScratch>& part = scratch(nthreads);
-#pragma omp parallel for num_threads(nthreads) schedule(static, 1)
-  for (int t = 0; t < nthreads; ++t) {
-    const int c0 = static_cast<int>(static_cast<long>(nclusters_) * t / nthreads);
-    const int c1 = static_cast<int>(static_cast<long>(nclusters_) * (t + 1) / nthreads);
-    for (int ci = c0; ci < c1; ++ci) find_tiles_of(ci, g, rlist, part[t].entries, part[t].jc);
+  const int np = nthreads == 1 ? 1 : std::min(nclusters_, kPartsPerThread * nthreads);
+  std::vector<TileScratch>& part = scratch(np);
+#pragma omp parallel for num_threads(nthreads) schedule(dynamic, 1)
+  for (int p = 0; p < np; ++p) {
+    const int c0 = static_cast<int>(static_cast<long>(nclusters_) * p / np);
+    const int c1 = static_cast<int>(static_cast<long>(nclusters_) * (p + 1) / np);
+    for (int ci = c0; ci < c1; ++ci) find_tiles_of(ci, g, rlist, part[p].entries, part[p].jc);
   }
-  join(part, outer_entries_, outer_jc_);
+  join(part, outer_entries_, outer_jc_, nthreads);
   split_by_cost(outer_entries_, outer_jc_.size(), nranges, outer_ranges_);
 }
 
@@ -135,10 +139,10 @@ std::vector<ClusterList::TileScratch>& ClusterList::scratch(int n) {
   return part_;
 }
 
-// The parts' entries and j-clusters one after the other, in part order; each part copied by a
-// thread of its own (a serial copy was a tenth of a two-thread prune).
+// The parts' entries and j-clusters one after the other, in part order; the parts copied by
+// nthreads threads (a serial copy was a tenth of a two-thread prune).
 void ClusterList::join(const std::vector<TileScratch>& part, std::vector<ClusterEntry>& entries,
-                       std::vector<int>& jc) {
+                       std::vector<int>& jc, int nthreads) {
   const int np = static_cast<int>(part.size());
   std::vector<std::size_t> eo(np + 1, 0), jo(np + 1, 0);
   for (int p = 0; p < np; ++p) {
@@ -147,7 +151,7 @@ void ClusterList::join(const std::vector<TileScratch>& part, std::vector<Cluster
   }
   entries.resize(eo[np]);
   jc.resize(jo[np]);
-#pragma omp parallel for num_threads(np) schedule(static, 1)
+#pragma omp parallel for num_threads(std::max(1, std::min(nthreads, np))) schedule(static)
   for (int p = 0; p < np; ++p) {
     const int off = static_cast<int>(jo[p]);
     ClusterEntry* out = entries.data() + eo[p];
@@ -184,7 +188,7 @@ void ClusterList::prune(double rlist_in, int nthreads) {
       if (en.j1 > en.j0) out.entries.push_back(en);
     }
   }
-  join(part, entries_, jc_);
+  join(part, entries_, jc_, nranges);
   split_by_cost(entries_, jc_.size(), nranges, ranges_);
   mark_touched(nranges);
 }

@@ -101,7 +101,7 @@ double Simulation::outer_skin() const {
 }
 
 // Verlet's rule (header comment) for the search's skin (the atom kernel; the cluster paths
-// have kick_drift_slots, which also applies it to the pruned list's skin): 2 = search again,
+// have kick_drift_part, which also applies it to the pruned list's skin): 2 = search again,
 // 0 = keep. Fused with the first half kick and the drift of velocity Verlet (header comment):
 // one pass over the atoms and one parallel region a step instead of two; close_kick adds the
 // previous step's closing half kick first (run()). Each element sees the operations of the
@@ -309,11 +309,16 @@ void Simulation::step(double dt) {
 // One step up to its forces: kick, drift, list update, forces (the closing half kick is left to
 // the caller: step(), or run() fused with the next step's first one).
 void Simulation::advance(double dt, bool close_kick) {
-  const int update =
-      in_slots_ ? kick_drift_slots(0.5 * dt, dt, close_kick) : kick_drift(0.5 * dt, dt, close_kick);
-  if (update == 2) rebuild_list();
-  if (update == 1) prune_list();
-  compute_forces();
+  if (in_slots_) {  // the forces computed with the kick unless the list needs an update
+    const int update = kick_drift_forces_slots(0.5 * dt, dt, close_kick);
+    if (update == 2) rebuild_list();
+    if (update == 1) prune_list();
+    if (update != 0) compute_forces();
+  } else {
+    const int update = kick_drift(0.5 * dt, dt, close_kick);
+    if (update == 2) rebuild_list();
+    compute_forces();
+  }
   ++steps_;
 }
 

@@ -194,6 +194,9 @@ class Simulation {
   template <bool Periodic, bool Cross>
   void force_kernel();
   void cluster_pass(bool energy, bool store_forces, const double* gather_pos = nullptr) const;
+  ClusterKernel prepare_pass(bool energy) const;
+  void cluster_pass_part(int t, ClusterKernel kern, bool store_forces,
+                         const double* gather_pos) const;
   const EnergyTerms& terms() const;
   // Cluster paths (core_slots.cpp): inside run() and step() the state lives in the clusters'
   // slot order, packed as the coordinates, and each thread moves, gathers and reduces only the
@@ -202,7 +205,8 @@ class Simulation {
   void enter_slots();
   void leave_slots() const;
   void reset_slot_state();
-  int kick_drift_slots(double h, double dt, bool close_kick);
+  void kick_drift_part(int t, double h, double dt, bool close_kick, double& mb, double& mp);
+  int kick_drift_forces_slots(double h, double dt, bool close_kick);
   void closing_kick_slots(double h);
 
   MDParams p_;
@@ -224,7 +228,11 @@ class Simulation {
   // list's packed coordinates.
   mutable AlignedDoubles vq_, fq_;
   AlignedDoubles xbq_, xpq_;
-  bool in_slots_ = false;  // inside run()/step(): the slot arrays hold the state
+  bool in_slots_ = false;     // inside run()/step(): the slot arrays hold the state
+  struct alignas(64) Moved {  // a thread's largest squared displacements [sigma^2], a line each
+    double b = 0.0, p = 0.0;  // since the search, since the prune
+  };
+  std::vector<Moved> moved_;
   long builds_ = 0, prunes_ = 0, steps_ = 0;
   bool list_valid_ = false;
 };

@@ -110,48 +110,71 @@ void Simulation::leave_slots() const {
   });
 }
 
-// kick_drift (core.cpp) on the packed arrays: the same operations on each element, the same
-// squared displacements (summed over x, y, z in that order), their maximum exact in any order.
-int Simulation::kick_drift_slots(double h, double dt, bool close_kick) {
-  const double lim_b = 0.25 * outer_skin() * outer_skin(), lim_p = 0.25 * p_.skin * p_.skin;
-  double mb = 0.0, mp = 0.0;
+// kick_drift (core.cpp) on the packed arrays, thread t's slots: the same operations on each
+// element, the same squared displacements (summed over x, y, z in that order); their maxima
+// over the thread's atoms (from the search's positions: b; the prune's: p) raise mb and mp.
+void Simulation::kick_drift_part(int t, double h, double dt, bool close_kick, double& mb,
+                                 double& mp) {
   double* x = clusters_.coords();
   double* v = vq_.data();
   const double* f = fq_.data();
   const double* xb = xbq_.data();
   const double* xp = xpq_.data();
-#pragma omp parallel num_threads(nthreads_) reduction(max : mb, mp)
-  {
-    const auto [s0, s1] = clusters_.owned_slots(this_thread());
-    const int c1 = s1 / kClusterSize;
-    for (int c = s0 / kClusterSize; c < c1; ++c) {
-      const std::size_t q = 12 * static_cast<std::size_t>(c);
-      // the coordinates ahead, for writing: the other thread's kernel read them (the j side of
-      // its tiles across the split), so each line needs an invalidation before our store, and
-      // asked for early these overlap instead of stalling the loop one by one
-      if (c + 8 < c1) {  // cluster c + 8's 96 bytes: two lines
-        prefetch_for_write(x + q + 96);
-        prefetch_for_write(x + q + 104);
+  const auto [s0, s1] = clusters_.owned_slots(t);
+  const int c1 = s1 / kClusterSize;
+  for (int c = s0 / kClusterSize; c < c1; ++c) {
+    const std::size_t q = 12 * static_cast<std::size_t>(c);
+    // the coordinates ahead, for writing: the other thread's kernel read them (the j side of
+    // its tiles across the split), so each line needs an invalidation before our store, and
+    // asked for early these overlap instead of stalling the loop one by one
+    if (c + 8 < c1) {  // cluster c + 8's 96 bytes: two lines
+      prefetch_for_write(x + q + 96);
+      prefetch_for_write(x + q + 104);
+    }
+    for (int k = 0; k < 12; ++k) {
+      if (close_kick) v[q + k] += h * f[q + k];
+      v[q + k] += h * f[q + k];
+      x[q + k] += dt * v[q + k];
+    }
+    for (int p = 0; p < kClusterSize; ++p) {
+      double db = 0.0, dp = 0.0;
+      for (int d = 0; d < 3; ++d) {
+        const std::size_t k = q + 4 * d + p;
+        const double u = x[k] - xb[k], w = x[k] - xp[k];
+        db += u * u;
+        dp += w * w;
       }
-      for (int k = 0; k < 12; ++k) {
-        if (close_kick) v[q + k] += h * f[q + k];
-        v[q + k] += h * f[q + k];
-        x[q + k] += dt * v[q + k];
-      }
-      for (int p = 0; p < kClusterSize; ++p) {
-        double db = 0.0, dp = 0.0;
-        for (int d = 0; d < 3; ++d) {
-          const std::size_t k = q + 4 * d + p;
-          const double u = x[k] - xb[k], w = x[k] - xp[k];
-          db += u * u;
-          dp += w * w;
-        }
-        mb = std::max(mb, db);
-        mp = std::max(mp, dp);
-      }
+      mb = std::max(mb, db);
+      mp = std::max(mp, dp);
     }
   }
-  return mb > lim_b ? 2 : (mp > lim_p ? 1 : 0);
+}
+
+// A step of the cluster paths up to its forces, in one parallel region: the kick and drift,
+// then, after a barrier, every thread's maxima read by each; when the list holds (no search, no
+// prune), the force pass follows in the same region (its fork and join, ~2 us on a two-vCPU
+// VM, were a twentieth of a 2 x 1004 step). Returns what the list needs, as kick_drift: 2 =
+// search again, 1 = prune, 0 = the forces are computed.
+int Simulation::kick_drift_forces_slots(double h, double dt, bool close_kick) {
+  const double lim_b = 0.25 * outer_skin() * outer_skin(), lim_p = 0.25 * p_.skin * p_.skin;
+  const ClusterKernel kern = prepare_pass(false);
+  const int T = nthreads_;
+  if (static_cast<int>(moved_.size()) < T) moved_.resize(T);
+  int update = 0;
+#pragma omp parallel num_threads(T)
+  {
+    const int t = this_thread();
+    double mb = 0.0, mp = 0.0;
+    kick_drift_part(t, h, dt, close_kick, mb, mp);
+    moved_[t] = {mb, mp};
+#pragma omp barrier
+    for (int u = 0; u < T; ++u) mb = std::max(mb, moved_[u].b), mp = std::max(mp, moved_[u].p);
+    const int need = mb > lim_b ? 2 : (mp > lim_p ? 1 : 0);
+    if (t == 0) update = need;
+    if (need == 0) cluster_pass_part(t, kern, true, nullptr);
+  }
+  if (update == 0) terms_valid_ = false;
+  return update;
 }
 
 void Simulation::closing_kick_slots(double h) {

@@ -175,6 +175,9 @@ class System {
   void own_pairs(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                  std::size_t tid);
   // own_pairs of Hertz–Mindlin, its contacts four at a time (pair_kernel.hpp)
+  template <class M>
+  void cross_pair_forces(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
+                         std::size_t tid);
   void own_pairs_lanes(long stepno, double t, std::vector<EndedContact>& ended, double& ratio,
                        std::size_t tid);
   // own_pairs_lanes' parts: the pruned list (prune_pairs when moved_since_prune or stale), and

@@ -118,13 +118,7 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
   const bool lanes = kLanesModel && !params_.scalar_pairs;
   // whether the pruned lists hold: every thread's flag is read after the barrier
   if (lanes) pruned_.moved[tid].moved = moved_since_prune(tid);
-  // cross pairs into slots ordered by (j, k): the receiving thread reads them in sequence
-  for (const detail::CrossPair& c : sched.cross_pairs[tid]) {
-    sched.cross_on[c.slot] = pair_in_reach(c.k);
-    if (sched.cross_on[c.slot])
-      pair_force<M>(c.k, stepno, t, ended, ratio, sched.cross_force[c.slot],
-                    sched.cross_tangential[c.slot]);
-  }
+  cross_pair_forces<M>(stepno, t, ended, ratio, tid);
   barrier_.wait();
   scratch_.busy[tid].start = detail::now_seconds();
   const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
@@ -157,6 +151,36 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
     }
   }
   own_pairs<M>(stepno, t, ended, ratio, tid);
+}
+
+// Cross pairs into their slots (ordered by (j, k): the receiving thread reads them in sequence),
+// before pair_forces' barrier. All threads' cross pairs, in thread order, are shared out evenly:
+// a pair's evaluation writes its own history, record and slot alone, and the contacts that end
+// are sorted after the run, so any thread may take any of them. (Each thread took its own: all
+// fell to thread 0 of two, 2-3 % of the pairs by the scalar path while thread 1 waited.)
+template <class M>
+void System::cross_pair_forces(long stepno, double t, std::vector<EndedContact>& ended,
+                               double& ratio, std::size_t tid) {
+  detail::PairSchedule& sched = schedule_;
+  const std::size_t nt = sched.cross_pairs.size() < sched.range_begin.size()
+                             ? sched.cross_pairs.size()
+                             : sched.range_begin.size() - 1;
+  std::size_t total = 0;
+  for (std::size_t u = 0; u < nt; ++u) total += sched.cross_pairs[u].size();
+  const std::size_t g0 = total * tid / nt, g1 = total * (tid + 1) / nt;
+  std::size_t base = 0;
+  for (std::size_t u = 0; u < nt && base < g1; ++u) {
+    const std::vector<detail::CrossPair>& cp = sched.cross_pairs[u];
+    const std::size_t b = std::max(g0, base) - base, e = std::min(g1, base + cp.size()) - base;
+    for (std::size_t x = b; x < e; ++x) {
+      const detail::CrossPair& c = cp[x];
+      sched.cross_on[c.slot] = pair_in_reach(c.k);
+      if (sched.cross_on[c.slot])
+        pair_force<M>(c.k, stepno, t, ended, ratio, sched.cross_force[c.slot],
+                      sched.cross_tangential[c.slot]);
+    }
+    base += cp.size();
+  }
 }
 
 // Thread tid's own pairs, k ascending, after the cross terms (pair_forces).

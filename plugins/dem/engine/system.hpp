@@ -186,6 +186,7 @@ class System {
   bool prune_is_stale(std::size_t tid) const;
   void prune_pairs(std::size_t tid);
   int scan_chunk(detail::PairChunk& ch, const int* list, int p, int pend, int i1) const;
+  template <bool kTouch>
   void sum_chunk(detail::PairChunk& ch, const detail::PairContacts& views, long stepno, double t,
                  std::vector<EndedContact>& ended, double& ratio, const detail::CrossPair*& cross);
   template <bool kTouch>

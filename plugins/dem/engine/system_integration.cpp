@@ -398,7 +398,8 @@ void System::force_phase(const StepConstants& c, long stepno, double t, bool kic
       if (fuse) drift(c, i, tid);
     }
   }
-  scratch_.friction_ratio[tid] = ratio;
+  // stored only when raised: the line is shared, and a small system's step is a few us
+  if (ratio != scratch_.friction_ratio[tid]) scratch_.friction_ratio[tid] = ratio;
   scratch_.busy[tid].busy += detail::now_seconds() - scratch_.busy[tid].start;
   ++scratch_.busy[tid].steps;
   barrier_.wait();

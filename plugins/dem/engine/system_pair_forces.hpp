@@ -32,7 +32,7 @@ namespace maic::dem {
 }
 
 // A pair's force fo on i and n x F_t (to) into the pair sums: i receives fo, j -fo. kTouch:
-// whether the sums may be untouched (own_pairs); own_pairs_lanes has touched its whole range.
+// whether the sums may be untouched (own_pairs, and own_pairs_lanes on a dilute list).
 template <bool kTouch = true>
 [[gnu::always_inline]] inline void add_pair(detail::PairSums::View& s, int i, int j,
                                             const Eigen::Vector3d& fo, const Eigen::Vector3d& to) {
@@ -124,13 +124,15 @@ void System::pair_forces(long stepno, double t, std::vector<EndedContact>& ended
   const int i0 = sched.range_begin[tid], i1 = sched.range_begin[tid + 1];
   // a particle's sums start at zero: "untouched" stands for that (most particles of a dilute
   // system have no acting pair, and their sums are then not written and read at every step).
-  // The lanes path writes every sum here instead: a dense bed touches nearly all, and the test
-  // and zeroing at each pair cost more than these stores (an untouched sum reads as the +0.0
-  // written here, so the bits are the same).
+  // The lanes path on a dense list (PrunedPairs::on) writes every sum here instead: a dense bed
+  // touches nearly all, and the test and zeroing at each pair cost more than these stores (an
+  // untouched sum reads as the +0.0 written here, so the bits are the same). On a dilute one
+  // they cost more than they save (the 1050 bed: +15 % a step).
+  const bool all = lanes && pruned_.on;
   std::uint8_t* touched = pair_sums_.touched.data();
   for (int j = i0; j < i1; ++j) {
     Eigen::Vector3d F = Eigen::Vector3d::Zero(), T = Eigen::Vector3d::Zero();
-    bool on = lanes;
+    bool on = all;
     for (int x = sched.cross_begin[j]; x < sched.cross_begin[j + 1]; ++x)
       if (sched.cross_on[x]) {
         F -= sched.cross_force[x];
@@ -284,7 +286,9 @@ inline int System::scan_chunk(detail::PairChunk& ch, const int* list, int p, int
 }
 
 // Chunk ch's pairs through the kernel (those it leaves through pair_force), summed with the
-// thread's cross terms in k order; cross: the thread's next cross pair.
+// thread's cross terms in k order; cross: the thread's next cross pair. kTouch: the sums were
+// not all written before (pair_forces).
+template <bool kTouch>
 inline void System::sum_chunk(detail::PairChunk& ch, const detail::PairContacts& views, long stepno,
                               double t, std::vector<EndedContact>& ended, double& ratio,
                               const detail::CrossPair*& cross) {
@@ -301,7 +305,7 @@ inline void System::sum_chunk(detail::PairChunk& ch, const detail::PairContacts&
   for (int x = 0; x < ch.m; ++x) {
     const int e = ch.order[x];
     if (e < 0) {
-      add_cross_pair<false>(sums, *cross++);
+      add_cross_pair<kTouch>(sums, *cross++);
       continue;
     }
     const int q = ch.pairs[e];
@@ -311,7 +315,7 @@ inline void System::sum_chunk(detail::PairChunk& ch, const detail::PairContacts&
       fo = ch.force[e];
       to = ch.tangential[e];
     }
-    add_pair<false>(sums, pi[q], pj[q], fo, to);
+    add_pair<kTouch>(sums, pi[q], pj[q], fo, to);
   }
 }
 
@@ -355,7 +359,10 @@ inline void System::own_pairs_lanes(long stepno, double t, std::vector<EndedCont
   while (now->m > 0) {
     next->m = 0;
     if (q < pend) q = scan_chunk(*next, list.data(), q, pend, i1);
-    sum_chunk(*now, views, stepno, t, ended, ratio, cross);
+    if (pruned_.on)  // the sums were all written before (pair_forces)
+      sum_chunk<false>(*now, views, stepno, t, ended, ratio, cross);
+    else
+      sum_chunk<true>(*now, views, stepno, t, ended, ratio, cross);
     std::swap(now, next);
   }
 }

@@ -92,8 +92,11 @@ void System::update_slowness(int nth) {
 }
 
 // Whether a thread's time since the split exceeds the mean by more than
-// Params::balance_tolerance, over at least balance_interval steps.
+// Params::balance_tolerance, over at least balance_interval steps and, unless the tolerance is
+// negative (the tests), kMinBusy seconds: a split costs about a step's work, and a small system's
+// few microseconds a step are mostly noise (on the 1050 bed, splits every 50 steps cost 5 %).
 bool System::split_unbalanced() const {
+  constexpr double kMinBusy = 0.02;  // [s]
   const auto nt = static_cast<std::size_t>(schedule_.threads);
   if (nt < 2 || scratch_.busy.size() < nt) return false;
   double mean = 0.0, most = 0.0;
@@ -103,6 +106,7 @@ bool System::split_unbalanced() const {
     mean += b.busy / static_cast<double>(nt);
     most = std::max(most, b.busy);
   }
+  if (params_.balance_tolerance >= 0.0 && mean < kMinBusy) return false;
   return most > (1.0 + params_.balance_tolerance) * mean;
 }
 

@@ -1,6 +1,14 @@
 # Benchmarks (not tests): see docs/performance.md
 find_package(benchmark REQUIRED)
 
+# The cache-line round trip between two cores (bench/machine/core_round_trip.cpp): printed by
+# the md and dem compare scripts beside their two-thread speed-ups.
+find_package(Threads REQUIRED)
+add_executable(maic_core_round_trip machine/core_round_trip.cpp)
+target_link_libraries(maic_core_round_trip PRIVATE Threads::Threads)
+set_target_properties(maic_core_round_trip PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+  ${CMAKE_CURRENT_BINARY_DIR})
+
 # Plugin discovery + loading: maic::Registry(dirs).load_all() over the build's plugin dirs.
 # The dirs are compiled in; arguments left after Google Benchmark's own flags replace them.
 add_executable(maic_bench_registry bench_registry.cpp)

@@ -36,7 +36,10 @@ python3 gen_packing.py --out data.dem_50k --sc 50,50,20 --lz 0.0045 >/dev/null
 sed -e 's/lost error/lost ignore/' in.dem_liggghts >in.bench
 
 BIN=$BUILD/bench/dem/maic_bench_dem
-cmake --build "$BUILD" --target maic_bench_dem >/dev/null
+cmake --build "$BUILD" --target maic_bench_dem maic_core_round_trip >/dev/null
+# the cache-line round trip between the two cores (bench/machine/core_round_trip.cpp): what every
+# barrier and shared line costs, seen to vary between runs on the VMs
+round_trip() { "$BUILD/bench/maic_core_round_trip" 0 1 | awk '{print $2}'; }
 load() { cut -d' ' -f1-3 /proc/loadavg; }
 median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {print a[int((NR+1)/2)]}'; }
 
@@ -67,6 +70,7 @@ lig() {  # case data ntime nparticles rep: one run at 1 and 2 ranks
 }
 # the two codes alternate within each repetition, so that a change of load hits both
 l0=$(load)
+rt0=$(round_trip)
 for r in $(seq "$REPS"); do
   ours small data.small_settled "$NTIME"
   lig small data.small_settled "$NTIME" 1050 "$r"
@@ -77,6 +81,7 @@ for r in $(seq "$REPS"); do
   echo "repetition $r done (load $(load))" >&2
 done
 l1=$(load)
+rt1=$(round_trip)
 declare -A US
 for k in "${!ALL[@]}"; do US[$k]=$(echo "${ALL[$k]}" | median); done
 
@@ -90,7 +95,8 @@ for c in small dense d50k; do
   echo "| $c | ${US[ours_${c}_1]} | ${US[ours_${c}_2]} | ${US[lig_${c}_1]} | ${US[lig_${c}_2]} | $r1 | $r2 |"
 done
 echo "(us per particle-step, wall clock, median of $REPS; contacts per particle in $WORK/ours_*.log;"
-echo " load average before: $l0, after: $l1; OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset})"
+echo " load average before: $l0, after: $l1; OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-unset};"
+echo " core round trip before: $rt0 ns, after: $rt1 ns)"
 # On a machine whose second core is at times shared (a VM), one slow repetition moves a median
 # of three: every repetition, and the ratio of the fastest of each code, are printed too.
 echo

@@ -52,7 +52,12 @@ on_cpu() {  # cpu -> us/atom-step of a one-thread run of the small deck pinned t
   OMP_NUM_THREADS=1 taskset -c "$1" "$BENCH" spheres 3.93 9 "$S1" |
     awk '{for(i=1;i<=NF;i++) if($i=="us_per_atom_step") print $(i+1)}'
 }
+# The cache-line round trip between the two cores (bench/machine/core_round_trip.cpp), if built:
+# what every barrier and shared line costs, seen to vary between runs on the VMs
+RT=$(dirname "$BENCH")/../maic_core_round_trip
+round_trip() { if [[ -x $RT ]]; then "$RT" 0 1 | awk '{print "core round trip:", $2, "ns"}'; fi; }
 capacity() {
+  round_trip
   local alone pair
   alone=$(on_cpu 0)
   pair=$( (on_cpu 0 >"$tmp/c0") & on_cpu 1; wait; cat "$tmp/c0")

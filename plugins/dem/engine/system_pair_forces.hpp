@@ -164,9 +164,7 @@ template <class M>
 void System::cross_pair_forces(long stepno, double t, std::vector<EndedContact>& ended,
                                double& ratio, std::size_t tid) {
   detail::PairSchedule& sched = schedule_;
-  const std::size_t nt = sched.cross_pairs.size() < sched.range_begin.size()
-                             ? sched.cross_pairs.size()
-                             : sched.range_begin.size() - 1;
+  const auto nt = static_cast<std::size_t>(sched.threads);  // the split's (partition_pairs)
   std::size_t total = 0;
   for (std::size_t u = 0; u < nt; ++u) total += sched.cross_pairs[u].size();
   const std::size_t g0 = total * tid / nt, g1 = total * (tid + 1) / nt;

@@ -13,6 +13,8 @@
 #include "engine/cube_root.hpp"
 #include "engine/dipole_pairs.hpp"
 #include "engine/neighbour_search.hpp"
+#include "engine/contact_touch.hpp"
+#include "engine/pair_kernel.hpp"
 #include "engine/system.hpp"
 
 using namespace maic::dem;
@@ -414,6 +416,86 @@ TEST(DemKernels, PairKernelEqualsScalarPairs) {
       EXPECT_GT(lanes.max_friction_ratio(), 0.99);  // some contacts slid
     }
   }
+}
+
+TEST(DemKernels, PairKernelRaisesTheFrictionRatioAsTheScalarTouch) {
+  // The largest |F_t| / (mu F_N) saturates at 1 once any contact slides, so the system tests
+  // cannot see whether the lanes raise it. Here eight pairs (two blocks) touch for the first time
+  // with small tangential speeds, so nothing slides: the kernel, from ratios below, between and
+  // above the pairs' own, must end at the ratio contact_touch.hpp's touch reaches pair by pair
+  // (the kernel tests a whole block against its first ratio before looking at any lane).
+  using namespace maic::dem::detail;
+  Params p;
+  p.model = NormalModel::HertzMindlin;
+  p.dt = 1e-6;
+  const double R = 1e-4, m = 4.0 / 3.0 * 3.141592653589793 * R * R * R * 1190.0;
+  std::vector<PairCoeffs> table(4, make_pair_coeffs(p, Material{}, Material{}, 0.5 * m, 0.5 * R));
+  constexpr int kPairs = 8, n = 2 * kPairs;
+  std::vector<double> x(n), y(n), z(n), vx(n), vy(n), vz(n), w(n, 0.0), rad(n, R);
+  std::vector<int> species(n, 0), pi(kPairs), pj(kPairs), ks(kPairs);
+  for (int k = 0; k < kPairs; ++k) {  // i at (k, 0, 0) mm, j touching it along a tilted normal
+    const int i = 2 * k, j = i + 1;
+    const Eigen::Vector3d nrm =
+        Eigen::Vector3d(std::cos(0.7 * k), std::sin(0.7 * k), 0.3 + 0.1 * k).normalized();
+    const Eigen::Vector3d xj = Eigen::Vector3d(1e-3 * k, 0, 0) + (2 * R - 1e-7 * (1 + k)) * nrm;
+    const Eigen::Vector3d vt = nrm.cross(Eigen::Vector3d(0.3, -0.2, 0.5)) * (1e-4 * (1 + k));
+    x[i] = 1e-3 * k, y[i] = 0, z[i] = 0, x[j] = xj.x(), y[j] = xj.y(), z[j] = xj.z();
+    vx[i] = vy[i] = vz[i] = 0, vx[j] = vt.x(), vy[j] = vt.y(), vz[j] = vt.z();
+    pi[k] = i, pj[k] = j, ks[k] = k;
+  }
+  // the scalar path's ratio after each pair, from r0 (System::pair_force's kinematics)
+  auto scalar_ratio = [&](double r0) {
+    double ratio = r0;
+    for (int k = 0; k < kPairs; ++k) {
+      const int i = pi[k], j = pj[k];
+      const Eigen::Vector3d d(x[j] - x[i], y[j] - y[i], z[j] - z[i]);
+      const double r = std::sqrt(d.squaredNorm());
+      const Eigen::Vector3d nrm = d * (1.0 / r);
+      const Eigen::Vector3d vc =
+          Eigen::Vector3d(vx[j], vy[j], vz[j]) - Eigen::Vector3d(vx[i], vy[i], vz[i]);
+      ContactHistory h;
+      touch<HertzMindlin>(p, table[0], h, nullptr, nrm, (rad[i] + rad[j]) - r, vc, 0.0, ratio);
+    }
+    return ratio;
+  };
+  auto kernel_ratio = [&](double r0) {
+    std::vector<ContactHistory> hist(kPairs);
+    std::vector<std::uint8_t> open(kPairs, 0), scalar(kPairs, 0);
+    std::vector<double> f[6];
+    for (auto& a : f) a.assign(kPairs, 0.0);
+    const PairContacts a{ks.data(),
+                         kPairs,
+                         pi.data(),
+                         pj.data(),
+                         {x.data(), y.data(), z.data()},
+                         {vx.data(), vy.data(), vz.data()},
+                         {w.data(), w.data(), w.data()},
+                         rad.data(),
+                         species.data(),
+                         table.data(),
+                         1,
+                         hist.data(),
+                         open.data(),
+                         nullptr,
+                         p.dt,
+                         0.0,
+                         0.0,
+                         0.0,
+                         0.0,
+                         {f[0].data(), f[1].data(), f[2].data()},
+                         {f[3].data(), f[4].data(), f[5].data()},
+                         scalar.data()};
+    double ratio = r0;
+    EXPECT_EQ(pair_contacts(a, ratio), kPairs);
+    for (int k = 0; k < kPairs; ++k) EXPECT_EQ(scalar[k], 0) << k;  // all in lanes
+    return ratio;
+  };
+  const double top = scalar_ratio(0.0);
+  ASSERT_GT(top, 0.0);
+  ASSERT_LT(top, 0.5);  // nothing slid
+  // from below every pair's, between them (the second block's are larger: k grows), and above
+  for (double r0 : {0.0, 0.5 * top, 0.999 * top, top, 0.9})
+    EXPECT_EQ(kernel_ratio(r0), scalar_ratio(r0)) << "from " << r0;
 }
 
 namespace {

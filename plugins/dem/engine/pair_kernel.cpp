@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <utility>
 
 #include "engine/contact_touch.hpp"
@@ -43,6 +44,10 @@ template <class V>
 template <class V>
 [[gnu::always_inline]] inline Vec3<V> gather(const Lanes3& p, const int* idx) {
   return {gather<V>(p.x, idx), gather<V>(p.y, idx), gather<V>(p.z, idx)};
+}
+template <class V>
+[[gnu::always_inline]] inline void store_lanes(double* p, int i, V v) {
+  std::memcpy(p + i, &v, sizeof v);
 }
 // lane masks from per-lane truths
 template <class V, class F>
@@ -183,15 +188,24 @@ template <class V>
   }
   const V fnp = max0(c.fn);
   const auto ends = not_mask(touching) & p.open;
+  // every lane's force as whole vectors (a lane the scalar code takes is not read from them)
+  store_lanes(a.force.x, out, fo.x);
+  store_lanes(a.force.y, out, fo.y);
+  store_lanes(a.force.z, out, fo.z);
+  store_lanes(a.tangential.x, out, to.x);
+  store_lanes(a.tangential.y, out, to.y);
+  store_lanes(a.tangential.z, out, to.z);
+  // raise_friction_ratio's test in lanes, against the block's first ratio: the test can only
+  // fail more as the ratio grows (ratio * mufn and the comparisons are monotone), so a block in
+  // which no lane passes it leaves the ratio as the lane-by-lane calls would
+  const V mufn = p.mu * c.fn, cap = ratio * mufn;
+  const auto by_norm = c.ftn >= 0.0;
+  const auto exceeds =
+      (by_norm & (c.ftn > cap)) | (not_mask(by_norm) & sqrt_exceeds_lanes(c.ft2, cap));
+  const bool may_raise = any(touching & (mufn > 0.0) & exceeds);
   for (int l = 0; l < kWidth<V>; ++l) {
     a.scalar[out + l] = ends[l] != 0;
     if (ends[l]) continue;  // its record closes: the scalar code's
-    a.force.x[out + l] = fo.x[l];
-    a.force.y[out + l] = fo.y[l];
-    a.force.z[out + l] = fo.z[l];
-    a.tangential.x[out + l] = to.x[l];
-    a.tangential.y[out + l] = to.y[l];
-    a.tangential.z[out + l] = to.z[l];
     if (!touching[l]) continue;
     // contact_touch.hpp: the history (fresh at first touch), the record, the friction ratio
     const int k = ks[l];
@@ -209,7 +223,7 @@ template <class V>
     h.t = Eigen::Vector3d(c.shear.x[l], c.shear.y[l], c.shear.z[l]);
     h.fn_prev = fnp[l];
     if (a.log) record_step(a.log[k], c.fn[l], alpha[l], a.t + a.dt, c.ftn[l], c.ft2[l]);
-    raise_friction_ratio(ratio, p.mu[l], c.fn[l], c.ftn[l], c.ft2[l]);
+    if (may_raise) raise_friction_ratio(ratio, p.mu[l], c.fn[l], c.ftn[l], c.ft2[l]);
   }
 }
 

@@ -93,8 +93,8 @@ void System::update_slowness(int nth) {
 
 // Whether a thread's time since the split exceeds the mean by more than
 // Params::balance_tolerance, over at least balance_interval steps and, unless the tolerance is
-// negative (the tests), kMinBusy seconds: a split costs about a step's work, and a small system's
-// few microseconds a step are mostly noise (on the 1050 bed, splits every 50 steps cost 5 %).
+// negative (the tests), kMinBusy seconds: a split costs about a step's work, and the timing of a
+// small system's few-microsecond steps is mostly noise.
 bool System::split_unbalanced() const {
   constexpr double kMinBusy = 0.02;  // [s]
   const auto nt = static_cast<std::size_t>(schedule_.threads);

@@ -160,6 +160,17 @@ TEST(DemSystem, ThreadSplitMadeAgainAtEveryStepKeepsTheBits) {
   }
 }
 
+TEST(DemSystem, RefusesABalanceIntervalBelowZeroAndANanTolerance) {
+  Params p = mixture(NormalModel::HertzMindlin, 2);
+  p.balance_interval = -1;
+  EXPECT_THROW(System{p}, std::invalid_argument);
+  p.balance_interval = 50;
+  p.balance_tolerance = std::nan("");
+  EXPECT_THROW(System{p}, std::invalid_argument);
+  p.balance_tolerance = 0.04;
+  EXPECT_NO_THROW(System{p});
+}
+
 TEST(DemSystem, CheckpointRestartIsBitwiseIdentical) {
   for (NormalModel m : {NormalModel::WaltonBraun, NormalModel::HertzMindlin}) {
     const Params p = mixture(m, m == NormalModel::WaltonBraun ? 1 : 2);

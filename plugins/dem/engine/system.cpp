@@ -4,6 +4,7 @@
 // system.hpp.
 #include "engine/system.hpp"
 
+#include <cmath>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -18,6 +19,9 @@ System::System(Params p)
       field_(params_.field) {
   if (species_count_ == 0) throw std::invalid_argument("dem: no species");
   if (!(params_.dt > 0.0)) throw std::invalid_argument("dem: dt must be > 0");
+  if (params_.balance_interval < 0 || std::isnan(params_.balance_tolerance))
+    throw std::invalid_argument(
+        "dem: balance_interval must be >= 0 steps (0: never) and balance_tolerance a number");
   if ((params_.box_hi - params_.box_lo).minCoeff() <= 0.0)
     throw std::invalid_argument("dem: empty box");
   // a particle can never leave the map (its lookup would throw inside the force loop)

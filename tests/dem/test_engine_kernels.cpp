@@ -493,7 +493,7 @@ TEST(DemKernels, PairKernelRaisesTheFrictionRatioAsTheScalarTouch) {
   const double top = scalar_ratio(0.0);
   ASSERT_GT(top, 0.0);
   ASSERT_LT(top, 0.5);  // nothing slid
-  // from below every pair's, between them (the second block's are larger: k grows), and above
+  // from below every pair's ratio, between them, at the largest and above it
   for (double r0 : {0.0, 0.5 * top, 0.999 * top, top, 0.9})
     EXPECT_EQ(kernel_ratio(r0), scalar_ratio(r0)) << "from " << r0;
 }

@@ -1,6 +1,7 @@
 // A prefetch that asks for a cache line in a writable state (PREFETCHW), for the loops that
 // store to lines the other thread's kernel read: without it each such store waits for the
-// other core's copy to be invalidated, one after another (core_slots.cpp, core_cluster.cpp).
+// other core's copy to be invalidated, one after another (the update in core_slots.cpp; tried
+// on the force buffers before they are zeroed, it gave nothing there).
 #pragma once
 
 #if defined(__x86_64__) || defined(__i386__)

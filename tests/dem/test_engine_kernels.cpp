@@ -10,10 +10,10 @@
 #include <utility>
 #include <vector>
 
+#include "engine/contact_touch.hpp"
 #include "engine/cube_root.hpp"
 #include "engine/dipole_pairs.hpp"
 #include "engine/neighbour_search.hpp"
-#include "engine/contact_touch.hpp"
 #include "engine/pair_kernel.hpp"
 #include "engine/system.hpp"
 

@@ -82,6 +82,38 @@ void for_each_owned_coordinate(const ClusterList& cl, int nthreads, Fn&& fn) {
   }
 }
 
+// One cluster's 12 coordinates (x0..x3 y0..y3 z0..z3): the kicks, the drift, and the squared
+// displacements of its four atoms from b and p (summed over x, y, z in that order) raising mb
+// and mp. Why its own function: the arrays are distinct, and saying so (restrict) lets GCC
+// vectorise the loops, which it did not do across the aliasing pointers of the caller (perf: the
+// update ran scalar, a twelfth of a 2 x 1004 step). Each element sees the same operations in
+// the same order, so the bits are those of the scalar loop.
+inline void kick_drift_cluster(double* __restrict x, double* __restrict v,
+                               const double* __restrict f, const double* __restrict xb,
+                               const double* __restrict xp, double h, double dt, bool close_kick,
+                               double& mb, double& mp) {
+  if (close_kick)
+    for (int k = 0; k < 12; ++k) v[k] += h * f[k];
+  for (int k = 0; k < 12; ++k) v[k] += h * f[k];
+  for (int k = 0; k < 12; ++k) x[k] += dt * v[k];
+  double db[kClusterSize], dp[kClusterSize];
+  for (int p = 0; p < kClusterSize; ++p) {
+    const double u = x[p] - xb[p], w = x[p] - xp[p];
+    db[p] = u * u;
+    dp[p] = w * w;
+  }
+  for (int d = 1; d < 3; ++d)
+    for (int p = 0; p < kClusterSize; ++p) {
+      const double u = x[4 * d + p] - xb[4 * d + p], w = x[4 * d + p] - xp[4 * d + p];
+      db[p] += u * u;
+      dp[p] += w * w;
+    }
+  for (int p = 0; p < kClusterSize; ++p) {
+    mb = std::max(mb, db[p]);
+    mp = std::max(mp, dp[p]);
+  }
+}
+
 }  // namespace
 
 // Atom order -> slots: the caller may have written positions or velocities since the last call
@@ -131,22 +163,7 @@ void Simulation::kick_drift_part(int t, double h, double dt, bool close_kick, do
       prefetch_for_write(x + q + 96);
       prefetch_for_write(x + q + 104);
     }
-    for (int k = 0; k < 12; ++k) {
-      if (close_kick) v[q + k] += h * f[q + k];
-      v[q + k] += h * f[q + k];
-      x[q + k] += dt * v[q + k];
-    }
-    for (int p = 0; p < kClusterSize; ++p) {
-      double db = 0.0, dp = 0.0;
-      for (int d = 0; d < 3; ++d) {
-        const std::size_t k = q + 4 * d + p;
-        const double u = x[k] - xb[k], w = x[k] - xp[k];
-        db += u * u;
-        dp += w * w;
-      }
-      mb = std::max(mb, db);
-      mp = std::max(mp, dp);
-    }
+    kick_drift_cluster(x + q, v + q, f + q, xb + q, xp + q, h, dt, close_kick, mb, mp);
   }
 }
 

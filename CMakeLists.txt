@@ -84,6 +84,22 @@ if(MAIC_WITH_PYTHON AND NOT MAIC_PYTHON_FOUND)
 endif()
 message(STATUS "maic: Python module ${MAIC_WITH_PYTHON}")
 
+# LAMMPS's library (Debian's liblammps-dev, 29 Sep 2021 update 2, built with Open MPI): the
+# plugin dem_lammps runs the device on it, one simulation over MPI ranks (issue 19). On by
+# default when found with MPI; without it everything else builds as before.
+find_package(LAMMPS CONFIG QUIET)
+if(LAMMPS_FOUND AND MAIC_WITH_MPI)
+  set(MAIC_LAMMPS_FOUND ON)
+else()
+  set(MAIC_LAMMPS_FOUND OFF)
+endif()
+option(MAIC_WITH_LAMMPS "Build dem_lammps, the device on LAMMPS's library" ${MAIC_LAMMPS_FOUND})
+if(MAIC_WITH_LAMMPS AND NOT MAIC_LAMMPS_FOUND)
+  message(FATAL_ERROR "MAIC_WITH_LAMMPS is ON but LAMMPS's library or MPI was not found "
+                      "(apt-get install liblammps-dev libopenmpi-dev)")
+endif()
+message(STATUS "maic: LAMMPS backend ${MAIC_WITH_LAMMPS}")
+
 include(cmake/MaicPlugin.cmake)
 include(cmake/MaicPhysicsPlugin.cmake)
 

@@ -4,3 +4,7 @@ foreach(dir io impact md dem coating uq)
     add_subdirectory(${dir})
   endif()
 endforeach()
+# The device on LAMMPS's library (issue 19): only with it.
+if(MAIC_WITH_LAMMPS)
+  add_subdirectory(dem_lammps)
+endif()

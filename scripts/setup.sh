@@ -14,6 +14,7 @@ PACKAGES=(
   python3 python3-numpy python3-matplotlib python3-h5py chromium  # maic report and its render test
   graphviz  # dot: maic graph FILE | dot -Tpng > dag.png
   pybind11-dev python3-dev  # the Python module maic (python/, docs/python.md)
+  liblammps-dev  # dem.lammps, the device on LAMMPS's library under MPI (plugins/dem_lammps)
 )
 
 missing=()

@@ -21,7 +21,7 @@ add_dependencies(maic_core_tests maic)
 gtest_discover_tests(maic_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS core)
 
 # Per-plugin test folders (tests/<plugin>/CMakeLists.txt) join as they appear.
-foreach(dir contact io template impact md dem coating uq workflows report python)
+foreach(dir contact io template impact md dem dem_lammps coating uq workflows report python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()

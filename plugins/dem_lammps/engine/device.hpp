@@ -1,0 +1,87 @@
+// The MAIC device of dem.device (dem::Params: box and walls, species and their materials, pair
+// overrides, gravity, time step) run on LAMMPS's library over the ranks of a communicator, with
+// dem.device's collision log (dem::CollisionRecord) built at every step.
+//
+// The translation (docs/dem_lammps.md): spheres as `atom_style sphere`, Hertz–Mindlin as
+// `pair_style granular` with every pair's coefficients given explicitly (granular_coeffs.hpp),
+// the six box walls as `fix wall/gran granular`, one per species and axis (a wall's E* depends
+// on the species' material), gravity as `fix gravity`, `fix nve/sphere`. The contacts of every
+// step are read in a `fix external` callback from `compute pair/local` (LAMMPS's own normal and
+// tangential force of each contact, pair_granular.cpp single()) with `compute property/local`
+// (the two ids) and from the walls' per-atom contact arrays.
+//
+// Not in this version, refused by check_supported() before LAMMPS starts: Walton–Braun (not in
+// LAMMPS), magnets and the coil field, van der Waals.
+#pragma once
+
+#include <mpi.h>
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "engine/contact_tracker.hpp"
+#include "engine/lammps_session.hpp"
+#include "engine/system.hpp"
+
+namespace maic::dem_lammps {
+
+// Throws std::invalid_argument naming what LAMMPS (or this backend) lacks.
+void check_supported(const dem::Params& p);
+
+class Device {
+ public:
+  // Collective over comm. log_path: LAMMPS's log ("" : a temporary file).
+  Device(dem::Params p, MPI_Comm comm, std::string log_path = "");
+  ~Device();
+  Device(const Device&) = delete;
+  Device& operator=(const Device&) = delete;
+
+  // Placement: dem::System's own (the same seed gives dem.device's positions), then LAMMPS's
+  // atoms from it. Call one of them once, before run(); collective, with the same arguments on
+  // every rank.
+  void insert_random(const std::vector<int>& counts, std::uint64_t seed, double phi_limit = 0.3);
+  void insert(const std::vector<dem::ParticleInit>& particles);
+
+  void run(long nsteps);  // collective
+
+  int size() const { return n_; }
+  double time() const { return static_cast<double>(steps_) * params().dt; }
+  long steps() const { return steps_; }
+  const dem::Params& params() const { return layout_.params(); }
+  int ranks() const { return session_->ranks(); }
+  int lammps_version() const { return session_->version(); }
+  int local_particles() const;  // the particles this rank owns now
+  // Every rank's, ordered by particle index (the order of insertion).
+  std::vector<Eigen::Vector3d> positions() const;
+  std::vector<Eigen::Vector3d> velocities() const;
+  std::vector<Eigen::Vector3d> omegas() const;
+  // Every rank's ended contacts, ordered by end step then pair (the same on every rank).
+  const std::vector<dem::CollisionRecord>& collisions() const { return collisions_; }
+
+  // the callback of fix external, at every step (device_steps.cpp)
+  void on_step(std::int64_t step, int nlocal);
+
+ private:
+  void start(const std::vector<dem::ParticleInit>& particles);
+  void define_contacts();
+  std::vector<Eigen::Vector3d> gather(const char* name) const;
+  void see_pairs(long step);
+  void see_walls(long step, int nlocal);
+  void end_contacts(long step);
+  void gather_collisions();
+
+  dem::System layout_;  // the device as dem.device sees it: placement, pair coefficients
+  std::unique_ptr<Session> session_;
+  MPI_Comm comm_;
+  int n_ = 0;
+  long steps_ = 0;
+  ContactTracker tracker_;
+  std::vector<EndedContact> ended_;  // this rank's, not yet gathered
+  std::vector<dem::CollisionRecord> collisions_;
+  std::vector<int> local_of_;  // particle index -> local or ghost index at this step, or -1
+};
+
+}  // namespace maic::dem_lammps

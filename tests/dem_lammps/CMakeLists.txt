@@ -18,3 +18,9 @@ if(MAIC_MPIEXEC)
   set_tests_properties(dem_lammps.two_ranks PROPERTIES LABELS "dem_lammps;mpi" TIMEOUT 300
                        ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OMPI_MCA_rmaps_base_oversubscribe=1")
 endif()
+# A LAMMPS error ends the process; what the user sees must name LAMMPS's message and command.
+add_executable(maic_dem_lammps_error_probe lammps_error_probe.cpp)
+target_link_libraries(maic_dem_lammps_error_probe PRIVATE maic_dem_lammps_engine)
+add_test(NAME dem_lammps.error_is_reported COMMAND maic_dem_lammps_error_probe)
+set_tests_properties(dem_lammps.error_is_reported PROPERTIES LABELS dem_lammps TIMEOUT 60
+  PASS_REGULAR_EXPRESSION "dem.lammps: LAMMPS stopped the run: ERROR: Unknown command[^\n]*\n  LAMMPS command: bogus_command 1 2 3")

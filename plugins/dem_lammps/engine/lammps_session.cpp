@@ -27,7 +27,7 @@ void report_lammps_exit() {
   std::string line, error, last;
   while (std::getline(in, line)) {
     if (line.rfind("ERROR", 0) == 0) error = line;
-    if (line.rfind("Last command:", 0) == 0) last = line.substr(13);
+    if (line.rfind("Last command: ", 0) == 0) last = line.substr(14);
   }
   if (error.empty()) return;  // an exit that is not LAMMPS's
   std::fprintf(stderr, "dem.lammps: LAMMPS stopped the run: %s\n  LAMMPS command: %s\n  log: %s\n",

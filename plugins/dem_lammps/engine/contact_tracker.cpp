@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <array>
 
+#include "engine/all_gather.hpp"
+
 namespace maic::dem_lammps {
 
 void ContactTracker::see(const ContactKey& k, long step, double fn, double ft, double overlap,
@@ -24,20 +26,6 @@ void ContactTracker::see(const ContactKey& k, long step, double fn, double ft, d
 namespace {
 
 constexpr int kStateDoubles = 9;  // key (2), step0, the five values, seen-step
-
-// Every rank's doubles, in rank order (a collective).
-std::vector<double> all_gather(MPI_Comm comm, const std::vector<double>& mine) {
-  int ranks = 1;
-  MPI_Comm_size(comm, &ranks);
-  const int n = static_cast<int>(mine.size());
-  std::vector<int> counts(ranks), offsets(ranks, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm);
-  for (int r = 1; r < ranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(static_cast<std::size_t>(offsets.back() + counts.back()));
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-                 comm);
-  return all;
-}
 
 }  // namespace
 

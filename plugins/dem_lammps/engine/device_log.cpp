@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <tuple>
 
+#include "engine/all_gather.hpp"
 #include "engine/device.hpp"
 
 namespace maic::dem_lammps {
@@ -20,15 +21,7 @@ void Device::gather_collisions() {
                              double(e.step_end), e.state.vn_in, e.state.fn_max, e.state.ft_max,
                              e.state.ov_max, e.vn_end, 0.0});
   ended_.clear();
-  int ranks = 1;
-  MPI_Comm_size(comm_, &ranks);
-  const int n = static_cast<int>(mine.size());
-  std::vector<int> counts(ranks), offsets(ranks, 0);
-  MPI_Allgather(&n, 1, MPI_INT, counts.data(), 1, MPI_INT, comm_);
-  for (int r = 1; r < ranks; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(static_cast<std::size_t>(offsets.back() + counts.back()));
-  MPI_Allgatherv(mine.data(), n, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE,
-                 comm_);
+  const std::vector<double> all = all_gather(comm_, mine);
   std::vector<const double*> rec;
   for (std::size_t q = 0; q < all.size(); q += kFields) rec.push_back(&all[q]);
   std::sort(rec.begin(), rec.end(), [](const double* x, const double* y) {

@@ -95,3 +95,47 @@ TEST(DemGranularState, UnbiasedTemperatureAndLoneSpheres) {
 }
 
 }  // namespace
+
+namespace {
+
+// A System holding another integrator's state (dem_lammps): its diagnostics read that state,
+// its log holds the records handed to it, and it refuses to step (its histories are not the
+// other integrator's).
+TEST(DemAdoptState, DiagnosticsReadTheAdoptedStateAndTheSystemNoLongerSteps) {
+  Params p;
+  Species s;
+  s.name = "host";
+  s.radius = 1e-4;
+  s.material.kn = 100;
+  p.species = {s};
+  p.wall.kn = 100;
+  p.box_lo = Eigen::Vector3d::Zero();
+  p.box_hi = Eigen::Vector3d(0.01, 0.01, 0.01);
+  p.gravity = Eigen::Vector3d::Zero();
+  p.dt = 1e-7;
+  System sys(p);
+  std::vector<ParticleInit> init(2);
+  init[0].x = {0.003, 0.005, 0.001};
+  init[1].x = {0.007, 0.005, 0.001};
+  sys.insert(init);
+  const std::vector<Eigen::Vector3d> x = {{0.002, 0.005, 0.009}, {0.008, 0.005, 0.009}};
+  const std::vector<Eigen::Vector3d> v = {{0.3, 0, 0}, {0, 0.4, 0}}, w = {{0, 0, 5}, {0, 0, 0}};
+  CollisionRecord r;
+  r.pair_type = "host-host";
+  r.t_start = 1e-3;
+  sys.adopt_state(x, v, w, 2e-3, 20000, {r});
+  EXPECT_EQ(sys.position(1), x[1]);
+  EXPECT_DOUBLE_EQ(sys.time(), 2e-3);
+  EXPECT_EQ(sys.steps(), 20000);
+  EXPECT_NEAR(sys.mean_speed()[0], 0.35, 1e-15);
+  EXPECT_NEAR(sys.mean_omega()[0], 2.5, 1e-15);
+  const auto rho = sys.number_density(2);  // both spheres now in the upper slab
+  EXPECT_EQ(rho[0][0], 0.0);
+  EXPECT_EQ(rho[0][1], 1.0);
+  ASSERT_EQ(sys.collisions().size(), 1u);
+  EXPECT_EQ(sys.collision_counts(0, 1)["host-host"], 1);
+  EXPECT_THROW(sys.run(1), std::logic_error);
+  EXPECT_THROW(sys.adopt_state({x[0]}, v, w, 0, 0, {}), std::invalid_argument);
+}
+
+}  // namespace

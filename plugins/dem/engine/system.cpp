@@ -162,10 +162,14 @@ void System::derive_particle(std::size_t i) {  // appends particle i's derived v
 }
 
 void System::step() {
-  advance(1);
+  run(1);
 }
 
 void System::run(long nsteps) {
+  if (adopted_)
+    throw std::logic_error(
+        "dem: this System holds another integrator's state (adopt_state) and "
+        "does not step");
   if (nsteps > 0) advance(nsteps);
 }
 

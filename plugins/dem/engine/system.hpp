@@ -120,6 +120,15 @@ class System {
   std::vector<double> mean_speed() const;
   std::vector<double> mean_omega() const;
 
+  // --- the state of another integrator (dem_lammps: the same device stepped by LAMMPS) ---
+  // Takes positions, velocities and angular velocities [SI] of every particle, the time and
+  // step count, and appends the contacts that ended since the last call, so that the
+  // diagnostics and the plugin's tables read that state. The contact histories are not the
+  // other integrator's, so such a System refuses to step afterwards (std::logic_error).
+  void adopt_state(const std::vector<Eigen::Vector3d>& x, const std::vector<Eigen::Vector3d>& v,
+                   const std::vector<Eigen::Vector3d>& w, double t, long steps,
+                   const std::vector<CollisionRecord>& ended);
+
   // --- checkpoint / restart (binary; restart needs a System built from the same Params) ---
   void save(std::ostream& os) const;
   void load(std::istream& is);
@@ -256,6 +265,7 @@ class System {
   // state
   double time_ = 0.0;
   long steps_ = 0;
+  bool adopted_ = false;                     // adopt_state() was called: no more steps
   bool forces_valid_ = false;                // particles_.force and torque are those of now
   detail::ParticleState particles_;          // checkpointed
   detail::ParticleProperties properties_;    // derived from the species

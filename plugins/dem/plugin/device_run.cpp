@@ -50,8 +50,13 @@ long next_multiple(long step, long every) {
 
 }  // namespace
 
-DeviceRun::DeviceRun(RunContext& ctx) : ctx_(ctx), restart_(ctx.string("restart_from")) {
+DeviceRun::DeviceRun(RunContext& ctx, Stepper* stepper)
+    : ctx_(ctx), stepper_(stepper), restart_(ctx.string("restart_from")) {
   build_system();
+  if (stepper_) {
+    if (!restart_.empty()) throw Error("restart_from: this component cannot restart a run");
+    stepper_->start(*sys_);
+  }
   plan_stops();
   start_or_restart();
 }
@@ -146,7 +151,10 @@ long DeviceRun::next_stop(long step) const {
 
 void DeviceRun::advance(long next) {
   try {
-    sys_->run(next - st_.step);
+    if (stepper_)
+      stepper_->run(next - st_.step, *sys_);
+    else
+      sys_->run(next - st_.step);
   } catch (const std::runtime_error& err) {
     std::string msg = err.what();
     if (!std::isnan(ckpt_time_))

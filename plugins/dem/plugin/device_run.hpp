@@ -19,10 +19,21 @@
 
 namespace maic::dem_plugin {
 
+// What steps the device when dem::System does not (dem_lammps: LAMMPS): it starts from the
+// particles placed in `placed`, and each run() advances n steps and leaves the state in sys
+// (System::adopt_state), which the diagnostics and tables then read.
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  virtual void start(const dem::System& placed) = 0;
+  virtual void run(long nsteps, dem::System& sys) = 0;
+};
+
 class DeviceRun {
  public:
-  // Builds the engine and inserts the particles, or restores the checkpoint of restart_from.
-  explicit DeviceRun(RunContext& ctx);
+  // Builds the engine and inserts the particles, or restores the checkpoint of restart_from;
+  // with a stepper, the particles are placed in the engine and handed to it.
+  explicit DeviceRun(RunContext& ctx, Stepper* stepper = nullptr);
   // Steps to the end, stopping at every sample, snapshot, frame, checkpoint and report.
   void run();
   // Sets every output port of the component.
@@ -50,6 +61,7 @@ class DeviceRun {
   void take_snapshots(long step);
 
   RunContext& ctx_;
+  Stepper* stepper_ = nullptr;
   dem::Params e_;
   Schedule s_;
   std::unique_ptr<dem::System> sys_;

@@ -9,6 +9,18 @@ add_executable(maic_dem_lammps_engine_tests test_engine_coeffs.cpp test_engine_r
 target_link_libraries(maic_dem_lammps_engine_tests PRIVATE maic_dem_lammps_engine GTest::gtest)
 gtest_discover_tests(maic_dem_lammps_engine_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS dem_lammps TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+# The component through the module, against dem.device's (both dlopened, as maic does).
+if(TARGET maic_plugin_dem_lammps)
+  add_executable(maic_dem_lammps_plugin_tests test_plugin_dem_lammps.cpp)
+  target_link_libraries(maic_dem_lammps_plugin_tests PRIVATE maic::core GTest::gtest_main
+                        ${CMAKE_DL_LIBS})
+  target_compile_definitions(maic_dem_lammps_plugin_tests PRIVATE
+    MAIC_DEM_LAMMPS_PLUGIN="$<TARGET_FILE:maic_plugin_dem_lammps>"
+    MAIC_DEM_PLUGIN="$<TARGET_FILE:maic_plugin_dem>")
+  add_dependencies(maic_dem_lammps_plugin_tests maic_plugin_dem_lammps maic_plugin_dem)
+  gtest_discover_tests(maic_dem_lammps_plugin_tests DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS dem_lammps TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
+endif()
 # The same tests on two ranks: LAMMPS splits the box between them, the contacts cross ranks.
 find_program(MAIC_MPIEXEC NAMES mpirun mpiexec)
 if(MAIC_MPIEXEC)

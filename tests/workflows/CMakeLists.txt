@@ -8,6 +8,11 @@ target_compile_definitions(maic_workflow_tests PRIVATE MAIC_EXE="$<TARGET_FILE:m
                            MAIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(maic_workflow_tests maic maic_plugin_md maic_plugin_dem maic_plugin_impact
                  maic_plugin_coating maic_plugin_io)
+# the workflows on LAMMPS (workflows/dem_lammps_*.yaml) are validated only where it is built
+if(MAIC_WITH_LAMMPS)
+  target_compile_definitions(maic_workflow_tests PRIVATE MAIC_HAS_LAMMPS=1)
+  add_dependencies(maic_workflow_tests maic_plugin_dem_lammps)
+endif()
 gtest_discover_tests(maic_workflow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS workflows
                      TIMEOUT 300 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 

@@ -97,6 +97,9 @@ TEST(Workflows, EveryShippedWorkflowValidates) {
   int n = 0;
   for (const auto& f : fs::directory_iterator(fs::path(MAIC_SOURCE_DIR) / "workflows")) {
     if (f.path().extension() != ".yaml") continue;
+#ifndef MAIC_HAS_LAMMPS
+    if (f.path().filename().string().rfind("dem_lammps", 0) == 0) continue;  // not built here
+#endif
     const auto r =
         maic_test::run_maic("validate '" + f.path().string() + "'", f.path().parent_path());
     EXPECT_EQ(r.status, 0) << f.path() << "\n" << r.output;

@@ -1,0 +1,64 @@
+#include "plugin/lammps_stepper.hpp"
+
+#include <cstdlib>
+#include <stdexcept>
+
+#include "maic/plugin.hpp"
+
+namespace maic::dem_lammps_plugin {
+
+void LammpsStepper::start(const dem::System& placed) {
+  std::vector<dem::ParticleInit> parts(static_cast<std::size_t>(placed.size()));
+  for (int i = 0; i < placed.size(); ++i)
+    parts[i] = {placed.species_of(i),
+                placed.position(i),
+                placed.velocity(i),
+                placed.omega(i),
+                {0.0, 0.0, 1.0}};
+  try {
+    device_ = std::make_unique<dem_lammps::Device>(placed.params(), comm_);
+  } catch (const std::invalid_argument& e) {
+    throw Error(e.what());
+  }
+  device_->insert(parts);
+}
+
+void LammpsStepper::run(long nsteps, dem::System& sys) {
+  device_->run(nsteps);
+  const auto& all = device_->collisions();
+  const std::vector<dem::CollisionRecord> ended(all.begin() + static_cast<long>(handed_),
+                                                all.end());
+  handed_ = all.size();
+  sys.adopt_state(device_->positions(), device_->velocities(), device_->omegas(), device_->time(),
+                  device_->steps(), ended);
+}
+
+namespace {
+
+bool g_we_initialised = false;
+
+void finalise_mpi() {
+  int done = 0;
+  MPI_Finalized(&done);
+  if (!done) MPI_Finalize();
+}
+
+}  // namespace
+
+MPI_Comm lammps_comm() {
+  int up = 0;
+  MPI_Initialized(&up);
+  if (up && !g_we_initialised)
+    throw Error(
+        "dem_lammps.device under mpirun: one simulation over several ranks needs the core's "
+        "ranks for a node (issue 19 part 2, not built yet); run it without mpirun (one rank)");
+  if (!up) {
+    int provided = 0;
+    MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);
+    g_we_initialised = true;
+    std::atexit(finalise_mpi);
+  }
+  return MPI_COMM_SELF;
+}
+
+}  // namespace maic::dem_lammps_plugin

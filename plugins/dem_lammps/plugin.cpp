@@ -23,10 +23,6 @@ void refuse_unsupported(const Params& p) {
                      "contact_model: " + p.string("contact_model") +
                          " is not in LAMMPS (its pair granular has no Walton-Braun law); "
                          "dem_lammps.device runs hertz_mindlin only; use dem.device");
-  if (p.string("field_mode") != "off")
-    throw InputError(p.value("field_mode").where(),
-                     "field_mode: dem_lammps.device has no coil field yet (off only); use "
-                     "dem.device");
   if (p.real("hamaker") > 0.0)
     throw InputError(p.value("hamaker").where(),
                      "hamaker: van der Waals is not in LAMMPS's pair granular in dem.device's "
@@ -41,7 +37,7 @@ void refuse_unsupported(const Params& p) {
                      "restart_from: dem_lammps.device cannot restart a run");
 }
 
-// The species' dipoles, and whatever else the engine refuses, as it would at run time.
+// Whatever else the engine refuses, as it would at run time.
 void refuse_unsupported_engine(const Params& p) {
   std::vector<int> counts;
   std::vector<dem::ParticleInit> placed;
@@ -83,9 +79,9 @@ Component device() {
   c.doc = std::string(
       "dem.device's device (the same parameters and tables) stepped by LAMMPS's library (pair "
       "granular Hertz-Mindlin, fix wall/gran, the collision log read at every step; "
-      "docs/dem_lammps.md). Not in LAMMPS, refused: contact_model walton_braun. Not yet: "
-      "magnets (dipole_moment), field_mode other than off, hamaker, trajectory_every, "
-      "checkpoint_every, restart_from; one rank (no mpirun)");
+      "docs/dem_lammps.md); magnets and the coil field by dem.device's formulas in a fix "
+      "external callback. Not in LAMMPS, refused: contact_model walton_braun, hamaker > 0. "
+      "Not yet: trajectory_every, checkpoint_every, restart_from; one rank (no mpirun)");
   c.validate = validate;
   c.run = run;
   return c;

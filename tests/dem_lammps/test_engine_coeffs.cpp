@@ -74,12 +74,9 @@ TEST(LammpsCoeffs, RefusesWhatLammpsLacks) {
   }
   p.model = dem::NormalModel::HertzMindlin;
   EXPECT_NO_THROW(dem_lammps::check_supported(p));
-  p.species[0].dipole = 1e-4;
-  EXPECT_THROW(dem_lammps::check_supported(p), std::invalid_argument);
-  p.species[0].dipole = 0.0;
-  p.hamaker = 1e-19;
-  EXPECT_THROW(dem_lammps::check_supported(p), std::invalid_argument);
-  p.hamaker = 0.0;
+  p.species[0].dipole = 1e-4;  // magnets and a field: dem.device's formulas in the callback
   p.field.mode = dem::FieldMode::Solenoid;
+  EXPECT_NO_THROW(dem_lammps::check_supported(p));
+  p.hamaker = 1e-19;
   EXPECT_THROW(dem_lammps::check_supported(p), std::invalid_argument);
 }

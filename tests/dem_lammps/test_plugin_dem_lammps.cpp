@@ -130,17 +130,10 @@ TEST(DemLammpsPlugin, RefusesWhatLammpsLacks) {
     }
   }
   expect_refused(wb, "not in LAMMPS");
-  Value::Map field = head_on(0.5);
-  field.emplace_back("field_mode", Value("solenoid"));
-  expect_refused(field, "field_mode");
-  Value::Map magnet = head_on(0.5);
-  for (auto& [k, v] : magnet)
-    if (k == "species") {
-      Value::Map s = v.as_list()[0].as_map();
-      s.emplace_back("dipole_moment", Value(2.6e-4));
-      v = Value(Value::List{Value(s)});
-    }
-  expect_refused(magnet, "dipole");
+  Value::Map vdw = head_on(0.5);
+  vdw.emplace_back("hamaker", Value(1e-19));
+  vdw.emplace_back("vdw_cutoff", Value(1e-6));
+  expect_refused(vdw, "hamaker");
   Value::Map traj = head_on(0.5);
   traj.emplace_back("trajectory_every", Value(1e-4));
   expect_refused(traj, "trajectory_every");

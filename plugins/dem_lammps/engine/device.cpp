@@ -21,14 +21,6 @@ void check_supported(const dem::Params& p) {
         "dem.lammps: contact_model '" + std::string(dem::normal_model_info(p.model).name) +
         "' is not in LAMMPS (its pair granular has no Walton-Braun law); dem.lammps runs "
         "hertz_mindlin only. Use dem.device for walton_braun");
-  if (p.field.mode != dem::FieldMode::None)
-    throw std::invalid_argument(
-        "dem.lammps: a coil field is not supported yet (field mode must "
-        "be none); use dem.device");
-  for (const auto& s : p.species)
-    if (s.dipole != 0.0)
-      throw std::invalid_argument("dem.lammps: species '" + s.name +
-                                  "' has a dipole; magnets are not supported yet, use dem.device");
   if (p.hamaker > 0.0)
     throw std::invalid_argument(
         "dem.lammps: van der Waals (hamaker > 0) is not in LAMMPS's pair "
@@ -45,8 +37,7 @@ dem::Params checked(dem::Params p) {
 // fix external's callback: the Device is the pointer LAMMPS hands back
 void step_callback(void* self, std::int64_t step, int nlocal, int* /*ids*/, double** /*x*/,
                    double** f) {
-  for (int i = 0; i < nlocal; ++i) f[i][0] = f[i][1] = f[i][2] = 0.0;  // no external force yet
-  static_cast<Device*>(self)->on_step(step, nlocal);
+  static_cast<Device*>(self)->on_step(step, nlocal, f);
 }
 
 std::string num(double v) {
@@ -61,7 +52,10 @@ std::string num(double v) {
 Device::Device(dem::Params p, MPI_Comm comm, std::string log_path)
     : layout_(checked(std::move(p))),
       session_(std::make_unique<Session>(comm, std::move(log_path))),
-      comm_(comm) {}
+      comm_(comm),
+      field_(layout_.params().field) {
+  for (const auto& s : layout_.params().species) magnets_ = magnets_ || s.dipole != 0.0;
+}
 
 Device::~Device() = default;
 
@@ -93,7 +87,9 @@ void Device::start(const std::vector<dem::ParticleInit>& parts) {
   s.command("units si");
   s.command("dimension 3");
   s.command("boundary f f f");
-  s.command("atom_style sphere");
+  // the moments ride on the dipole style, which the hybrid style asks a per-type mass of (a
+  // placeholder: with the sphere style every atom's own mass is used)
+  s.command(magnets_ ? "atom_style hybrid sphere dipole" : "atom_style sphere");
   s.command("atom_modify map array");
   s.command("comm_modify vel yes");  // pair granular needs the ghosts' velocities
   s.command("region box block " + num(lo.x()) + " " + num(hi.x()) + " " + num(lo.y()) + " " +
@@ -120,6 +116,14 @@ void Device::start(const std::vector<dem::ParticleInit>& parts) {
     s.command("set type " + ty + " density " +
               num(p.species[t].density));  // rmass = 4/3 pi r^3 rho
     s.command("group s" + ty + " type " + ty);
+    if (magnets_) s.command("mass " + ty + " 1.0");
+  }
+  for (int i = 0; i < n_; ++i) {  // the magnets' moments [A m^2] in the space frame
+    const double m = p.species[parts[i].species].dipole;
+    if (m == 0.0) continue;
+    const Eigen::Vector3d mu = m * parts[i].dipole_dir.normalized();
+    s.command("set atom " + std::to_string(i + 1) + " dipole " + num(mu.x()) + " " + num(mu.y()) +
+              " " + num(mu.z()));
   }
   std::vector<double> w(3 * static_cast<std::size_t>(n_));
   for (int i = 0; i < n_; ++i)
@@ -127,7 +131,8 @@ void Device::start(const std::vector<dem::ParticleInit>& parts) {
   lammps_scatter_atoms(s.handle(), const_cast<char*>("omega"), 1, 3, w.data());
   define_contacts();
   s.command("timestep " + num(p.dt));
-  s.command("fix integrate all nve/sphere");
+  s.command(magnets_ ? "fix integrate all nve/sphere update dipole"
+                     : "fix integrate all nve/sphere");
   const double g = p.gravity.norm();
   if (g > 0.0)
     s.command("fix gravity all gravity " + num(g) + " vector " + num(p.gravity.x() / g) + " " +

@@ -10,8 +10,14 @@
 // tangential force of each contact, pair_granular.cpp single()) with `compute property/local`
 // (the two ids) and from the walls' per-atom contact arrays.
 //
+// Magnets (species with a dipole moment) and the coil's field: `atom_style hybrid sphere
+// dipole` carries each magnet's moment, which `fix nve/sphere update dipole` turns with the
+// sphere; their forces and torques on each other (point dipoles) and the field's torque m x B
+// and gradient force grad(m.B) are dem.device's own (magnetics.hpp), added in the same
+// callback (device_magnets.cpp) on every rank from every magnet's position and moment.
+//
 // Not in this version, refused by check_supported() before LAMMPS starts: Walton–Braun (not in
-// LAMMPS), magnets and the coil field, van der Waals.
+// LAMMPS), van der Waals.
 #pragma once
 
 #include <mpi.h>
@@ -24,6 +30,7 @@
 
 #include "engine/contact_tracker.hpp"
 #include "engine/lammps_session.hpp"
+#include "engine/magnetics.hpp"
 #include "engine/system.hpp"
 
 namespace maic::dem_lammps {
@@ -62,12 +69,13 @@ class Device {
   const std::vector<dem::CollisionRecord>& collisions() const { return collisions_; }
 
   // the callback of fix external, at every step (device_steps.cpp)
-  void on_step(std::int64_t step, int nlocal);
+  void on_step(std::int64_t step, int nlocal, double** f);
 
  private:
   void start(const std::vector<dem::ParticleInit>& particles);
   void define_contacts();
   std::vector<Eigen::Vector3d> gather(const char* name) const;
+  void apply_magnets(long step, int nlocal, double** f);
   void see_pairs(long step);
   void see_walls(long step, int nlocal);
   void end_contacts(long step);
@@ -82,6 +90,8 @@ class Device {
   std::vector<EndedContact> ended_;  // this rank's, not yet gathered
   std::vector<dem::CollisionRecord> collisions_;
   std::vector<int> local_of_;  // particle index -> local or ghost index at this step, or -1
+  bool magnets_ = false;       // a species has a dipole moment
+  dem::ExternalField field_;
 };
 
 }  // namespace maic::dem_lammps

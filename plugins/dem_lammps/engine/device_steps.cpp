@@ -23,13 +23,15 @@ double** atom_array(void* h, const char* name) {
 
 }  // namespace
 
-void Device::on_step(std::int64_t step, int nlocal) {
+void Device::on_step(std::int64_t step, int nlocal, double** f) {
+  for (int i = 0; i < nlocal; ++i) f[i][0] = f[i][1] = f[i][2] = 0.0;  // fix external's own forces
   void* h = session_->handle();
   // particle index -> local or ghost index (local preferred), for the pairs' second atoms
   const int nghost = *static_cast<int*>(lammps_extract_global(h, "nghost"));
   const int* tag = static_cast<const int*>(lammps_extract_atom(h, "id"));
   local_of_.assign(static_cast<std::size_t>(n_), -1);
   for (int k = nlocal + nghost - 1; k >= 0; --k) local_of_[tag[k] - 1] = k;
+  apply_magnets(static_cast<long>(step), nlocal, f);
   see_pairs(static_cast<long>(step));
   see_walls(static_cast<long>(step), nlocal);
   end_contacts(static_cast<long>(step));

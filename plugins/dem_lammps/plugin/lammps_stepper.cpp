@@ -9,12 +9,11 @@ namespace maic::dem_lammps_plugin {
 
 void LammpsStepper::start(const dem::System& placed) {
   std::vector<dem::ParticleInit> parts(static_cast<std::size_t>(placed.size()));
-  for (int i = 0; i < placed.size(); ++i)
-    parts[i] = {placed.species_of(i),
-                placed.position(i),
-                placed.velocity(i),
-                placed.omega(i),
-                {0.0, 0.0, 1.0}};
+  for (int i = 0; i < placed.size(); ++i) {
+    const Eigen::Vector3d m = placed.dipole(i);  // a magnet's moment, placed by dem.device
+    parts[i] = {placed.species_of(i), placed.position(i), placed.velocity(i), placed.omega(i),
+                m.norm() > 0.0 ? Eigen::Vector3d(m.normalized()) : Eigen::Vector3d(0, 0, 1)};
+  }
   try {
     device_ = std::make_unique<dem_lammps::Device>(placed.params(), comm_);
   } catch (const std::invalid_argument& e) {

@@ -5,7 +5,7 @@ if(NOT TARGET maic_dem_lammps_engine)
   return()
 endif()
 add_executable(maic_dem_lammps_engine_tests test_engine_coeffs.cpp test_engine_rebound.cpp
-                                            test_engine_magnets.cpp mpi_main.cpp)
+                                            test_engine_magnets.cpp test_engine_bed.cpp mpi_main.cpp)
 target_link_libraries(maic_dem_lammps_engine_tests PRIVATE maic_dem_lammps_engine GTest::gtest)
 gtest_discover_tests(maic_dem_lammps_engine_tests DISCOVERY_TIMEOUT 60
                      PROPERTIES LABELS dem_lammps TIMEOUT 120 ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
@@ -26,7 +26,7 @@ find_program(MAIC_MPIEXEC NAMES mpirun mpiexec)
 if(MAIC_MPIEXEC)
   add_test(NAME dem_lammps.two_ranks
            COMMAND ${MAIC_MPIEXEC} --allow-run-as-root --oversubscribe -np 2
-                   $<TARGET_FILE:maic_dem_lammps_engine_tests> --gtest_filter=LammpsRebound.*:LammpsMagnets.*)
+                   $<TARGET_FILE:maic_dem_lammps_engine_tests> --gtest_filter=LammpsRebound.*:LammpsMagnets.*:LammpsBed.*)
   set_tests_properties(dem_lammps.two_ranks PROPERTIES LABELS "dem_lammps;mpi" TIMEOUT 300
                        ENVIRONMENT "OMP_WAIT_POLICY=PASSIVE;OMPI_MCA_rmaps_base_oversubscribe=1")
 endif()

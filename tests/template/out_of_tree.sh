@@ -184,7 +184,8 @@ lib=$(library_of "$moved" hello.scale_table)
 [[ $lib == "$moved/lib/maic/plugins/hello.so" ]] ||
   fail "after moving the prefix, hello.scale_table comes from '$lib'"
 if [[ -f $moved/lib/maic/plugins/io.so ]]; then
-  "$moved/bin/maic" plugins 2>&1 | grep -q '^io\.' || fail "the moved maic does not list io.*"
+  # grep reads to the end (not -q): an early exit would stop maic with SIGPIPE under pipefail
+  "$moved/bin/maic" plugins 2>&1 | grep '^io\.' >/dev/null || fail "the moved maic does not list io.*"
 fi
 
 echo "PASS"

@@ -178,3 +178,29 @@ TEST(LammpsRebound, ObliquePairsTangentialForceAgreesWithDemDevice) {
     EXPECT_NEAR(l.max_normal_force / o.max_normal_force, 1.0, 1e-3) << vt;
   }
 }
+
+// The log read over the pair style's list with the replica of its law (the default) against
+// LAMMPS's own single() through compute pair/local: the same contacts and peaks, for sliding and
+// sticking oblique impacts of spinning spheres (the cap's reset and the rolling term included).
+TEST(LammpsRebound, ListReadingEqualsLammpsCompute) {
+  for (double vt : {0.02, 0.5}) {
+    const std::vector<dem::ParticleInit> parts = {
+        {0, {0.01, 0.01, 0.01 - kR - 5e-6}, {0.5 * vt, 0, 0.5}, {0, 40, 10}, {0, 0, 1}},
+        {0, {0.01, 0.01, 0.01 + kR + 5e-6}, {-0.5 * vt, 0.1 * vt, -0.5}, {5, 0, -20}, {0, 0, 1}}};
+    dem::CollisionRecord r[2];
+    int k = 0;
+    for (auto reading :
+         {dem_lammps::ContactReading::PairList, dem_lammps::ContactReading::Computes}) {
+      dem_lammps::Device d(device(0.5), MPI_COMM_WORLD, "", reading);
+      d.insert(parts);
+      d.run(500);
+      r[k++] = only_collision(d);
+    }
+    EXPECT_GT(r[1].max_tangential_force, 1e-4 * r[1].max_normal_force) << vt;
+    EXPECT_EQ(r[0].t_start, r[1].t_start);
+    EXPECT_EQ(r[0].duration, r[1].duration);
+    EXPECT_NEAR(r[0].max_normal_force / r[1].max_normal_force, 1.0, 1e-12) << vt;
+    EXPECT_NEAR(r[0].max_tangential_force / r[1].max_tangential_force, 1.0, 1e-9) << vt;
+    EXPECT_NEAR(r[0].rebound_velocity, r[1].rebound_velocity, 1e-12) << vt;
+  }
+}

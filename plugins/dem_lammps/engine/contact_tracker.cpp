@@ -9,9 +9,8 @@ namespace maic::dem_lammps {
 
 void ContactTracker::see(const ContactKey& k, long step, double fn, double ft, double overlap,
                          double vn) {
-  auto [it, fresh] = open_.try_emplace(k);
-  Entry& e = it->second;
-  if (fresh) {
+  Entry& e = open_[k];  // may exist already, made by shear() this step
+  if (e.seen < 0) {
     e.s.step0 = step;
     e.s.vn_in = vn;
     opened_.push_back(k);
@@ -25,7 +24,7 @@ void ContactTracker::see(const ContactKey& k, long step, double fn, double ft, d
 
 namespace {
 
-constexpr int kStateDoubles = 9;  // key (2), step0, the five values, seen-step
+constexpr int kStateDoubles = 12;  // key (2), step0, the five values, seen-step, shear (3)
 
 }  // namespace
 
@@ -80,6 +79,9 @@ void ContactTracker::exchange(MPI_Comm comm, long step) {
     s.fn_max = std::max(s.fn_max, d[4]);
     s.ft_max = std::max(s.ft_max, d[5]);
     s.ov_max = std::max(s.ov_max, d[6]);
+    // the history the other rank carried (one step older than this rank's fresh one: the
+    // replica's tangential force at the hand-over step alone misses an increment)
+    for (int c = 0; c < 3; ++c) s.shear[c] = d[9 + c];
   }
   // a contact this rank lost that no rank opened: ended
   for (std::size_t q = 0; q < lost.size(); q += kStateDoubles) {

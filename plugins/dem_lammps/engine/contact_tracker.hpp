@@ -30,6 +30,9 @@ struct ContactState {
   double ft_max = 0.0;   // [N]
   double ov_max = 0.0;   // [m]
   double vn_last = 0.0;  // approach speed at the last step in contact [m/s]
+  // the pair's shear displacement for the replica of LAMMPS's tangential force, in the frame of
+  // the lower particle index (granular_replica.hpp) [m]
+  double shear[3] = {0.0, 0.0, 0.0};
 };
 
 struct EndedContact {
@@ -58,6 +61,8 @@ class ContactTracker {
     lost_.clear();
   }
   std::size_t open() const { return open_.size(); }
+  // The shear displacement of contact k (zero for a new one), kept until the contact ends.
+  double* shear(const ContactKey& k) { return open_[k].s.shear; }
 
  private:
   void exchange(MPI_Comm comm, long step);

@@ -49,11 +49,12 @@ std::string num(double v) {
 
 }  // namespace
 
-Device::Device(dem::Params p, MPI_Comm comm, std::string log_path)
+Device::Device(dem::Params p, MPI_Comm comm, std::string log_path, ContactReading reading)
     : layout_(checked(std::move(p))),
       session_(std::make_unique<Session>(comm, std::move(log_path))),
       comm_(comm),
-      field_(layout_.params().field) {
+      field_(layout_.params().field),
+      reading_(reading) {
   for (const auto& s : layout_.params().species) magnets_ = magnets_ || s.dipole != 0.0;
 }
 
@@ -140,8 +141,10 @@ void Device::start(const std::vector<dem::ParticleInit>& parts) {
   // after the walls, so that their contact arrays are current when it is called
   s.command("fix maic all external pf/callback 1 1");
   lammps_set_fix_external_callback(s.handle(), "maic", &step_callback, this);
-  s.command("compute contacts all pair/local dist force p4 cutoff radius");
-  s.command("compute contact_ids all property/local patom1 patom2 cutoff radius");
+  if (reading_ == ContactReading::Computes) {
+    s.command("compute contacts all pair/local dist force p4 cutoff radius");
+    s.command("compute contact_ids all property/local patom1 patom2 cutoff radius");
+  }
   s.command("thermo 0");
 }
 
@@ -151,16 +154,24 @@ void Device::define_contacts() {
   const int ns = static_cast<int>(p.species.size());
   Session& s = *session_;
   s.command("pair_style granular");
+  replica_.assign(static_cast<std::size_t>(ns * ns), {});
   for (int a = 0; a < ns; ++a)
-    for (int b = a; b < ns; ++b)
+    for (int b = a; b < ns; ++b) {
+      const GranularCoeffs g = pair_granular(layout_.pair_coeffs(a, b), 0.3);
       s.command("pair_coeff " + std::to_string(a + 1) + " " + std::to_string(b + 1) + " " +
-                granular_keywords(pair_granular(layout_.pair_coeffs(a, b), 0.3)));
-  // The pairs' neighbour list made again at every step: compute pair/local builds its own list
-  // at every step, and single() finds a contact's tangential history only if that list stores
-  // the pair with the same first atom as the pair style's list, which holds when both are
-  // built from the same positions (docs/dem_lammps.md, "The collision log").
+                granular_keywords(g));
+      replica_[a * ns + b] = replica_[b * ns + a] = replica_coeffs(g);
+    }
   s.command("neighbor " + num(p.skin) + " bin");
-  s.command("neigh_modify delay 0 every 1 check no");
+  if (reading_ == ContactReading::Computes) {
+    // The pairs' neighbour list made again at every step: compute pair/local builds its own
+    // list at every step, and single() finds a contact's tangential history only if that list
+    // stores the pair with the same first atom as the pair style's list, which holds when both
+    // are built from the same positions (docs/dem_lammps.md, "The collision log").
+    s.command("neigh_modify delay 0 every 1 check no");
+  } else {
+    s.command("neigh_modify delay 0 every 1 check yes");
+  }
   const char* axis[3] = {"xplane", "yplane", "zplane"};
   for (int a = 0; a < ns; ++a) {
     const std::string kw = granular_keywords(wall_granular(layout_.pair_coeffs(a, -1), 0.3));

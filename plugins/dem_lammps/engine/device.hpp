@@ -6,9 +6,9 @@
 // `pair_style granular` with every pair's coefficients given explicitly (granular_coeffs.hpp),
 // the six box walls as `fix wall/gran granular`, one per species and axis (a wall's E* depends
 // on the species' material), gravity as `fix gravity`, `fix nve/sphere`. The contacts of every
-// step are read in a `fix external` callback from `compute pair/local` (LAMMPS's own normal and
-// tangential force of each contact, pair_granular.cpp single()) with `compute property/local`
-// (the two ids) and from the walls' per-atom contact arrays.
+// step are read in a `fix external` callback: the pairs over pair granular's own neighbour list
+// with a replica of its force law (granular_replica.hpp), or through `compute pair/local` with
+// `compute property/local` (ContactReading), and the walls from their per-atom contact arrays.
 //
 // Magnets (species with a dipole moment) and the coil's field: `atom_style hybrid sphere
 // dipole` carries each magnet's moment, which `fix nve/sphere update dipole` turns with the
@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "engine/contact_tracker.hpp"
+#include "engine/granular_replica.hpp"
 #include "engine/lammps_session.hpp"
 #include "engine/magnetics.hpp"
 #include "engine/system.hpp"
@@ -38,10 +39,17 @@ namespace maic::dem_lammps {
 // Throws std::invalid_argument naming what LAMMPS (or this backend) lacks.
 void check_supported(const dem::Params& p);
 
+// How the pair contacts are read each step: over the pair style's own neighbour list with a
+// replica of its force law (granular_replica.hpp; the default), or through compute pair/local
+// and property/local, LAMMPS's own single(), which needs the list rebuilt at every step and two
+// more builds a step (~5x the run time on a small bed): kept to check the replica against.
+enum class ContactReading { PairList, Computes };
+
 class Device {
  public:
   // Collective over comm. log_path: LAMMPS's log ("" : a temporary file).
-  Device(dem::Params p, MPI_Comm comm, std::string log_path = "");
+  Device(dem::Params p, MPI_Comm comm, std::string log_path = "",
+         ContactReading reading = ContactReading::PairList);
   ~Device();
   Device(const Device&) = delete;
   Device& operator=(const Device&) = delete;
@@ -77,6 +85,7 @@ class Device {
   std::vector<Eigen::Vector3d> gather(const char* name) const;
   void apply_magnets(long step, int nlocal, double** f);
   void see_pairs(long step);
+  void see_pairs_from_list(long step, bool update);
   void see_walls(long step, int nlocal);
   void end_contacts(long step);
   void gather_collisions();
@@ -91,6 +100,9 @@ class Device {
   std::vector<dem::CollisionRecord> collisions_;
   std::vector<int> local_of_;  // particle index -> local or ghost index at this step, or -1
   bool magnets_ = false;       // a species has a dipole moment
+  ContactReading reading_;
+  long last_tracked_ = -1;  // the last step whose contacts were read (a run's setup repeats it)
+  std::vector<ReplicaCoeffs> replica_;  // per type pair (a * ns + b), for PairList
   dem::ExternalField field_;
 };
 

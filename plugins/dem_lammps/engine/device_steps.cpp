@@ -32,7 +32,16 @@ void Device::on_step(std::int64_t step, int nlocal, double** f) {
   local_of_.assign(static_cast<std::size_t>(n_), -1);
   for (int k = nlocal + nghost - 1; k >= 0; --k) local_of_[tag[k] - 1] = k;
   apply_magnets(static_cast<long>(step), nlocal, f);
-  see_pairs(static_cast<long>(step));
+  // A run's setup calls back at the step the last run ended on, whose contacts were read then;
+  // the very first call is the first run's setup, where LAMMPS leaves the shear history as it
+  // is (pair_granular.cpp: historyupdate is off during setup).
+  if (static_cast<long>(step) <= last_tracked_) return;
+  const bool update = last_tracked_ >= 0;
+  last_tracked_ = static_cast<long>(step);
+  if (reading_ == ContactReading::Computes)
+    see_pairs(static_cast<long>(step));
+  else
+    see_pairs_from_list(static_cast<long>(step), update);
   see_walls(static_cast<long>(step), nlocal);
   end_contacts(static_cast<long>(step));
 }
@@ -69,6 +78,51 @@ void Device::see_pairs(long step) {
     const double overlap = params().species[layout_.species_of(a)].radius +
                            params().species[layout_.species_of(b)].radius - dist;
     tracker_.see({a, b}, step, c[r][1], c[r][2], overlap, -(va - vb).dot(n));
+  }
+}
+
+// The particle pairs in contact, over the pair style's own neighbour list (i local, j local or
+// ghost), each contact's forces from the replica of LAMMPS's law with the shear history the
+// tracker keeps in the lower index's frame.
+void Device::see_pairs_from_list(long step, bool update) {
+  void* h = session_->handle();
+  const int list = lammps_find_pair_neighlist(h, "granular", 1, 0, 0);
+  if (list < 0) throw std::runtime_error("dem.lammps: pair granular's neighbour list not found");
+  const int ns = static_cast<int>(params().species.size());
+  const int* tag = static_cast<const int*>(lammps_extract_atom(h, "id"));
+  const int* type = static_cast<const int*>(lammps_extract_atom(h, "type"));
+  const double* radius = static_cast<const double*>(lammps_extract_atom(h, "radius"));
+  const double* rmass = static_cast<const double*>(lammps_extract_atom(h, "rmass"));
+  double** x = atom_array(h, "x");
+  double** v = atom_array(h, "v");
+  double** w = atom_array(h, "omega");
+  const double dt = params().dt;
+  auto vec = [](double** a, int k) { return Eigen::Vector3d(a[k][0], a[k][1], a[k][2]); };
+  constexpr int kNeighMask = 0x3FFFFFFF;  // lmptype.h: the special-bond bits off
+  for (int e = 0, n = lammps_neighlist_num_elements(h, list); e < n; ++e) {
+    int i = -1, nn = 0;
+    int* jl = nullptr;
+    lammps_neighlist_element_neighbors(h, list, e, &i, &nn, &jl);
+    for (int k = 0; k < nn; ++k) {
+      const int j = jl[k] & kNeighMask;
+      const Eigen::Vector3d xi = vec(x, i), xj = vec(x, j);
+      const double rs = radius[i] + radius[j];
+      if ((xi - xj).squaredNorm() >= rs * rs) continue;
+      int a = tag[i] - 1, b = tag[j] - 1;
+      const double sign = a < b ? 1.0 : -1.0;  // the history in the lower index's frame
+      if (a > b) std::swap(a, b);
+      double* sh = tracker_.shear({a, b});
+      Eigen::Vector3d hist = sign * Eigen::Vector3d(sh[0], sh[1], sh[2]);
+      const ReplicaResult r = replica_contact(replica_[(type[i] - 1) * ns + (type[j] - 1)], xi, xj,
+                                              vec(v, i), vec(v, j), vec(w, i), vec(w, j), radius[i],
+                                              radius[j], rmass[i], rmass[j], hist, dt, update);
+      for (int c = 0; c < 3; ++c) sh[c] = sign * hist[c];
+      const double dist = (xi - xj).norm();
+      const Eigen::Vector3d nrm = sign * (xi - xj) / dist;  // from b to a
+      const Eigen::Vector3d va = sign > 0 ? vec(v, i) : vec(v, j),
+                            vb = sign > 0 ? vec(v, j) : vec(v, i);
+      tracker_.see({a, b}, step, r.fn, r.ft, rs - dist, -(va - vb).dot(nrm));
+    }
   }
 }
 

@@ -7,19 +7,50 @@
 
 namespace maic::dem_lammps {
 
-void ContactTracker::see(const ContactKey& k, long step, double fn, double ft, double overlap,
-                         double vn) {
-  Entry& e = open_[k];  // may exist already, made by shear() this step
+ContactTracker::Entry& ContactTracker::find_or_add(const ContactKey& k) {
+  if (static_cast<std::size_t>(k.first) >= by_first_.size())
+    by_first_.resize(static_cast<std::size_t>(k.first) + 1);
+  auto& partners = by_first_[static_cast<std::size_t>(k.first)];
+  for (const auto& [b, slot] : partners)
+    if (b == k.second) return entry_[slot];
+  std::size_t slot;
+  if (!free_.empty()) {
+    slot = free_.back();
+    free_.pop_back();
+  } else {
+    slot = key_.size();
+    key_.emplace_back();
+    entry_.emplace_back();
+  }
+  key_[slot] = k;
+  entry_[slot] = Entry{};
+  partners.emplace_back(k.second, slot);
+  ++open_count_;
+  return entry_[slot];
+}
+
+void ContactTracker::drop(std::size_t slot) {
+  auto& partners = by_first_[static_cast<std::size_t>(key_[slot].first)];
+  for (std::size_t q = 0; q < partners.size(); ++q)
+    if (partners[q].second == slot) {
+      partners[q] = partners.back();
+      partners.pop_back();
+      break;
+    }
+  key_[slot].first = -1;
+  free_.push_back(slot);
+  --open_count_;
+}
+
+ContactTracker::Entry& ContactTracker::touch(const ContactKey& k, long step, double vn) {
+  Entry& e = find_or_add(k);
   if (e.seen < 0) {
     e.s.step0 = step;
     e.s.vn_in = vn;
     opened_.push_back(k);
   }
   e.seen = step;
-  e.s.fn_max = std::max(e.s.fn_max, fn);
-  e.s.ft_max = std::max(e.s.ft_max, ft);
-  e.s.ov_max = std::max(e.s.ov_max, overlap);
-  e.s.vn_last = vn;
+  return e;
 }
 
 namespace {
@@ -31,16 +62,13 @@ constexpr int kStateDoubles = 12;  // key (2), step0, the five values, seen-step
 void ContactTracker::exchange(MPI_Comm comm, long step) {
   // lost here: open and not seen at this step
   std::vector<double> lost, opened;
-  for (auto it = open_.begin(); it != open_.end();) {
-    if (it->second.seen == step) {
-      ++it;
-      continue;
-    }
-    const ContactState& s = it->second.s;
-    lost.insert(lost.end(),
-                {double(it->first.first), double(it->first.second), double(s.step0), s.vn_in,
-                 s.fn_max, s.ft_max, s.ov_max, s.vn_last, double(it->second.seen)});
-    it = open_.erase(it);
+  for (std::size_t slot = 0; slot < key_.size(); ++slot) {
+    if (key_[slot].first < 0 || entry_[slot].seen == step) continue;
+    const ContactState& s = entry_[slot].s;
+    lost.insert(lost.end(), {double(key_[slot].first), double(key_[slot].second), double(s.step0),
+                             s.vn_in, s.fn_max, s.ft_max, s.ov_max, s.vn_last,
+                             double(entry_[slot].seen), s.shear[0], s.shear[1], s.shear[2]});
+    drop(slot);
   }
   for (const ContactKey& k : opened_)
     opened.insert(opened.end(), {double(k.first), double(k.second)});
@@ -73,7 +101,7 @@ void ContactTracker::exchange(MPI_Comm comm, long step) {
     auto f = lost_at.find(k);
     if (f == lost_at.end()) continue;
     const double* d = &all_lost[f->second];
-    ContactState& s = open_[k].s;
+    ContactState& s = find_or_add(k).s;
     s.step0 = long(d[2]);
     s.vn_in = d[3];
     s.fn_max = std::max(s.fn_max, d[4]);

@@ -13,6 +13,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <map>
 #include <utility>
@@ -44,9 +45,24 @@ struct EndedContact {
 
 class ContactTracker {
  public:
-  // A contact seen at this step: normal force fn (repulsive > 0), |F_t|, overlap, and the
-  // approach speed along the normal vn (> 0 approaching).
-  void see(const ContactKey& k, long step, double fn, double ft, double overlap, double vn);
+  struct Entry {
+    ContactState s;
+    long seen = -1;  // the step it was last seen
+  };
+  // Contact k at this step, approach speed along the normal vn (> 0 approaching): its entry,
+  // opened (first step, impact speed, a zero shear) if new; then record() its values. One
+  // lookup a contact and step: the pair loop runs this for every contact of every step.
+  Entry& touch(const ContactKey& k, long step, double vn);
+  // The step's normal force fn (repulsive > 0), |F_t| and overlap of a touched entry.
+  static void record(Entry& e, double fn, double ft, double overlap, double vn) {
+    e.s.fn_max = std::max(e.s.fn_max, fn);
+    e.s.ft_max = std::max(e.s.ft_max, ft);
+    e.s.ov_max = std::max(e.s.ov_max, overlap);
+    e.s.vn_last = vn;
+  }
+  void see(const ContactKey& k, long step, double fn, double ft, double overlap, double vn) {
+    record(touch(k, step, vn), fn, ft, overlap, vn);
+  }
   // After a step's see() calls on every rank (collective over comm): the contacts this rank
   // saw before and not at this step, and that no rank opened at it, end. Their separation speed
   // comes from sep(key, &v) when the rank can still see both particles, else from vn_last.
@@ -60,17 +76,21 @@ class ContactTracker {
     }
     lost_.clear();
   }
-  std::size_t open() const { return open_.size(); }
-  // The shear displacement of contact k (zero for a new one), kept until the contact ends.
-  double* shear(const ContactKey& k) { return open_[k].s.shear; }
+  std::size_t open() const { return open_count_; }
 
  private:
   void exchange(MPI_Comm comm, long step);
-  struct Entry {
-    ContactState s;
-    long seen = -1;  // the step it was last seen
-  };
-  std::map<ContactKey, Entry> open_;
+  Entry& find_or_add(const ContactKey& k);
+  void drop(std::size_t slot);
+  // The open contacts in slots (a freed slot is reused), found through the list of each
+  // contact's first particle (its few partners and walls, scanned): a lookup is a short scan of
+  // lines the pair loop has just touched, where a hash map's was a fifth of a dense step (perf).
+  // The order of the slots decides nothing: the ended contacts are sorted when gathered.
+  std::vector<ContactKey> key_;  // per slot; first = -1: free
+  std::vector<Entry> entry_;     // per slot
+  std::vector<std::size_t> free_;
+  std::vector<std::vector<std::pair<int, std::size_t>>> by_first_;  // partner, slot
+  std::size_t open_count_ = 0;
   std::vector<ContactKey> opened_;  // keys new on this rank at this step
   std::vector<EndedContact> lost_;
 };

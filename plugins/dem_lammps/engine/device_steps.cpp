@@ -111,17 +111,19 @@ void Device::see_pairs_from_list(long step, bool update) {
       int a = tag[i] - 1, b = tag[j] - 1;
       const double sign = a < b ? 1.0 : -1.0;  // the history in the lower index's frame
       if (a > b) std::swap(a, b);
-      double* sh = tracker_.shear({a, b});
+      const double dist = (xi - xj).norm();
+      const Eigen::Vector3d nrm = sign * (xi - xj) / dist;  // from b to a
+      const Eigen::Vector3d va = sign > 0 ? vec(v, i) : vec(v, j);
+      const Eigen::Vector3d vb = sign > 0 ? vec(v, j) : vec(v, i);
+      const double vn = -(va - vb).dot(nrm);
+      ContactTracker::Entry& entry = tracker_.touch({a, b}, step, vn);
+      double* sh = entry.s.shear;
       Eigen::Vector3d hist = sign * Eigen::Vector3d(sh[0], sh[1], sh[2]);
       const ReplicaResult r = replica_contact(replica_[(type[i] - 1) * ns + (type[j] - 1)], xi, xj,
                                               vec(v, i), vec(v, j), vec(w, i), vec(w, j), radius[i],
                                               radius[j], rmass[i], rmass[j], hist, dt, update);
       for (int c = 0; c < 3; ++c) sh[c] = sign * hist[c];
-      const double dist = (xi - xj).norm();
-      const Eigen::Vector3d nrm = sign * (xi - xj) / dist;  // from b to a
-      const Eigen::Vector3d va = sign > 0 ? vec(v, i) : vec(v, j),
-                            vb = sign > 0 ? vec(v, j) : vec(v, i);
-      tracker_.see({a, b}, step, r.fn, r.ft, rs - dist, -(va - vb).dot(nrm));
+      ContactTracker::record(entry, r.fn, r.ft, rs - dist, vn);
     }
   }
 }

@@ -8,7 +8,7 @@ doc: >
   workflows/stiffness_study.yaml), on both backends from the same placement: dem.device and
   dem_lammps.device (LAMMPS's library, docs/dem_lammps.md). The two collision logs are compared
   in distribution by scripts/dem_backends_ks.py (issue 19 part 4; numbers in
-  docs/dem_lammps.md). About 3 minutes on one core, most of it LAMMPS.
+  docs/dem_lammps.md). About 20 s on 2 cores, most of it LAMMPS.
   Run: maic run workflows/dem_lammps_mixture.yaml -o out
        python3 scripts/dem_backends_ks.py out/collisions_maic.csv out/collisions_lammps.csv
 seed: 1

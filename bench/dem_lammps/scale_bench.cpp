@@ -58,7 +58,8 @@ Bed bed(long n) {
   const int nz = static_cast<int>((n + long(nx) * nx - 1) / (long(nx) * nx));
   const double d = 2.0 * s.radius * (1.0 - 1e-4);  // touching neighbours
   p.box_lo = Eigen::Vector3d::Zero();
-  p.box_hi = {nx * d + 2 * s.radius, nx * d + 2 * s.radius, 2.0 * nz * d};
+  // the box just holds the lattice: LAMMPS splits the box, not the beads, among its ranks
+  p.box_hi = {nx * d + 2 * s.radius, nx * d + 2 * s.radius, nz * d + 2 * s.radius};
   p.dt = 1e-6;
   p.skin = 1e-4;
   for (long k = 0; k < n; ++k) {

@@ -61,19 +61,24 @@ Device::Device(dem::Params p, MPI_Comm comm, std::string log_path, ContactReadin
 Device::~Device() = default;
 
 void Device::insert_random(const std::vector<int>& counts, std::uint64_t seed, double phi_limit) {
-  layout_.insert_random(counts, seed, phi_limit);
-  std::vector<dem::ParticleInit> parts(static_cast<std::size_t>(layout_.size()));
-  for (int i = 0; i < layout_.size(); ++i)
-    parts[i] = {layout_.species_of(i),
-                layout_.position(i),
-                layout_.velocity(i),
-                layout_.omega(i),
-                {0.0, 0.0, 1.0}};
+  std::vector<dem::ParticleInit> parts;
+  {
+    dem::System placed(params());  // dem.device's placement, then dropped
+    placed.insert_random(counts, seed, phi_limit);
+    parts.resize(static_cast<std::size_t>(placed.size()));
+    for (int i = 0; i < placed.size(); ++i) {
+      const Eigen::Vector3d m = placed.dipole(i);  // a magnet's placed moment
+      parts[i] = {placed.species_of(i), placed.position(i), placed.velocity(i), placed.omega(i),
+                  m.norm() > 0.0 ? Eigen::Vector3d(m.normalized()) : Eigen::Vector3d(0, 0, 1)};
+    }
+  }
   start(parts);
 }
 
 void Device::insert(const std::vector<dem::ParticleInit>& particles) {
-  layout_.insert(particles);  // dem.device's checks of the placement
+  for (const auto& q : particles)
+    if (q.species < 0 || q.species >= static_cast<int>(params().species.size()))
+      throw std::invalid_argument("dem.lammps: a particle names a species index out of range");
   start(particles);
 }
 
@@ -97,6 +102,8 @@ void Device::start(const std::vector<dem::ParticleInit>& parts) {
             num(hi.y()) + " " + num(lo.z()) + " " + num(hi.z()));
   s.command("create_box " + std::to_string(ns) + " box");
   n_ = static_cast<int>(parts.size());
+  species_.resize(parts.size());
+  for (std::size_t i = 0; i < parts.size(); ++i) species_[i] = parts[i].species;
   {  // every rank offers every atom, LAMMPS keeps each on the rank that owns its place
     std::vector<int> id(n_), type(n_);
     std::vector<double> x(3 * static_cast<std::size_t>(n_)), v(x.size());

@@ -90,7 +90,11 @@ class Device {
   void end_contacts(long step);
   void gather_collisions();
 
-  dem::System layout_;  // the device as dem.device sees it: placement, pair coefficients
+  // The device as dem.device sees it, without particles: its pair coefficients and pair names
+  // (a particle-free System: a rank holds no per-particle copy of the bed beside LAMMPS's own
+  // share, docs/scaling.md); the placement runs in a System of its own and is dropped.
+  dem::System layout_;
+  std::vector<int> species_;  // per particle index
   std::unique_ptr<Session> session_;
   MPI_Comm comm_;
   int n_ = 0;

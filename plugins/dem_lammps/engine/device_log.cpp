@@ -34,7 +34,7 @@ void Device::gather_collisions() {
     const int b = int(d[1]);
     r.j = b >= 0 ? b : -1;
     r.wall = b >= 0 ? -1 : -1 - b;
-    const int si = layout_.species_of(r.i), sj = b >= 0 ? layout_.species_of(b) : -1;
+    const int si = species_[r.i], sj = b >= 0 ? species_[b] : -1;
     r.pair_type = layout_.pair_type(si, sj);
     r.t_start = d[2] * dt;
     r.duration = (d[3] - d[2]) * dt;

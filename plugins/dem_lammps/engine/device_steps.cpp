@@ -75,8 +75,8 @@ void Device::see_pairs(long step) {
       throw std::runtime_error("dem.lammps: LAMMPS's contact rows do not align (distance " +
                                std::to_string(c[r][0]) + " against " + std::to_string(dist) + ")");
     const Eigen::Vector3d n = (xa - xb) / dist;  // from b to a
-    const double overlap = params().species[layout_.species_of(a)].radius +
-                           params().species[layout_.species_of(b)].radius - dist;
+    const double overlap =
+        params().species[species_[a]].radius + params().species[species_[b]].radius - dist;
     tracker_.see({a, b}, step, c[r][1], c[r][2], overlap, -(va - vb).dot(n));
   }
 }

@@ -57,7 +57,6 @@ TEST(DemDiagnostics, FieldIsOffBeforeSwitchOnAndItsPhaseStartsThere) {
 
 }  // namespace
 
-
 namespace {
 
 // The granular temperature is the velocity variance about the slab's own mean, with the n - 1

@@ -92,3 +92,31 @@ TEST(LammpsMagnets, UniformFieldTorqueSpinsTheMagnetUp) {
   s.run(steps);
   EXPECT_NEAR(d.omegas()[0].y() / s.omega(0).y(), 1.0, 1e-6);
 }
+
+// Two magnets held in contact by their own attraction (at the overlap where Hertz balances
+// 3 mu0 m^2 / (2 pi d^4)) drift together along z through the ranks' split at z = 0.01 m: on two
+// ranks the pair's contact passes from one rank's list to the other's (LAMMPS re-neighbours as
+// they move), which the tracker must hand over, not end: no collision ends in the run. Without
+// the hand-over, the contact would end on one rank and open on the other.
+TEST(LammpsMagnets, AContactCrossingTheRanksSplitIsHandedOverNotEnded) {
+  dem::Params p = magnets();
+  const double d = 2.0 * kR;
+  const double f = 3.0 * dem::kMu0 * kM * kM / (2.0 * M_PI * std::pow(d, 4));
+  const double e_eff = 1.0 / (2.0 * (1.0 - 0.09) / 1e7);
+  const double k = 4.0 / 3.0 * e_eff * std::sqrt(0.5 * kR);
+  const double overlap = std::pow(f / k, 2.0 / 3.0);  // k delta^1.5 = F
+  const double z0 = 0.006, v = 0.1;
+  const std::vector<dem::ParticleInit> parts = {
+      {0, {0.01, 0.01, z0}, {0, 0, v}, {0, 0, 0}, {0, 0, 1}},
+      {0, {0.01, 0.01, z0 + d - overlap}, {0, 0, v}, {0, 0, 0}, {0, 0, 1}}};
+  dem_lammps::Device dev(p, MPI_COMM_WORLD);
+  dev.insert(parts);
+  dev.run(20000);  // 40 ms: 4 mm up, both centres across z = 0.01
+  const auto x = dev.positions();
+  EXPECT_GT(x[0].z(), 0.0095);
+  EXPECT_GT(x[1].z(), 0.012);
+  EXPECT_NEAR(x[1].z() - x[0].z(), d - overlap, 0.5 * overlap);  // still in contact
+  EXPECT_TRUE(dev.collisions().empty())
+      << dev.collisions().size() << " ended, the first at t = "
+      << (dev.collisions().empty() ? 0.0 : dev.collisions().front().t_start);
+}

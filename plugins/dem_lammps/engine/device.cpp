@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
@@ -35,9 +36,22 @@ dem::Params checked(dem::Params p) {
 }
 
 // fix external's callback: the Device is the pointer LAMMPS hands back
+// An exception here leaves LAMMPS mid-step. On one rank it unwinds out of the `run` command to
+// the caller (the Device is unusable after it); on several, the other ranks would wait in the
+// next collective for ever, so the message is printed and the job aborted.
 void step_callback(void* self, std::int64_t step, int nlocal, int* /*ids*/, double** /*x*/,
                    double** f) {
-  static_cast<Device*>(self)->on_step(step, nlocal, f);
+  auto* d = static_cast<Device*>(self);
+  try {
+    d->on_step(step, nlocal, f);
+  } catch (const std::exception& e) {
+    if (d->ranks() == 1) throw;
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    std::fprintf(stderr, "dem.lammps: rank %d stopped the run at step %lld: %s\n", rank,
+                 static_cast<long long>(step), e.what());
+    MPI_Abort(MPI_COMM_WORLD, 1);
+  }
 }
 
 std::string num(double v) {

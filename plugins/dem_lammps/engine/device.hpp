@@ -102,8 +102,9 @@ class Device {
   ContactTracker tracker_;
   std::vector<EndedContact> ended_;  // this rank's, not yet gathered
   std::vector<dem::CollisionRecord> collisions_;
-  std::vector<int> local_of_;  // particle index -> local or ghost index at this step, or -1
-  bool magnets_ = false;       // a species has a dipole moment
+  std::vector<int> local_of_;   // particle index -> local or ghost index at this step, or -1
+  std::vector<int> local_set_;  // the particle indices set in local_of_ at this step
+  bool magnets_ = false;        // a species has a dipole moment
   ContactReading reading_;
   long last_tracked_ = -1;  // the last step whose contacts were read (a run's setup repeats it)
   std::vector<ReplicaCoeffs> replica_;  // per type pair (a * ns + b), for PairList

@@ -29,8 +29,15 @@ void Device::on_step(std::int64_t step, int nlocal, double** f) {
   // particle index -> local or ghost index (local preferred), for the pairs' second atoms
   const int nghost = *static_cast<int*>(lammps_extract_global(h, "nghost"));
   const int* tag = static_cast<const int*>(lammps_extract_atom(h, "id"));
-  local_of_.assign(static_cast<std::size_t>(n_), -1);
-  for (int k = nlocal + nghost - 1; k >= 0; --k) local_of_[tag[k] - 1] = k;
+  // (only the entries set last step are cleared: a rank's work a step stays its own share of the
+  // bed, not the whole bed's count)
+  if (local_of_.size() != static_cast<std::size_t>(n_)) local_of_.assign(n_, -1);
+  for (int q : local_set_) local_of_[q] = -1;
+  local_set_.clear();
+  for (int k = nlocal + nghost - 1; k >= 0; --k) {
+    local_of_[tag[k] - 1] = k;
+    local_set_.push_back(tag[k] - 1);
+  }
   apply_magnets(static_cast<long>(step), nlocal, f);
   // A run's setup calls back at the step the last run ended on, whose contacts were read then;
   // the very first call is the first run's setup, where LAMMPS leaves the shear history as it

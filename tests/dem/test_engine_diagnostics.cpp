@@ -59,10 +59,8 @@ TEST(DemDiagnostics, FieldIsOffBeforeSwitchOnAndItsPhaseStartsThere) {
 
 namespace {
 
-// The granular temperature is the velocity variance about the slab's own mean, with the n - 1
-// degrees of freedom that mean leaves: two spheres at +-u along x give T = 2 u^2 / 3 (not u^2/3),
-// and a slab that holds one sphere has no temperature to give (0), though it has a density.
-TEST(DemGranularState, UnbiasedTemperatureAndLoneSpheres) {
+// One host species of 100 um in a 1 cm box without gravity (Walton-Braun springs, walls too).
+Params host_box() {
   Params p;
   Species s;
   s.name = "host";
@@ -74,6 +72,14 @@ TEST(DemGranularState, UnbiasedTemperatureAndLoneSpheres) {
   p.box_hi = Eigen::Vector3d(0.01, 0.01, 0.01);
   p.gravity = Eigen::Vector3d::Zero();
   p.dt = 1e-7;
+  return p;
+}
+
+// The granular temperature is the velocity variance about the slab's own mean, with the n - 1
+// degrees of freedom that mean leaves: two spheres at +-u along x give T = 2 u^2 / 3 (not u^2/3),
+// and a slab that holds one sphere has no temperature to give (0), though it has a density.
+TEST(DemGranularState, UnbiasedTemperatureAndLoneSpheres) {
+  const Params p = host_box();
   System sys(p);
   const double u = 0.3;
   std::vector<ParticleInit> init(3);
@@ -101,17 +107,7 @@ namespace {
 // its log holds the records handed to it, and it refuses to step (its histories are not the
 // other integrator's).
 TEST(DemAdoptState, DiagnosticsReadTheAdoptedStateAndTheSystemNoLongerSteps) {
-  Params p;
-  Species s;
-  s.name = "host";
-  s.radius = 1e-4;
-  s.material.kn = 100;
-  p.species = {s};
-  p.wall.kn = 100;
-  p.box_lo = Eigen::Vector3d::Zero();
-  p.box_hi = Eigen::Vector3d(0.01, 0.01, 0.01);
-  p.gravity = Eigen::Vector3d::Zero();
-  p.dt = 1e-7;
+  const Params p = host_box();
   System sys(p);
   std::vector<ParticleInit> init(2);
   init[0].x = {0.003, 0.005, 0.001};

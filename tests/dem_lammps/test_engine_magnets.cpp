@@ -9,6 +9,7 @@
 
 #include "engine/device.hpp"
 #include "engine/magnetics.hpp"
+#include "lammps_test_device.hpp"
 
 using namespace maic;
 
@@ -17,22 +18,13 @@ namespace {
 constexpr double kR = 1.18e-3, kRho = 4700.0, kM = 2.6e-4;  // the thesis's magnets, 0.26 emu
 
 dem::Params magnets() {
-  dem::Params p;
   dem::Species s;
   s.name = "magnet";
   s.radius = kR;
   s.density = kRho;
   s.dipole = kM;
   s.material = {1e7, 0.3, 0.8, 0.5, 0.0};
-  p.species = {s};
-  p.wall = s.material;
-  p.model = dem::NormalModel::HertzMindlin;
-  p.gravity = Eigen::Vector3d::Zero();
-  p.box_lo = Eigen::Vector3d::Zero();
-  p.box_hi = Eigen::Vector3d::Constant(0.02);
-  p.dt = 2e-6;
-  p.skin = 2e-4;
-  return p;
+  return dem_lammps_test::one_species(s, 2e-6);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 
 #include "engine/contact_hertz_mindlin.hpp"
 #include "engine/device.hpp"
+#include "lammps_test_device.hpp"
 
 using namespace maic;
 
@@ -18,21 +19,12 @@ namespace {
 constexpr double kR = 1e-3, kRho = 2500.0, kE = 1e7, kNu = 0.3;
 
 dem::Params device(double e) {
-  dem::Params p;
   dem::Species s;
   s.name = "glass";
   s.radius = kR;
   s.density = kRho;
   s.material = {kE, kNu, e, 0.5, 0.0};
-  p.species = {s};
-  p.wall = s.material;
-  p.model = dem::NormalModel::HertzMindlin;
-  p.gravity = Eigen::Vector3d::Zero();
-  p.box_lo = Eigen::Vector3d::Zero();
-  p.box_hi = Eigen::Vector3d::Constant(0.02);
-  p.dt = 1e-6;
-  p.skin = 2e-4;
-  return p;
+  return dem_lammps_test::one_species(s, 1e-6);
 }
 
 // Hertz's head-on collision of reduced mass m and radius r at approach speed v, damped with

@@ -49,8 +49,9 @@ MPI_Comm lammps_comm() {
   MPI_Initialized(&up);
   if (up && !g_we_initialised)
     throw Error(
-        "dem_lammps.device under mpirun: one simulation over several ranks needs the core's "
-        "ranks for a node (issue 19 part 2, not built yet); run it without mpirun (one rank)");
+        "dem_lammps.device cannot run under mpirun yet: maic cannot give one node several ranks "
+        "so far (docs/dem_lammps.md, \"Not yet\"); run this workflow without mpirun, where the "
+        "node runs LAMMPS on one rank");
   if (!up) {
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);

@@ -26,10 +26,18 @@ def read(path):
     if not rows:
         return {}
     col = {k.split("[")[0]: k for k in rows[0]}
+    missing = [c for c in ("pair", "normal_velocity", "max_normal_force") if c not in col]
+    if missing:
+        sys.exit(f"dem_backends_ks: {path}: no column {', '.join(missing)} (a collisions table "
+                 "written by io.write_csv)")
     out = {}
-    for r in rows:
-        out.setdefault(r[col["pair"]], []).append(
-            (float(r[col["normal_velocity"]]), float(r[col["max_normal_force"]])))
+    for line, r in enumerate(rows, start=2):
+        try:
+            v, f = float(r[col["normal_velocity"]]), float(r[col["max_normal_force"]])
+        except (TypeError, ValueError):
+            sys.exit(f"dem_backends_ks: {path}:{line}: normal_velocity or max_normal_force is "
+                     "not a number")
+        out.setdefault(r[col["pair"]], []).append((v, f))
     return out
 
 

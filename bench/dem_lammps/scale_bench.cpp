@@ -81,6 +81,10 @@ int main(int argc, char** argv) {
   }
   const std::string backend = argv[1];
   const long n = std::atol(argv[2]), steps = std::atol(argv[3]);
+  if (!(backend == "lammps" || backend == "maic") || n < 1 || n > 100000000 || steps < 1) {
+    std::fprintf(stderr, "%s: backend lammps|maic, N in [1, 1e8], steps >= 1\n", argv[0]);
+    return 2;
+  }
   int rank = 0, ranks = 1;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);

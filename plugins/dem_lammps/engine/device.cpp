@@ -90,9 +90,19 @@ void Device::insert_random(const std::vector<int>& counts, std::uint64_t seed, d
 }
 
 void Device::insert(const std::vector<dem::ParticleInit>& particles) {
-  for (const auto& q : particles)
-    if (q.species < 0 || q.species >= static_cast<int>(params().species.size()))
-      throw std::invalid_argument("dem.lammps: a particle names a species index out of range");
+  const dem::Params& p = params();
+  for (std::size_t k = 0; k < particles.size(); ++k) {
+    const auto& q = particles[k];
+    if (q.species < 0 || q.species >= static_cast<int>(p.species.size()))
+      throw std::invalid_argument("dem.lammps: particle " + std::to_string(k) +
+                                  " names a species index out of range");
+    // inside the walls: LAMMPS's box is wider than them, so it would keep such a sphere outside
+    const double r = p.species[q.species].radius;
+    if (!((q.x.array() - r >= p.box_lo.array()).all() &&
+          (q.x.array() + r <= p.box_hi.array()).all()))
+      throw std::invalid_argument("dem.lammps: particle " + std::to_string(k) +
+                                  " does not lie inside the box's walls");
+  }
   start(particles);
 }
 

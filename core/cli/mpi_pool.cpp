@@ -17,11 +17,14 @@
 #include "datum_bytes.hpp"
 #include "maic/errors.hpp"
 
+namespace fs = std::filesystem;
+
 namespace maic::mpi {
 
 namespace {
 
 constexpr int kTask = 1, kResult = 2, kStop = 3, kProgress = 4;
+constexpr int kGroupTag = 5;  // MPI_Comm_create_group's: the groups at one time are disjoint
 
 bool launched_by_mpirun() {
   for (const char* v : {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE", "PMIX_RANK", "MPI_LOCALNRANKS"})
@@ -172,20 +175,95 @@ Pool::~Pool() {
   for (int r = 1; r < size_; ++r) MPI_Send(nullptr, 0, MPI_BYTE, r, kStop, MPI_COMM_WORLD);
 }
 
-RemoteResult Pool::run(const Plan& plan, const RemoteTask& task) {
-  (void)plan;
-  int rank = 0;
+int self_communicator() {
+  return static_cast<int>(MPI_Comm_c2f(MPI_COMM_SELF));
+}
+
+std::vector<int> Pool::take(int k) {
+  std::unique_lock lock(idle_mu_);
+  const std::uint64_t ticket = next_ticket_++;
+  waiting_.push_back(ticket);
+  idle_cv_.wait(lock,
+                [&] { return waiting_.front() == ticket && static_cast<int>(idle_.size()) >= k; });
+  waiting_.pop_front();
+  std::vector<int> ranks(idle_.end() - k, idle_.end());  // the lowest k (idle_ is descending)
+  idle_.resize(idle_.size() - static_cast<std::size_t>(k));
+  std::sort(ranks.begin(), ranks.end());
+  lock.unlock();
+  idle_cv_.notify_all();  // the next request may be served now
+  return ranks;
+}
+
+void Pool::give_back(const std::vector<int>& ranks) {
   {
-    std::unique_lock lock(idle_mu_);
-    idle_cv_.wait(lock, [&] { return !idle_.empty(); });
-    rank = idle_.back();  // the lowest idle rank (the list is kept descending)
-    idle_.pop_back();
+    std::lock_guard lock(idle_mu_);
+    idle_.insert(idle_.end(), ranks.begin(), ranks.end());
+    std::sort(idle_.rbegin(), idle_.rend());
   }
+  idle_cv_.notify_all();
+}
+
+// Every rank of the group replies (its error and warnings; the first rank its outputs too);
+// polled, so that the other executor threads can send meanwhile. The first rank's progress lines
+// reach task.on_progress. Returns the first rank's reply; a failure on another rank replaces
+// its (empty) error.
+std::string Pool::poll_replies(const std::vector<int>& group, const RemoteTask& task) {
+  std::vector<std::string> replies(group.size());
+  std::vector<bool> got(group.size(), false);
+  std::size_t left = group.size();
+  while (left > 0) {
+    bool any = false;
+    {
+      std::lock_guard lock(mpi_);
+      for (std::size_t g = 0; g < group.size(); ++g) {
+        if (got[g]) continue;
+        int flag = 0;
+        MPI_Status st;
+        MPI_Iprobe(group[g], kProgress, MPI_COMM_WORLD, &flag, &st);
+        if (flag) {  // "fraction<TAB>message" from the instance
+          const std::string line = receive(st);
+          const auto tab = line.find('\t');
+          if (task.on_progress && tab != std::string::npos)
+            task.on_progress(std::atof(line.substr(0, tab).c_str()), line.substr(tab + 1));
+          any = true;
+          continue;
+        }
+        MPI_Iprobe(group[g], kResult, MPI_COMM_WORLD, &flag, &st);
+        if (flag) {
+          replies[g] = receive(st);
+          got[g] = true;
+          --left;
+          any = true;
+        }
+      }
+    }
+    if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  for (std::size_t g = 1; g < group.size(); ++g) {
+    bytes::Reader r(replies[g]);
+    if (std::string error = r.str(); !error.empty()) {
+      bytes::Reader first(replies[0]);
+      if (first.str().empty()) {
+        bytes::Writer w;
+        w.str(error);
+        w.strings({});
+        return w.data();
+      }
+    }
+  }
+  return replies[0];
+}
+
+RemoteResult Pool::run(const Plan& plan, const RemoteTask& task) {
+  const bool parallel = plan.nodes[task.node].ref.component->mpi_parallel;
+  const std::vector<int> group = take(parallel ? std::max(1, task.ranks) : 1);
   bytes::Writer w;
   w.u64(task.node);
   w.u64(task.instance);
   w.u64(task.seed);
   w.u64(static_cast<std::uint64_t>(task.threads));
+  w.u64(group.size());
+  for (int r : group) w.u64(static_cast<std::uint64_t>(r));
   w.str(task.label);
   w.u64(task.inputs.size());
   for (const auto& [port, d] : task.inputs) {
@@ -194,39 +272,12 @@ RemoteResult Pool::run(const Plan& plan, const RemoteTask& task) {
   }
   {
     std::lock_guard lock(mpi_);
-    send(w.data(), rank, kTask);
+    for (int r : group) send(w.data(), r, kTask);
   }
-  // Poll for the reply, so that the other executor threads can send meanwhile.
-  std::string reply;
-  for (;;) {
-    {
-      std::lock_guard lock(mpi_);
-      int flag = 0;
-      MPI_Status st;
-      MPI_Iprobe(rank, kProgress, MPI_COMM_WORLD, &flag, &st);
-      if (flag) {  // "fraction<TAB>message" from the instance
-        const std::string line = receive(st);
-        const auto tab = line.find('\t');
-        if (task.on_progress && tab != std::string::npos)
-          task.on_progress(std::atof(line.substr(0, tab).c_str()), line.substr(tab + 1));
-        continue;
-      }
-      MPI_Iprobe(rank, kResult, MPI_COMM_WORLD, &flag, &st);
-      if (flag) {
-        reply = receive(st);
-        break;
-      }
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  {
-    std::lock_guard lock(idle_mu_);
-    idle_.push_back(rank);
-    std::sort(idle_.rbegin(), idle_.rend());
-  }
-  idle_cv_.notify_one();
+  const std::string reply = poll_replies(group, task);
+  give_back(group);
   RemoteResult out;
-  out.rank = rank;
+  out.rank = group.front();
   bytes::Reader r(reply);
   out.error = r.str();
   out.warnings = r.strings();
@@ -234,56 +285,128 @@ RemoteResult Pool::run(const Plan& plan, const RemoteTask& task) {
   return out;
 }
 
+namespace {
+
+// One instance as rank 0 sent it (Pool::run's message).
+struct WorkerTask {
+  std::size_t node = 0, instance = 0;
+  std::uint64_t seed = 0;
+  int threads = 1;
+  std::vector<int> group;  // the world ranks that run it, ascending
+  std::string label;
+  h5::DatumMap held;
+  std::map<std::string, const Datum*, std::less<>> inputs;  // into held
+};
+
+WorkerTask read_task(const std::string& msg) {
+  WorkerTask t;
+  bytes::Reader r(msg);
+  t.node = static_cast<std::size_t>(r.u64());
+  t.instance = static_cast<std::size_t>(r.u64());
+  t.seed = r.u64();
+  t.threads = static_cast<int>(r.u64());
+  for (std::uint64_t k = 0, n = r.u64(); k < n; ++k) t.group.push_back(static_cast<int>(r.u64()));
+  t.label = r.str();
+  for (std::uint64_t k = 0, n = r.u64(); k < n; ++k) {
+    std::string port = r.str();
+    t.held.emplace(port, r.datum());
+  }
+  for (const auto& [port, d] : t.held) t.inputs[port] = &d;
+  return t;
+}
+
+std::string encode(const InstanceOutcome& o, int rank, bool with_outputs) {
+  bytes::Writer w;
+  w.str(o.error.empty() ? o.error : o.error + " (on MPI rank " + std::to_string(rank) + ")");
+  w.strings(with_outputs ? o.warnings : std::vector<std::string>{});
+  if (o.error.empty())
+    w.datums(with_outputs ? h5::DatumMap(o.outputs.begin(), o.outputs.end()) : h5::DatumMap{});
+  return w.data();
+}
+
+// The first rank's progress, sent to rank 0 as the isolated children's pipe lines are (at most
+// two a second). Called on this rank's one thread, inside the component's run.
+class MpiProgressSink final : public ProgressSink {
+ public:
+  void report(const std::string&, double fraction, std::string_view message) override {
+    const auto now = std::chrono::steady_clock::now();
+    if (fraction < 1.0 && now - last_ < std::chrono::milliseconds(500)) return;
+    last_ = now;
+    send(std::to_string(fraction) + "\t" + std::string(message), 0, kProgress);
+  }
+  void warn(const std::string&, std::string_view) override {}  // they travel with the result
+
+ private:
+  std::chrono::steady_clock::time_point last_{};
+};
+
+// An MPI-parallel instance: the group's ranks make a communicator (MPI_Comm_create_group is
+// collective over the group alone, so the other workers go on) and run it here, in this process.
+std::string run_in_group(const Plan& plan, const WorkerTask& t, const fs::path& out_dir,
+                         const std::atomic<bool>& cancel, int rank) {
+  MPI_Group world = MPI_GROUP_NULL, group = MPI_GROUP_NULL;
+  MPI_Comm comm = MPI_COMM_NULL;
+  MPI_Comm_group(MPI_COMM_WORLD, &world);
+  MPI_Group_incl(world, static_cast<int>(t.group.size()), t.group.data(), &group);
+  MPI_Comm_create_group(MPI_COMM_WORLD, group, kGroupTag, &comm);
+  const bool first = rank == t.group.front();
+  MpiProgressSink sink;
+  const PlanNode& node = plan.nodes[t.node];
+  InstanceContext ctx(*node.ref.component, node.instances[t.instance], t.inputs, t.seed, t.threads,
+                      plan.workflow.dir(), out_dir, t.label, first ? &sink : nullptr, &cancel);
+  ctx.set_communicator(static_cast<int>(MPI_Comm_c2f(comm)));
+  const InstanceOutcome o = run_instance(ctx);
+  MPI_Comm_free(&comm);
+  MPI_Group_free(&group);
+  MPI_Group_free(&world);
+  return encode(o, rank, first);
+}
+
+// Any other instance runs in a child process, so that a plugin that crashes (a memory error, an
+// abort) loses that instance, not the rank and with it the whole MPI job.
+std::string run_alone(const Plan& plan, WorkerTask& t, const fs::path& out_dir,
+                      const std::atomic<bool>& cancel, int rank) {
+  auto forward = [&](const std::string& line) { send(line, 0, kProgress); };
+  std::string reply = run_isolated(
+      [&](ProgressSink* sink) {
+        const PlanNode& node = plan.nodes[t.node];
+        InstanceContext ctx(*node.ref.component, node.instances[t.instance], std::move(t.inputs),
+                            t.seed, t.threads, plan.workflow.dir(), out_dir, t.label, sink,
+                            &cancel);
+        return encode(run_instance(ctx), rank, true);
+      },
+      forward);
+  if (!reply.empty()) return reply;
+  InstanceOutcome lost;  // the child died: the instance is lost
+  lost.error = "lost: the process running " + t.label + " on MPI rank " + std::to_string(rank) +
+               " died (" + last_death_ + ")";
+  bytes::Writer w;
+  w.str(lost.error);
+  w.strings({});
+  return w.data();
+}
+
+}  // namespace
+
 int worker_loop(const Plan& plan, const std::filesystem::path& out_dir,
                 const std::atomic<bool>& cancel) {
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   for (;;) {
     MPI_Status st;
     MPI_Probe(0, MPI_ANY_TAG, MPI_COMM_WORLD, &st);
     const std::string msg = receive(st);
     if (st.MPI_TAG == kStop) return 0;
-    bytes::Reader r(msg);
-    const auto node_index = static_cast<std::size_t>(r.u64());
-    const auto instance = static_cast<std::size_t>(r.u64());
-    const std::uint64_t seed = r.u64();
-    const int threads = static_cast<int>(r.u64());
-    const std::string label = r.str();
-    h5::DatumMap held;
-    std::map<std::string, const Datum*, std::less<>> inputs;
-    for (std::uint64_t k = 0, n = r.u64(); k < n; ++k) {
-      std::string port = r.str();
-      held.emplace(port, r.datum());
-    }
-    for (const auto& [port, d] : held) inputs[port] = &d;
-    // The instance runs in a child process, so that a plugin that crashes (a memory error, an
-    // abort) loses that instance, not the rank and with it the whole MPI job.
-    const PlanNode* node = node_index < plan.nodes.size() ? &plan.nodes[node_index] : nullptr;
-    int rank = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    auto forward = [&](const std::string& line) { send(line, 0, kProgress); };
-    std::string reply = run_isolated(
-        [&](ProgressSink* sink) {
-          InstanceOutcome o;
-          if (!node || instance >= node->instances.size()) {
-            o.error = "rank 0 sent an instance this rank's plan does not have";
-          } else {
-            InstanceContext ctx(*node->ref.component, node->instances[instance], std::move(inputs),
-                                seed, threads, plan.workflow.dir(), out_dir, label, sink, &cancel);
-            o = run_instance(ctx);
-          }
-          bytes::Writer w;
-          w.str(o.error.empty() ? o.error
-                                : o.error + " (on MPI rank " + std::to_string(rank) + ")");
-          w.strings(o.warnings);
-          if (o.error.empty()) w.datums(h5::DatumMap(o.outputs.begin(), o.outputs.end()));
-          return w.data();
-        },
-        forward);
-    if (reply.empty()) {  // the child died: the instance is lost
-      bytes::Writer w;
-      w.str("lost: the process running " + label + " on MPI rank " + std::to_string(rank) +
-            " died (" + last_death_ + ")");
-      w.strings({});
-      reply = w.data();
+    WorkerTask t = read_task(msg);
+    std::string reply;
+    if (t.node >= plan.nodes.size() || t.instance >= plan.nodes[t.node].instances.size()) {
+      InstanceOutcome o;
+      o.error = "rank 0 sent an instance this rank's plan does not have";
+      reply = encode(o, rank, true);
+    } else if (plan.nodes[t.node].ref.component->mpi_parallel) {
+      reply = run_in_group(plan, t, out_dir, cancel, rank);
+    } else {
+      reply = run_alone(plan, t, out_dir, cancel, rank);
     }
     send(reply, 0, kResult);
   }

@@ -7,6 +7,8 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
+#include <deque>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -28,14 +30,21 @@ class Session {
   int rank() const { return rank_; }
   int size() const { return size_; }
   bool active() const { return size_ > 1; }
+  bool initialised() const { return initialised_; }
 
  private:
   bool initialised_ = false;
   int rank_ = 0, size_ = 1;
 };
 
+// MPI_COMM_SELF as a Fortran handle (RunContext::mpi_communicator).
+int self_communicator();
+
 // Rank 0's side: run() sends an instance to an idle worker and waits for its result (callable
-// from every executor thread: MPI calls are serialised here). The destructor stops the workers.
+// from every executor thread: MPI calls are serialised here). An MPI-parallel component's
+// instance goes to task.ranks idle workers at once, which form a communicator for it; the
+// requests are served first come, first served, so a group waiting for its ranks is not starved
+// by single instances taking each rank as it frees. The destructor stops the workers.
 class Pool {
  public:
   explicit Pool(int size);
@@ -43,10 +52,16 @@ class Pool {
   RemoteResult run(const Plan& plan, const RemoteTask& task);
 
  private:
+  std::vector<int> take(int k);  // the k lowest idle ranks, once this request's turn comes
+  void give_back(const std::vector<int>& ranks);
+  std::string poll_replies(const std::vector<int>& group, const RemoteTask& task);
+
   std::mutex mpi_;  // one MPI call at a time (MPI_THREAD_SERIALIZED)
   std::mutex idle_mu_;
   std::condition_variable idle_cv_;
-  std::vector<int> idle_;
+  std::vector<int> idle_;              // descending
+  std::deque<std::uint64_t> waiting_;  // the requests' tickets, in arrival order
+  std::uint64_t next_ticket_ = 0;
   int size_;
 };
 

@@ -155,9 +155,14 @@ int cmd_plugins(const std::vector<std::filesystem::path>& plugin_path, const std
     return 2;
   }
   const Component& c = *it->second.component;
-  fmt::print("{} {}\n  {}\n  library: {} ({}, version {})\n\nparameters:\n", c.name, c.version,
-             c.doc, it->second.library->library->name, it->second.library->path.string(),
+  fmt::print("{} {}\n  {}\n  library: {} ({}, version {})\n", c.name, c.version, c.doc,
+             it->second.library->library->name, it->second.library->path.string(),
              it->second.library->library->version);
+  if (c.mpi_parallel)
+    fmt::print(
+        "  MPI-parallel: under `mpirun -np N maic run` each instance runs on the node's "
+        "`ranks:` worker ranks (default: all N - 1)\n");
+  fmt::print("\nparameters:\n");
   print_params(c.params);
   if (c.params.empty()) fmt::print("  (none)\n");
   fmt::print("\ninputs:\n");

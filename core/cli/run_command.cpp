@@ -139,6 +139,8 @@ RunOptions run_options(const RunArgs& args, const std::string& command_line) {
 
 RunOutcome run_local(const Plan& plan, const RunOptions& opts, bool quiet,
                      const std::atomic<bool>& cancel) {
+  if (const std::string why = ranks_problem(plan, opts.mpi_workers); !why.empty())
+    throw NotRun(why);
   if (const std::string why = folders_problem(opts); !why.empty()) throw NotRun(why);
   // One run at a time per output folder (issue 16: two workflows run into one folder both
   // exited 0 and one results.h5 was lost). The lock goes with the process, however it ends.
@@ -196,9 +198,12 @@ int cmd_run(const Plan& plan, const RunArgs& args, int argc, char** argv,
     if (args.threads_opt->count() == 0) opts.threads = opts.jobs * per_rank;
     pool = std::make_unique<mpi::Pool>(mpi->size());
     opts.remote = [&](const RemoteTask& t) { return pool->run(plan, t); };
+    opts.mpi_workers = workers;
     opts.mpi_layout = fmt::format(
         "{} ranks: rank 0 schedules and writes results.h5, ranks 1-{} run node instances",
         mpi->size(), workers);
+  } else if (mpi && mpi->initialised()) {  // mpirun -np 1: MPI-parallel components on one rank
+    opts.local_comm = mpi::self_communicator();
   }
 #endif
   return execute_locked(plan, opts, args.quiet, cancel);

@@ -163,10 +163,22 @@ static void advise(const Plan& plan, Diagnostics& diag) {
   }
 }
 
+// `ranks:` only where the component can use them: one that runs on one process would ignore it.
+static void check_ranks(const Plan& plan, Diagnostics& diag) {
+  for (const PlanNode& node : plan.nodes)
+    if (node.decl.ranks > 0 && node.ref.component && !node.ref.component->mpi_parallel)
+      diag.error(node.decl.ranks_where,
+                 fmt::format("node '{}': 'ranks' is for MPI-parallel components, and {} runs "
+                             "each instance on one process (`maic plugins show {}` says which "
+                             "are); remove 'ranks' or choose an MPI-parallel component",
+                             node.name(), node.ref.component->name, node.ref.component->name));
+}
+
 Plan build_plan(Workflow wf, Registry& registry, Diagnostics& diag) {
   Plan plan;
   plan.workflow = std::move(wf);
   const NodeIndex by_name = find_components(plan, registry, diag);
+  check_ranks(plan, diag);
   const Definitions defs(plan.workflow, record_files(plan), diag);
   for (auto& node : plan.nodes)
     if (node.ref.component) expand_node(plan, node, defs, diag);

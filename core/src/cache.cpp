@@ -21,12 +21,14 @@ namespace fs = std::filesystem;
 namespace maic {
 
 std::string cache_key(const Component& c, const Params& params, std::uint64_t seed, int threads,
-                      const std::vector<std::pair<std::string, std::string>>& input_hashes) {
+                      const std::vector<std::pair<std::string, std::string>>& input_hashes,
+                      int ranks) {
   Hasher h;
   h.text("maic-cache-v1").text(c.name).text(c.version).text(params.canonical()).u64(seed);
   h.u64(static_cast<std::uint64_t>(threads));
   h.u64(input_hashes.size());
   for (const auto& [port, hash] : input_hashes) h.text(port).text(hash);
+  if (ranks > 1) h.text("ranks").u64(static_cast<std::uint64_t>(ranks));
   return h.hex();
 }
 

@@ -19,10 +19,13 @@
 
 namespace maic {
 
-// hash(component name and version, resolved parameters, seed, thread count, input hashes). The
-// thread count is part of it because a parallel reduction may round differently with more threads.
+// hash(component name and version, resolved parameters, seed, thread count, input hashes, and
+// the MPI rank count when above 1). The thread and rank counts are part of it because a parallel
+// reduction may round differently with more threads or ranks; a rank count of 1 adds nothing, so
+// the keys of every run on one process are those before ranks existed.
 std::string cache_key(const Component& c, const Params& params, std::uint64_t seed, int threads,
-                      const std::vector<std::pair<std::string, std::string>>& input_hashes);
+                      const std::vector<std::pair<std::string, std::string>>& input_hashes,
+                      int ranks = 1);
 
 class Cache {
  public:

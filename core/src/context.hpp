@@ -53,6 +53,9 @@ class InstanceContext final : public RunContext {
   const std::filesystem::path& workflow_dir() const override { return workflow_dir_; }
   const std::filesystem::path& output_dir() const override { return output_dir_; }
   const std::string& instance_name() const override { return name_; }
+  int mpi_communicator() const override { return comm_; }
+  // The communicator an MPI-parallel instance runs on (mpi_pool.cpp), as a Fortran handle.
+  void set_communicator(int fortran_handle) { comm_ = fortran_handle; }
 
   // Runs the component and checks its outputs: every declared output set, tables satisfy their
   // schema, units are SI and of the declared dimension. Throws maic::Error otherwise.
@@ -73,6 +76,7 @@ class InstanceContext final : public RunContext {
   std::string name_;
   ProgressSink* sink_;
   const std::atomic<bool>* cancel_;
+  int comm_ = kNoCommunicator;
   std::map<std::string, Datum> outputs_;
   std::vector<std::string> warnings_;
   std::mutex warn_mu_;

@@ -172,8 +172,8 @@ Execution::Task Execution::start(std::size_t v) {
       t.key_error = e.what();
     }
   }
-  t.key =
-      cache_key(*node.ref.component, node.instances[t.idx], t.seed, node_threads_[v], key_inputs);
+  t.key = cache_key(*node.ref.component, node.instances[t.idx], t.seed, node_threads_[v],
+                    key_inputs, node_ranks(node, opts_.mpi_workers));
   t.label = node.swept() ? fmt::format("{}[{}]", node.name(), t.idx) : node.name();
   return t;
 }
@@ -198,7 +198,8 @@ Execution::TaskResult Execution::run_or_reuse(Task& task) {
   if (opts_.remote) {
     const std::string& label = task.label;
     RemoteResult rr = opts_.remote(RemoteTask{
-        task.node, task.idx, task.seed, threads, label, std::move(task.inputs),
+        task.node, task.idx, task.seed, threads, node_ranks(node, opts_.mpi_workers), label,
+        std::move(task.inputs),
         [this, &label](double f, const std::string& m) { progress_.report(label, f, m); }});
     o.outputs.insert(rr.outputs.begin(), rr.outputs.end());
     o.warnings = std::move(rr.warnings);
@@ -208,6 +209,7 @@ Execution::TaskResult Execution::run_or_reuse(Task& task) {
     InstanceContext ctx(*node.ref.component, node.instances[task.idx], std::move(task.inputs),
                         task.seed, threads, plan_.workflow.dir(), opts_.out_dir, task.label,
                         &progress_, &cancel_);
+    if (node.ref.component->mpi_parallel) ctx.set_communicator(opts_.local_comm);
     o = run_instance(ctx);
     res.ran_on = 0;
   }

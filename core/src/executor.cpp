@@ -63,10 +63,37 @@ std::vector<int> threads_per_node(const Plan& plan, int jobs, int threads) {
   return out;
 }
 
+int node_ranks(const PlanNode& node, int mpi_workers) {
+  if (!node.ref.component || !node.ref.component->mpi_parallel) return 1;
+  return node.decl.ranks > 0 ? node.decl.ranks : std::max(1, mpi_workers);
+}
+
+std::string ranks_problem(const Plan& plan, int mpi_workers) {
+  for (const PlanNode& node : plan.nodes) {
+    const int k = node.decl.ranks;
+    if (k <= std::max(1, mpi_workers)) continue;
+    const std::string at = node.decl.ranks_where.str();
+    if (mpi_workers == 0)
+      return fmt::format(
+          "{}: node '{}' asks for ranks: {}, which needs `mpirun -np {} maic run` "
+          "or more (one rank schedules, {} run the node); this run has no worker "
+          "ranks: run it under such an mpirun, or lower 'ranks' to 1",
+          at, node.name(), k, k + 1, k);
+    return fmt::format(
+        "{}: node '{}' asks for ranks: {}, more than the {} worker rank{} of "
+        "this run (mpirun -np {}: rank 0 schedules); run with mpirun -np {} or "
+        "more, or lower 'ranks' to at most {}",
+        at, node.name(), k, mpi_workers, mpi_workers == 1 ? "" : "s", mpi_workers + 1, k + 1,
+        mpi_workers);
+  }
+  return {};
+}
+
 namespace {
 
 // A node's provenance: its component and library, parameters, sweep, seeds and cache keys.
-h5::NodeRecord node_record(const Plan& plan, std::size_t v, const NodeRun& r, int threads) {
+h5::NodeRecord node_record(const Plan& plan, std::size_t v, const NodeRun& r, int threads,
+                           int ranks) {
   const PlanNode& node = plan.nodes[v];
   h5::NodeRecord rec;
   rec.node = node.name();
@@ -83,6 +110,7 @@ h5::NodeRecord node_record(const Plan& plan, std::size_t v, const NodeRun& r, in
                 std::count_if(node.same_as.begin(), node.same_as.end(),
                               [i = std::size_t{0}](std::size_t j) mutable { return j == i++; })));
   rec.threads = threads;
+  rec.ranks = ranks;
   rec.wall_seconds = r.seconds;
   rec.warnings = r.warnings();
   rec.error = r.error;
@@ -217,7 +245,8 @@ RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
   Tally tally;
   for (std::size_t v = 0; v < plan.nodes.size(); ++v) {
     NodeRun& r = ex.runs()[v];
-    h5::NodeRecord rec = node_record(plan, v, r, ex.threads_of(v));
+    h5::NodeRecord rec =
+        node_record(plan, v, r, ex.threads_of(v), node_ranks(plan.nodes[v], opts.mpi_workers));
     rec.status = settle(plan.nodes[v], r, tally);
     record.nodes.push_back(std::move(rec));
   }

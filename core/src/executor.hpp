@@ -24,6 +24,9 @@ struct RemoteTask {
   std::size_t instance = 0;  // index into its instances
   std::uint64_t seed = 0;
   int threads = 1;
+  // An MPI-parallel component's instance (Component::mpi_parallel) runs on this many workers
+  // at once; 1 for the others
+  int ranks = 1;
   std::string label;  // "node" or "node[3]"
   std::map<std::string, const Datum*, std::less<>> inputs;
   std::function<void(double, const std::string&)> on_progress;  // the instance's reports
@@ -46,6 +49,10 @@ struct RunOptions {
   // keeps scheduling, caching and writing here.
   std::function<RemoteResult(const RemoteTask&)> remote;
   std::string mpi_layout;  // for the provenance, e.g. "3 ranks: rank 0 schedules, 2 workers"
+  int mpi_workers = 0;     // the ranks that run instances under mpirun; 0 without
+  // Without a pool but with MPI started (`mpirun -np 1`): the communicator an MPI-parallel
+  // component runs on here (MPI_COMM_SELF's Fortran handle); kNoCommunicator without MPI.
+  int local_comm = RunContext::kNoCommunicator;
 };
 
 struct RunOutcome {
@@ -61,6 +68,15 @@ struct RunOutcome {
 // at the same time as it (those at the same depth of the DAG, at most `jobs`). Deterministic for
 // a given workflow, jobs and threads, so that results are too.
 std::vector<int> threads_per_node(const Plan& plan, int jobs, int threads);
+
+// The ranks each instance of a node runs on: 1, or for an MPI-parallel component its `ranks:`,
+// by default every worker (1 without mpirun). Part of its cache key when above 1: a domain
+// decomposition's sums depend on the rank count.
+int node_ranks(const PlanNode& node, int mpi_workers);
+
+// Empty when every node's `ranks:` fits the run (mpi_workers as RunOptions); else why not,
+// naming the file, line and node.
+std::string ranks_problem(const Plan& plan, int mpi_workers);
 
 RunOutcome execute(const Plan& plan, const RunOptions& opts, Progress& progress,
                    const std::atomic<bool>& cancel);

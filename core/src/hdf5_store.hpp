@@ -48,6 +48,7 @@ struct NodeRecord {
   // Of them, the ones run or taken from the cache: a design's repeated points are not (design.hpp)
   int distinct_instances = 1;
   int threads = 1;
+  int ranks = 1;  // MPI ranks per instance (executor.hpp node_ranks)
   double wall_seconds = 0.0;
   // Resolved SI parameters of instance 0 (sweep values are in the output tables), each a row of
   // /provenance/params: reals with their unit, integers, booleans, strings; Tree values as their

@@ -94,7 +94,7 @@ ProvTable nodes_table(const std::vector<NodeRecord>& nodes) {
 
 ProvTable instances_table(const std::vector<NodeRecord>& nodes, bool mpi) {
   Strings node, key;
-  Ints index, rank;
+  Ints index, rank, ranks;
   std::vector<std::uint64_t> seed;
   for (const NodeRecord& n : nodes)
     for (const InstanceRecord& r : n.runs) {
@@ -103,11 +103,15 @@ ProvTable instances_table(const std::vector<NodeRecord>& nodes, bool mpi) {
       seed.push_back(r.seed);
       key.push_back(r.cache_key);
       rank.push_back(r.rank);
+      ranks.push_back(n.ranks);
     }
   ProvTable t{"instances",
               {text("node", node), ints("instance", index), ProvColumn{"seed", "1", seed},
                text("cache_key", key)}};
+  // the rank that ran it (the first of its group), and how many ranks ran it (an MPI-parallel
+  // component's group; 1 for the others)
   if (mpi) t.columns.push_back(ints("mpi_rank", rank));
+  if (mpi) t.columns.push_back(ints("mpi_ranks", ranks));
   return t;
 }
 

@@ -162,6 +162,10 @@ static void parse_inputs(const Value& v, NodeDecl& node, Diagnostics& diag) {
   }
 }
 
+// The largest `ranks:` a node may ask for (a bound for the messages' sizes, not a limit anyone
+// meets: mpirun's own rank count is checked when the run starts).
+constexpr std::int64_t kMaxRanks = 1 << 20;
+
 static NodeDecl parse_node(const std::string& name, const Value& v, Diagnostics& diag) {
   NodeDecl node;
   node.name = name;
@@ -170,7 +174,8 @@ static NodeDecl parse_node(const std::string& name, const Value& v, Diagnostics&
     diag.error(v.where(), fmt::format("node '{}' must be a mapping with a 'plugin' key", name));
     return node;
   }
-  check_keys(v, {"plugin", "params", "sweep", "sample", "foreach", "inputs", "doc"}, "node", diag);
+  check_keys(v, {"plugin", "params", "sweep", "sample", "foreach", "ranks", "inputs", "doc"},
+             "node", diag);
   if (const Value* p = v.find("plugin"); p && p->is_string() && !p->as_string().empty()) {
     node.plugin = p->as_string();
     node.plugin_where = p->where();
@@ -222,6 +227,15 @@ static NodeDecl parse_node(const std::string& name, const Value& v, Diagnostics&
       diag.error(f->where(),
                  fmt::format("'foreach' must name an upstream node, got {}", f->brief()));
     }
+  }
+  if (const Value* r = v.find("ranks")) {
+    node.ranks_where = r->where();
+    if (r->kind() == Value::Kind::Int && r->as_int() >= 1 && r->as_int() <= kMaxRanks)
+      node.ranks = static_cast<int>(r->as_int());
+    else
+      diag.error(r->where(), fmt::format("'ranks' must be a whole number of MPI ranks in [1, {}], "
+                                         "got {}",
+                                         kMaxRanks, r->brief()));
   }
   if (const Value* i = v.find("inputs")) parse_inputs(*i, node, diag);
   return node;

@@ -31,6 +31,10 @@ struct NodeDecl {
   Value sample;         // the `sample:` design (sampling.hpp); null when absent
   std::string foreach;  // run once per instance of this node (empty: not)
   Location foreach_where;
+  // `ranks:` of an MPI-parallel component (Component::mpi_parallel): the worker ranks each
+  // instance runs on under mpirun; 0 when absent (then all the workers).
+  int ranks = 0;
+  Location ranks_where;
   std::vector<InputDecl> inputs;
 };
 

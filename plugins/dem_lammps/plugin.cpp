@@ -64,7 +64,7 @@ void run(RunContext& ctx) {
   // active log)
   static std::mutex one_at_a_time;
   std::lock_guard lock(one_at_a_time);
-  dem_lammps_plugin::LammpsStepper stepper(dem_lammps_plugin::lammps_comm());
+  dem_lammps_plugin::LammpsStepper stepper(dem_lammps_plugin::lammps_comm(ctx.mpi_communicator()));
   dem_plugin::DeviceRun r(ctx, &stepper);
   r.run();
   r.set_outputs();
@@ -81,8 +81,10 @@ Component device() {
       "granular Hertz-Mindlin, fix wall/gran, the collision log read at every step; "
       "docs/dem_lammps.md); magnets and the coil field by dem.device's formulas in a fix "
       "external callback. Not in LAMMPS, refused: contact_model walton_braun, hamaker > 0. "
-      "Not yet: trajectory_every, checkpoint_every, restart_from; one rank (no mpirun)");
+      "Not yet: trajectory_every, checkpoint_every, restart_from. Under mpirun: on the node's "
+      "ranks (LAMMPS's domain decomposition)");
   c.validate = validate;
+  c.mpi_parallel = true;
   c.run = run;
   return c;
 }

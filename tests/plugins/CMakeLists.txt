@@ -18,3 +18,9 @@ foreach(copy A B)
   set_target_properties(test_plugin_dup_${copy} PROPERTIES PREFIX "" OUTPUT_NAME dup
                         LIBRARY_OUTPUT_DIRECTORY ${TEST_PLUGIN_DIR}/dup_${copy})
 endforeach()
+
+# An MPI-parallel component (Component::mpi_parallel) for the core's MPI tests: only with MPI.
+if(MAIC_WITH_MPI)
+  maic_add_plugin(testmpi SOURCES testmpi.cpp OUTPUT_DIRECTORY ${TEST_PLUGIN_DIR} NO_INSTALL)
+  target_link_libraries(maic_plugin_testmpi PRIVATE MPI::MPI_CXX)
+endif()

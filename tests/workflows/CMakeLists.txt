@@ -18,14 +18,19 @@ gtest_discover_tests(maic_workflow_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 
 # Under mpirun (issue 7): only in an MPI build.
 if(MAIC_WITH_MPI)
-  add_executable(maic_mpi_tests test_mpi.cpp)
+  add_executable(maic_mpi_tests test_mpi.cpp test_mpi_ranks.cpp)
   target_link_libraries(maic_mpi_tests PRIVATE maic_core GTest::gtest_main HDF5::HDF5)
   target_include_directories(maic_mpi_tests PRIVATE ${PROJECT_SOURCE_DIR}/core/src
                              ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(maic_mpi_tests PRIVATE MAIC_EXE="$<TARGET_FILE:maic>"
                              MAIC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                              MAIC_TESTKIT_DIR="$<TARGET_FILE_DIR:maic_plugin_testkit>")
-  add_dependencies(maic_mpi_tests maic maic_plugin_md maic_plugin_dem maic_plugin_testkit)
+  add_dependencies(maic_mpi_tests maic maic_plugin_md maic_plugin_dem maic_plugin_testkit
+                   maic_plugin_testmpi)
+  if(MAIC_WITH_LAMMPS)
+    target_compile_definitions(maic_mpi_tests PRIVATE MAIC_HAS_LAMMPS=1)
+    add_dependencies(maic_mpi_tests maic_plugin_dem_lammps)
+  endif()
   gtest_discover_tests(maic_mpi_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 300
                        ENVIRONMENT OMP_WAIT_POLICY=PASSIVE)
 endif()

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hdf5_store.hpp"
+#include "mpi_run.hpp"
 #include "plugin_test_support.hpp"
 
 namespace {
@@ -30,21 +31,7 @@ std::string workflow(const std::string& dem_steps) {
          dem_steps + "\n";
 }
 
-const std::string kMpirun = "mpirun --allow-run-as-root --oversubscribe -np 3 '" MAIC_EXE "'";
-
-// Caches into dir/.cache-mpi, apart from run_maic's dir/.cache: a parallel run compared with a
-// serial one computes every instance itself (and no test reuses the user's ~/.cache/maic).
-maic_test::MaicRun run_mpi(const std::string& args, const fs::path& dir) {
-  const std::string cmd = "cd '" + dir.string() + "' && MAIC_CACHE='" +
-                          (dir / ".cache-mpi").string() + "' " + kMpirun + " " + args + " 2>&1";
-  maic_test::MaicRun r;
-  FILE* pipe = popen(cmd.c_str(), "r");
-  std::array<char, 4096> buf;
-  while (pipe && std::fgets(buf.data(), static_cast<int>(buf.size()), pipe)) r.output += buf.data();
-  const int rc = pipe ? pclose(pipe) : -1;
-  r.status = WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-  return r;
-}
+using maic_test::run_mpi;
 
 TEST(Mpi, ThreeRanksGiveTheSerialDatasets) {
   maic_test::TempDir dir("maic_mpi_same");

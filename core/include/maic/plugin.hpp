@@ -84,6 +84,14 @@ struct Component {
   // behind its sticking criterion simulates. `maic validate` and `maic run` print them.
   std::function<std::vector<std::string>(const Params&, const std::map<std::string, Table>&)>
       advise{};
+  // True for a component that spreads one instance over several MPI ranks (a domain
+  // decomposition: dem_lammps.device). Under `mpirun -np N maic run` each of its instances runs
+  // on a group of worker ranks (the node's `ranks:`, default all N - 1 workers): every rank of
+  // the group calls run() with the same parameters and inputs and gets the group's communicator
+  // from RunContext::mpi_communicator(); only the outputs and warnings of the group's first
+  // rank are kept. Such a run is not isolated in a child process as the others are (a child
+  // of a forked MPI process cannot use MPI): a crash in it ends the MPI job.
+  bool mpi_parallel = false;
 };
 
 // A data file of named records a library ships for the workflow's definitions, e.g.
@@ -141,6 +149,13 @@ class RunContext {
   virtual const std::filesystem::path& output_dir() const = 0;
   // "node" or "node[3]" for a sweep instance.
   virtual const std::string& instance_name() const = 0;
+  // For a Component::mpi_parallel instance: the communicator of the ranks that run it, as the
+  // Fortran handle MPI_Comm_c2f gives (MPI_Comm_f2c turns it back; the core's headers carry no
+  // MPI type); kNoCommunicator when the core has not started MPI (a plain `maic run`): the
+  // component then runs on one process and may start MPI itself. Always kNoCommunicator for
+  // other components.
+  static constexpr int kNoCommunicator = -1;
+  virtual int mpi_communicator() const { return kNoCommunicator; }
 };
 
 }  // namespace maic

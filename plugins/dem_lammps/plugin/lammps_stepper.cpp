@@ -44,14 +44,15 @@ void finalise_mpi() {
 
 }  // namespace
 
-MPI_Comm lammps_comm() {
+MPI_Comm lammps_comm(int core_comm) {
+  if (core_comm != RunContext::kNoCommunicator) return MPI_Comm_f2c(core_comm);
   int up = 0;
   MPI_Initialized(&up);
-  if (up && !g_we_initialised)
+  if (up && !g_we_initialised)  // MPI started by someone else, who gave no communicator
     throw Error(
-        "dem_lammps.device cannot run under mpirun yet: maic cannot give one node several ranks "
-        "so far (docs/dem_lammps.md, \"Not yet\"); run this workflow without mpirun, where the "
-        "node runs LAMMPS on one rank");
+        "dem_lammps.device: MPI is running, but maic gave this node no communicator (a maic "
+        "core built without MPI, started under mpirun?); run the workflow without mpirun, or "
+        "with a maic built with MPI (MAIC_WITH_MPI)");
   if (!up) {
     int provided = 0;
     MPI_Init_thread(nullptr, nullptr, MPI_THREAD_SERIALIZED, &provided);

@@ -24,9 +24,10 @@ class LammpsStepper : public dem_plugin::Stepper {
   std::size_t handed_ = 0;  // collisions already given to the loop's System
 };
 
-// MPI for a run in a process that maic did not start under mpirun: initialised on first use
-// (serialised: one LAMMPS run at a time in a process), finalised at exit. Under mpirun the
-// core's pool owns MPI, and a node on several ranks is issue 19 part 2: refused for now.
-MPI_Comm lammps_comm();
+// The communicator LAMMPS runs on. Under mpirun the core gives it (core_comm, the Fortran
+// handle of RunContext::mpi_communicator: the node's group of ranks). In a process that maic did
+// not start under mpirun there is none: MPI is initialised here on first use (serialised: one
+// LAMMPS run at a time in a process), finalised at exit, and LAMMPS runs on MPI_COMM_SELF.
+MPI_Comm lammps_comm(int core_comm);
 
 }  // namespace maic::dem_lammps_plugin

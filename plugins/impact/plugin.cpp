@@ -331,6 +331,7 @@ std::map<std::string, Material> species_materials(const RunContext& ctx, const P
 void run_guest_host(RunContext& ctx) {
   const Pair pair = *resolve_pair(ctx.params(), ctx.workflow_dir());
   const Table& collisions = ctx.table("collisions");
+  schemas::meta::require_rows(collisions, "collisions");
   GuestHostInput in;
   in.guest = pair.guest;
   in.host = pair.host;

@@ -11,6 +11,7 @@
 #include "csv.hpp"
 #include "maic/plugin.hpp"
 #include "maic/record.hpp"
+#include "maic/schemas/meta.hpp"
 #include "maic/schemas/registry.hpp"
 
 namespace {
@@ -61,6 +62,8 @@ void run_read(RunContext& ctx) {
 
 void run_write(RunContext& ctx) {
   const Table& t = ctx.table("table");
+  // an empty CSV would read as a run without rows
+  schemas::meta::require_rows(t, "table");
   // Relative to the output directory, so results stay together and the sources stay clean.
   const fs::path p(ctx.string("path"));
   io::write_csv(t, (p.is_absolute() ? p : ctx.output_dir() / p).lexically_normal(),

@@ -13,7 +13,10 @@ gtest_discover_tests(maic_dem_lammps_engine_tests DISCOVERY_TIMEOUT 60
 if(TARGET maic_plugin_dem_lammps)
   add_executable(maic_dem_lammps_plugin_tests test_plugin_dem_lammps.cpp)
   target_link_libraries(maic_dem_lammps_plugin_tests PRIVATE maic::core GTest::gtest_main
-                        ${CMAKE_DL_LIBS})
+                        ${CMAKE_DL_LIBS} HDF5::HDF5)
+  # the streamed collision log is read back with tests/support/h5_columns.hpp
+  target_include_directories(maic_dem_lammps_plugin_tests PRIVATE
+                             ${PROJECT_SOURCE_DIR}/tests/support)
   target_compile_definitions(maic_dem_lammps_plugin_tests PRIVATE
     MAIC_DEM_LAMMPS_PLUGIN="$<TARGET_FILE:maic_plugin_dem_lammps>"
     MAIC_DEM_PLUGIN="$<TARGET_FILE:maic_plugin_dem>")

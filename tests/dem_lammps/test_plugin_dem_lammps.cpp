@@ -5,11 +5,16 @@
 #include <dlfcn.h>
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
+#include "h5_columns.hpp"
 #include "maic/invoke.hpp"
+#include "maic/yaml.hpp"
 
 namespace {
 
@@ -137,4 +142,43 @@ TEST(DemLammpsPlugin, RefusesWhatLammpsLacks) {
   Value::Map traj = head_on(0.5);
   traj.emplace_back("trajectory_every", Value(1e-4));
   expect_refused(traj, "trajectory_every");
+}
+
+// collision_stream on LAMMPS: a settling bed's log written to the side file as the run goes
+// holds the rows the table holds without it, bit for bit (the same LAMMPS run, cut the same
+// way: streaming only moves the rows out of memory at each stop).
+TEST(DemLammpsPlugin, StreamedLogHoldsTheTablesRows) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("dem_lammps_stream_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  Value::Map p{
+      {"box", Value(Value::Map{{"x", Value("1 cm")}, {"y", Value("1 cm")}, {"z", Value("2 cm")}})},
+      {"species", maic::parse_yaml_text("- {name: glass, count: 150, radius: 0.5 mm, density: "
+                                        "2500, youngs_modulus: 10 MPa, poisson_ratio: 0.3, "
+                                        "restitution: 0.6, friction: 0.4}\n",
+                                        "species.yaml")},
+      {"contact_model", Value("hertz_mindlin")},
+      {"wall_youngs_modulus", Value("10 MPa")},
+      {"wall_poisson_ratio", Value(0.3)},
+      {"gravity", Value(9.81)},
+      {"insert_height", Value("1 cm")},
+      {"settle", Value(0.0)},
+      {"duration", Value("40 ms")},
+      {"time_step", Value(1e-6)},
+      {"sample_every", Value("10 ms")}};
+  maic::InvokeOptions o;
+  o.output_dir = dir / "plain";
+  fs::create_directories(o.output_dir);
+  const Table want = std::get<Table>(maic::invoke(lammps(), p, {}, o).at("collisions"));
+  ASSERT_GT(want.rows(), 40u) << "too few collisions to test the stream";
+  p.emplace_back("collision_stream", Value(true));
+  o.output_dir = dir / "streamed";
+  fs::create_directories(o.output_dir);
+  const Table got = std::get<Table>(maic::invoke(lammps(), p, {}, o).at("collisions"));
+  EXPECT_EQ(got.rows(), 0u);
+  EXPECT_EQ(got.meta.at("streamed_rows"), std::to_string(want.rows()));
+  maic_test::expect_file_holds(o.output_dir / "dem_lammps.device.collisions.h5", "collisions",
+                               want);
+  fs::remove_all(dir);
 }

@@ -61,6 +61,7 @@ std::vector<ParamSpec> collision_window_params() {
 
 CollisionWindow read_collision_window(const RunContext& ctx, const Table& collisions,
                                       bool allow_none) {
+  schemas::meta::require_rows(collisions, "collisions");
   const Params& p = ctx.params();
   CollisionWindow w;
   const std::string& host = p.string("host_species");

@@ -113,6 +113,9 @@ class System {
 
   // --- collision log ---
   const std::vector<CollisionRecord>& collisions() const { return collisions_; }
+  // The log so far, moved out: the System keeps the collisions that end from now on (a log
+  // streamed to a file as the run goes holds only those of one stretch in memory).
+  std::vector<CollisionRecord> take_collisions() { return std::exchange(collisions_, {}); }
   std::map<std::string, long> collision_counts(double t0, double t1) const;  // t_start in [t0,t1)
 
   // --- diagnostics ---

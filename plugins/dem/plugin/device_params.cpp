@@ -117,6 +117,15 @@ void validate_device(const Params& p) {
                          " m is above the box height " + format_g(box_z) + " m");
   if (p.real("time_step") > p.real("duration"))
     throw InputError(p.value("time_step").where(), "time_step: longer than the duration");
+  // A restart would need the rows streamed before its checkpoint, which the checkpoint does not
+  // hold (they left memory): not supported yet, and refused rather than losing rows.
+  if (p.boolean("collision_stream"))
+    for (const char* other : {"checkpoint_every", "restart_from"})
+      if (std::string(other) == "restart_from" ? !p.string(other).empty() : p.real(other) > 0.0)
+        throw InputError(p.value("collision_stream").where(),
+                         std::string("collision_stream: true cannot be combined with ") + other +
+                             " yet (a restarted run would lack the rows streamed before its "
+                             "checkpoint); drop one of them");
   // What `run` refuses, validate refuses: the engine's checks on its parameters, the stability
   // bound of the time step among them (System's constructor).
   std::vector<int> counts;
@@ -337,6 +346,14 @@ std::vector<ParamSpec> output_specs() {
               "ParaView, from the insertion on; 0: none")
               .non_negative()
               .def(0.0),
+          Param::boolean("collision_stream",
+                         "Write the collisions (the rows of the collisions table) to "
+                         "<output>/<node>.collisions.h5 as the run goes instead of holding them "
+                         "until it ends: for beds whose log outgrows memory. The collisions "
+                         "table then has no rows (its meta says where they are); "
+                         "collision_counts stays complete. Components that read the rows "
+                         "(impact, coating) refuse such a table")
+              .def(false),
           Param::real("sample_every", dim::time, "Diagnostics interval (0: duration / 10)")
               .non_negative()
               .def(0.0),

@@ -6,6 +6,7 @@
 
 #include "engine/diagnostics.hpp"
 #include "engine/insertion.hpp"
+#include "maic/schemas/meta.hpp"
 #include "plugin/parse.hpp"
 #include "plugin/tables.hpp"
 
@@ -117,6 +118,10 @@ void DeviceRun::start_or_restart() {
               " s after switch-on (step " + std::to_string(st_.step) + " of " +
               std::to_string(s_.total) + ")");
   }
+  streaming_ = ctx_.boolean("collision_stream");
+  if (streaming_ && (!stepper_ || stepper_->writes_files()))
+    stream_ = std::make_unique<TableStream>(base.string() + ".collisions.h5", "collisions",
+                                            collision_rows_table({}, Window{}));
   if (s_.traj_every > 0) {
     traj_ =
         std::make_unique<TrajectoryWriter>(base.string() + ".trajectory", *sys_, s_.t_on, !fresh);
@@ -189,17 +194,40 @@ void DeviceRun::run() {
   while (st_.step < s_.total) {
     if (ctx_.cancelled()) throw Cancelled();
     advance(next_stop(st_.step));
+    if (streaming_) stream_collisions();
     record(st_.step);
     ctx_.progress(static_cast<double>(st_.step) / s_.total,
                   "t = " + format_g(sys_->time() - s_.t_on) + " s after switch-on, " +
-                      std::to_string(sys_->collisions().size()) + " collisions");
+                      std::to_string(streamed_ + sys_->collisions().size()) + " collisions");
   }
+}
+
+// collision_stream: the collisions table keeps its meta and no rows; the file gets the meta too.
+void DeviceRun::finish_stream(Table& col) {
+  long rows = 0;
+  for (const auto& [pair, n] : streamed_counts_) rows += n;
+  const std::string file = (ctx_.output_dir() / ctx_.instance_name()).string() + ".collisions.h5";
+  col.meta[schemas::meta::kStreamedTo] = file;
+  col.meta["streamed_rows"] = std::to_string(rows);
+  if (stream_) stream_->finish(col.meta);
+}
+
+// The statistics window is known before the run (plan_stops), so each stretch's rows can be
+// kept or dropped as they come: the same rows, in the same order, as the table would hold.
+void DeviceRun::stream_collisions() {
+  const std::vector<dem::CollisionRecord> ended = sys_->take_collisions();
+  streamed_ += ended.size();
+  const Window w{s_.t_on, s_.stats_from, std::numeric_limits<double>::infinity()};
+  for (const auto& r : ended)
+    if (r.t_start >= w.t0) ++streamed_counts_[r.pair_type];
+  if (stream_) stream_->append(collision_rows_table(ended, w));
 }
 
 void DeviceRun::set_outputs() {
   const double t_on = s_.t_on;
   // Collisions starting in the last stats_window of the duration (never during the settling).
-  const Window w{t_on, std::max(t_on, sys_->time() - s_.window), sys_->time() + e_.dt};
+  Window w{t_on, std::max(t_on, sys_->time() - s_.window), sys_->time() + e_.dt};
+  if (streaming_) w.t0 = s_.stats_from;  // the window the stream kept its rows by
   const auto& species = sys_->params().species;
   Table density = number_density_table(species, st_.samples, s_.ncells);
   Table speeds = mean_speeds_table(species, st_.samples);
@@ -207,7 +235,8 @@ void DeviceRun::set_outputs() {
       speed_distributions_table(species, st_.snaps, static_cast<int>(ctx_.integer("speed_bins")),
                                 ctx_.real("speed_max"), ctx_.real("spin_max"));
   Table col = collisions_table(*sys_, w, ctx_.params());
-  Table counts = collision_counts_table(*sys_, w);
+  Table counts =
+      streaming_ ? collision_counts_table(streamed_counts_, w) : collision_counts_table(*sys_, w);
   Table gran = granular_state_table(species, *granular_, w);
   Table disp = displacement_table(species, st_.mixing);
   Table mix = mixing_index_table(st_.mixing, s_.mcells);
@@ -220,6 +249,7 @@ void DeviceRun::set_outputs() {
                              traj_->h5_path().string() + ", " + std::to_string(st_.frames.size()) +
                              " frames";
   if (!restart_.empty()) col.meta["restarted_from"] = restart_;
+  if (streaming_) finish_stream(col);
   ctx_.set_output("collisions", std::move(col));
   ctx_.set_output("collision_counts", std::move(counts));
   ctx_.set_output("number_density", std::move(density));

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "engine/system.hpp"
 #include "maic/plugin.hpp"
 #include "plugin/run_state.hpp"
+#include "plugin/table_stream.hpp"
 #include "plugin/trajectory.hpp"
 
 namespace maic::dem_plugin {
@@ -27,6 +29,9 @@ class Stepper {
   virtual ~Stepper() = default;
   virtual void start(const dem::System& placed) = 0;
   virtual void run(long nsteps, dem::System& sys) = 0;
+  // False on the ranks of a run spread over several that must not write side files (a streamed
+  // log): all but the first.
+  virtual bool writes_files() const { return true; }
 };
 
 class DeviceRun {
@@ -59,6 +64,8 @@ class DeviceRun {
   void advance(long next);
   void record(long step);
   void take_snapshots(long step);
+  void stream_collisions();  // collision_stream: the log so far to the file, out of memory
+  void finish_stream(Table& collisions);
 
   RunContext& ctx_;
   Stepper* stepper_ = nullptr;
@@ -67,6 +74,10 @@ class DeviceRun {
   std::unique_ptr<dem::System> sys_;
   std::unique_ptr<dem::GranularStateAverage> granular_;
   std::unique_ptr<TrajectoryWriter> traj_;
+  std::unique_ptr<TableStream> stream_;  // collision_stream (on the writing rank)
+  bool streaming_ = false;
+  std::map<std::string, long> streamed_counts_;  // per pair type, in the statistics window
+  std::size_t streamed_ = 0;                     // every ended collision taken (progress)
   RunState st_;
   std::string restart_, key_;
   std::filesystem::path ckpt_file_;

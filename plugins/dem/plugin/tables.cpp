@@ -117,9 +117,9 @@ std::string window_text(const Window& w) {
   return s;
 }
 
-Table collisions_table(const dem::System& sys, const Window& w, const Params& p) {
+Table collision_rows_table(const std::vector<dem::CollisionRecord>& records, const Window& w) {
   std::vector<Collision> rows;
-  for (const auto& r : sys.collisions()) {
+  for (const auto& r : records) {
     if (r.t_start < w.t0 || r.t_start >= w.t1) continue;
     Collision& c = rows.emplace_back();
     c.pair = r.pair_type;
@@ -135,7 +135,11 @@ Table collisions_table(const dem::System& sys, const Window& w, const Params& p)
     c.reduced_mass = r.reduced_mass;
     c.effective_radius = r.effective_radius;
   }
-  Table t = collision_rows().table(rows);
+  return collision_rows().table(rows);
+}
+
+Table collisions_table(const dem::System& sys, const Window& w, const Params& p) {
+  Table t = collision_rows_table(sys.collisions(), w);
   const auto& e = sys.params();
   const dem::NormalModelInfo& model = dem::normal_model_info(e.model);
   t.meta["contact_model"] = p.string("contact_model");
@@ -182,8 +186,12 @@ Table collisions_table(const dem::System& sys, const Window& w, const Params& p)
 }
 
 Table collision_counts_table(const dem::System& sys, const Window& w) {
+  return collision_counts_table(sys.collision_counts(w.t0, w.t1), w);
+}
+
+Table collision_counts_table(const std::map<std::string, long>& counts, const Window& w) {
   std::vector<CountRow> rows;
-  for (const auto& [k, v] : sys.collision_counts(w.t0, w.t1)) rows.push_back({k, v});
+  for (const auto& [k, v] : counts) rows.push_back({k, v});
   Table t = count_rows().table(rows);
   t.meta["window"] = window_text(w);
   t.meta["settle"] = format_g(w.t_on) + " s (field off, before t = 0)";

@@ -1,6 +1,7 @@
 // Engine results -> maic tables (SI on every column), for dem.device.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,12 @@ struct Window {
 // collisions: the shared `collisions` schema plus rebound_velocity, id_1, id_2, reduced_mass,
 // effective_radius, for the contacts starting in the window; meta: model, stiffness or E, dt.
 Table collisions_table(const dem::System& sys, const Window& w, const Params& p);
-// collision_counts: one row per pair type, contacts starting in the window.
+// The rows alone (no meta) of the records starting in the window: a chunk of a streamed log.
+Table collision_rows_table(const std::vector<dem::CollisionRecord>& records, const Window& w);
+// collision_counts: one row per pair type, contacts starting in the window; or from counts
+// already taken (a streamed log's).
 Table collision_counts_table(const dem::System& sys, const Window& w);
+Table collision_counts_table(const std::map<std::string, long>& counts, const Window& w);
 // "[a, b) s after the field is switched on"
 std::string window_text(const Window& w);
 // number_density and mean_speeds from diagnostic samples.

@@ -9,7 +9,7 @@
 #include <mutex>
 
 #include "maic/errors.hpp"
-#include "maic/hdf5_lock.hpp"
+#include "plugin/hdf5_guard.hpp"
 
 namespace maic::dem_plugin {
 
@@ -21,20 +21,7 @@ std::string frame_name(std::size_t k) {
   return buf;
 }
 
-// HDF5 errors become maic::Error; the library's own printing is off while we hold the lock.
-class Lock {
- public:
-  Lock() : lock_(hdf5_mutex()) {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  }
-  ~Lock() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
-
- private:
-  std::lock_guard<std::mutex> lock_;
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
-};
+using Lock = Hdf5Guard;
 
 void check(herr_t r, const std::string& what) {
   if (r < 0) throw Error("dem.device trajectory: " + what);

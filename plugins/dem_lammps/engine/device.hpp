@@ -26,6 +26,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "engine/contact_tracker.hpp"
@@ -75,6 +76,8 @@ class Device {
   std::vector<Eigen::Vector3d> omegas() const;
   // Every rank's ended contacts, ordered by end step then pair (the same on every rank).
   const std::vector<dem::CollisionRecord>& collisions() const { return collisions_; }
+  // The same, moved out: the device keeps the contacts that end from now on.
+  std::vector<dem::CollisionRecord> take_collisions() { return std::exchange(collisions_, {}); }
 
   // the callback of fix external, at every step (device_steps.cpp)
   void on_step(std::int64_t step, int nlocal, double** f);

@@ -24,12 +24,16 @@ void LammpsStepper::start(const dem::System& placed) {
 
 void LammpsStepper::run(long nsteps, dem::System& sys) {
   device_->run(nsteps);
-  const auto& all = device_->collisions();
-  const std::vector<dem::CollisionRecord> ended(all.begin() + static_cast<long>(handed_),
-                                                all.end());
-  handed_ = all.size();
+  // moved out: the run's log lives in sys (or in a streamed file), not twice
+  const std::vector<dem::CollisionRecord> ended = device_->take_collisions();
   sys.adopt_state(device_->positions(), device_->velocities(), device_->omegas(), device_->time(),
                   device_->steps(), ended);
+}
+
+bool LammpsStepper::writes_files() const {
+  int rank = 0;
+  MPI_Comm_rank(comm_, &rank);
+  return rank == 0;
 }
 
 namespace {

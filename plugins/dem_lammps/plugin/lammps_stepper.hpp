@@ -17,11 +17,13 @@ class LammpsStepper : public dem_plugin::Stepper {
   void run(long nsteps, dem::System& sys) override;
   int lammps_version() const { return device_ ? device_->lammps_version() : 0; }
   int ranks() const { return device_ ? device_->ranks() : 0; }
+  // Only the communicator's first rank writes side files (every rank of an MPI-parallel node
+  // runs the loop, into the same output folder).
+  bool writes_files() const override;
 
  private:
   MPI_Comm comm_;
   std::unique_ptr<dem_lammps::Device> device_;
-  std::size_t handed_ = 0;  // collisions already given to the loop's System
 };
 
 // The communicator LAMMPS runs on. Under mpirun the core gives it (core_comm, the Fortran

@@ -22,6 +22,10 @@ inline constexpr const char* kWindowDuration = "window_duration";
 inline std::string count_key(const std::string& species) {
   return "count_" + species;
 }
+// collisions whose rows went to a file as the run went (dem.device's collision_stream): the
+// file; the table itself has no rows. A component that needs the rows calls require_rows.
+inline constexpr const char* kStreamedTo = "streamed_to";
+
 // bonds (impact.guest_host): the guest's radius and both densities [m, kg m^-3]
 inline constexpr const char* kGuestRadius = "guest_radius";
 inline constexpr const char* kGuestDensity = "guest_density";
@@ -43,6 +47,16 @@ inline double quantity(const Table& t, const std::string& key, const Dimension& 
   } catch (const UnitError& e) {
     throw Error("input '" + input + "': meta " + key + " = '" + it->second + "': " + e.what());
   }
+}
+
+// Throws an Error naming `input` when t's rows were streamed to a file (kStreamedTo): an empty
+// table would otherwise read as a run without collisions.
+inline void require_rows(const Table& t, const std::string& input) {
+  const auto it = t.meta.find(kStreamedTo);
+  if (it == t.meta.end()) return;
+  throw Error("input '" + input + "' has no rows: its device node streamed them to " + it->second +
+              " (collision_stream: true), and this component needs them in the table; set "
+              "collision_stream: false on that node, or read the file outside maic");
 }
 
 }  // namespace maic::schemas::meta

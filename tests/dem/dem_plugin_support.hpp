@@ -45,6 +45,22 @@ inline Value vec(double x, double y, double z) {
   return Value(Value::List{Value(x), Value(y), Value(z)});
 }
 
+// Hosts of 200 um settling from the bottom 4 mm of a 5 x 5 x 10 mm box after 2 ms: collisions
+// from the first milliseconds of the 8 ms run (the checkpoint and stream tests).
+inline Value::Map settling_bed(int hosts) {
+  return {
+      {"box", Value(Value::Map{{"x", Value("5 mm")}, {"y", Value("5 mm")}, {"z", Value("10 mm")}})},
+      {"species",
+       maic::parse_yaml_text("- {name: host, count: " + std::to_string(hosts) +
+                                 ", radius: 200 um, density: 1190, stiffness: 100 N/m}\n",
+                             "species.yaml")},
+      {"insert_height", Value("4 mm")},
+      {"settle", Value("2 ms")},
+      {"duration", Value("8 ms")},
+      {"time_step", Value("1 us")},
+      {"sample_every", Value("1 ms")}};
+}
+
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMu0 = 1.25663706212e-6;  // [N/A^2] (CODATA 2018)
 

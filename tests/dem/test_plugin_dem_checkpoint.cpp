@@ -26,20 +26,11 @@ using maic_test::contains;
 using maic_test::TempDir;
 namespace fs = std::filesystem;
 
-// 150 hosts of 200 um settling from the bottom 4 mm of a 5 x 5 x 10 mm box: collisions from the
-// first milliseconds.
+// 150 hosts settling (dem_test::settling_bed), with two speed snapshots.
 Value::Map bed() {
-  return {
-      {"box", Value(Value::Map{{"x", Value("5 mm")}, {"y", Value("5 mm")}, {"z", Value("10 mm")}})},
-      {"species", maic::parse_yaml_text("- {name: host, count: 150, radius: 200 um, density: "
-                                        "1190, stiffness: 100 N/m}\n",
-                                        "species.yaml")},
-      {"insert_height", Value("4 mm")},
-      {"settle", Value("2 ms")},
-      {"duration", Value("8 ms")},
-      {"time_step", Value("1 us")},
-      {"sample_every", Value("1 ms")},
-      {"speed_times", Value(Value::List{Value("-1 ms"), Value("3 ms")})}};
+  Value::Map p = dem_test::settling_bed(150);
+  p.emplace_back("speed_times", Value(Value::List{Value("-1 ms"), Value("3 ms")}));
+  return p;
 }
 
 std::map<std::string, maic::Datum> run(const Value::Map& p, const fs::path& out) {

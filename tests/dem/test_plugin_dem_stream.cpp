@@ -25,17 +25,9 @@ namespace fs = std::filesystem;
 // 300 hosts settling and colliding; the statistics window (the last 4 ms of 8) drops the rows
 // of the first half as they are streamed.
 Value::Map bed() {
-  return {
-      {"box", Value(Value::Map{{"x", Value("5 mm")}, {"y", Value("5 mm")}, {"z", Value("10 mm")}})},
-      {"species", maic::parse_yaml_text("- {name: host, count: 300, radius: 200 um, density: "
-                                        "1190, stiffness: 100 N/m}\n",
-                                        "species.yaml")},
-      {"insert_height", Value("4 mm")},
-      {"settle", Value("2 ms")},
-      {"duration", Value("8 ms")},
-      {"stats_window", Value("4 ms")},
-      {"time_step", Value("1 us")},
-      {"sample_every", Value("1 ms")}};
+  Value::Map p = dem_test::settling_bed(300);
+  p.emplace_back("stats_window", Value("4 ms"));
+  return p;
 }
 
 std::map<std::string, maic::Datum> run(const Value::Map& p, const fs::path& out) {

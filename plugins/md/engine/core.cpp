@@ -337,7 +337,14 @@ void Simulation::run(long nsteps) {
   if (nsteps <= 0) return;
   if (!list_valid_) compute_forces();
   enter_slots();
-  for (long s = 0; s < nsteps; ++s) advance(p_.dt, s > 0);
+  for (long s = 0; s < nsteps;) {
+    if (in_slots_) {
+      s = run_slots(s, nsteps);
+    } else {
+      advance(p_.dt, s > 0);
+      ++s;
+    }
+  }
   closing_kick(0.5 * p_.dt);
   leave_slots();
   in_slots_ = false;

@@ -207,6 +207,7 @@ class Simulation {
   void reset_slot_state();
   void kick_drift_part(int t, double h, double dt, bool close_kick, double& mb, double& mp);
   int kick_drift_forces_slots(double h, double dt, bool close_kick);
+  long run_slots(long first, long nsteps);
   void closing_kick_slots(double h);
 
   MDParams p_;

@@ -194,6 +194,48 @@ int Simulation::kick_drift_forces_slots(double h, double dt, bool close_kick) {
   return update;
 }
 
+// Steps first.. of run() in one parallel region while the list holds: per step two barriers
+// (after the kick and drift; between the tile kernel and the reduction) and no fork or join. A
+// step's reduction writes only the thread's own slots, which the next kick reads, so no barrier
+// follows it. The first step whose list needs a search or a prune leaves the region (every
+// thread reads the same maxima, so all leave together); its update and forces are done here,
+// as advance() does them. Returns the next step to run. The same operations on every element in
+// the same order as advance() step by step: the same bits.
+long Simulation::run_slots(long first, long nsteps) {
+  const double dt = p_.dt, h = 0.5 * dt;
+  const double lim_b = 0.25 * outer_skin() * outer_skin(), lim_p = 0.25 * p_.skin * p_.skin;
+  const ClusterKernel kern = prepare_pass(false);
+  const int T = nthreads_;
+  if (static_cast<int>(moved_.size()) < T) moved_.resize(T);
+  long stop = nsteps;
+  int update = 0;
+#pragma omp parallel num_threads(T)
+  {
+    const int t = this_thread();
+    for (long k = first; k < nsteps; ++k) {
+      double mb = 0.0, mp = 0.0;
+      kick_drift_part(t, h, dt, k > 0, mb, mp);
+      moved_[t] = {mb, mp};
+#pragma omp barrier
+      for (int u = 0; u < T; ++u) mb = std::max(mb, moved_[u].b), mp = std::max(mp, moved_[u].p);
+      const int need = mb > lim_b ? 2 : (mp > lim_p ? 1 : 0);
+      if (need != 0) {
+        if (t == 0) update = need, stop = k;
+        break;
+      }
+      cluster_pass_part(t, kern, true, nullptr);
+    }
+  }
+  if (stop > first) terms_valid_ = false;
+  steps_ += stop - first;
+  if (stop == nsteps) return nsteps;
+  if (update == 2) rebuild_list();
+  if (update == 1) prune_list();
+  compute_forces();
+  ++steps_;
+  return stop + 1;
+}
+
 void Simulation::closing_kick_slots(double h) {
   double* v = vq_.data();
   const double* f = fq_.data();

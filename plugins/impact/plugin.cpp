@@ -464,6 +464,9 @@ Component guest_host() {
   c.validate = validate_guest_host;
   c.declare = declare_guest_host;
   c.run = run_guest_host;
+  c.advise = [](const Params&, const std::map<std::string, Table>& declared) {
+    return schemas::meta::advise_rows(declared, "collisions");
+  };
   c.cache_extra = materials_text;  // the materials file joins the cache key
   return c;
 }

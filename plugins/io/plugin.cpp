@@ -131,6 +131,9 @@ Component write_csv() {
   c.outputs = {Port::scalar("rows", dim::none, "Number of rows written")};
   c.run = run_write;
   c.validate = check_write_path;
+  c.advise = [](const Params&, const std::map<std::string, Table>& declared) {
+    return schemas::meta::advise_rows(declared, "table");
+  };
   c.cacheable = false;  // writing the file is the point: a rerun must write it again
   return c;
 }

@@ -3,6 +3,8 @@
 maic_plugin_test_suites(dem)
 # the trajectory test reads the HDF5 file the plugin writes
 target_link_libraries(maic_dem_plugin_tests PRIVATE HDF5::HDF5)
+# the streamed log's consumer test runs io.write_csv through maic
+add_dependencies(maic_dem_plugin_tests maic_plugin_io)
 
 # scripts/dem_video_speeds.py (the video's way of measuring the magnets' speeds, thesis
 # sec. 4.3.5) on a synthetic trajectory whose chord speeds are known; Debian's Python has h5py.

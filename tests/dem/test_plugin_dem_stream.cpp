@@ -78,3 +78,37 @@ TEST(DemDeviceStream, CheckpointsAndRestartsAreRefusedWithIt) {
 }
 
 }  // namespace
+
+namespace {
+
+// Through `maic`: validate warns that the CSV export of a streamed log will have no rows; run
+// fails that node with the file's name and keeps the device's tables and the file.
+TEST(DemDeviceStream, AConsumerOfTheRowsIsWarnedAtValidateAndRefusedAtRun) {
+  TempDir dir("dem_stream_cli");
+  dir.write("w.yaml",
+            "maic: 1\nnodes:\n  device:\n    plugin: dem.device\n    params:\n"
+            "      box: {x: 5 mm, y: 5 mm, z: 10 mm}\n"
+            "      species: [{name: host, count: 100, radius: 200 um, density: 1190, "
+            "stiffness: 100 N/m}]\n"
+            "      insert_height: 4 mm\n      settle: 0 s\n      duration: 5 ms\n"
+            "      time_step: 1 us\n      collision_stream: true\n"
+            "  export:\n    plugin: io.write_csv\n    params: {path: c.csv}\n"
+            "    inputs: {table: device.collisions}\n");
+  const auto v = maic_test::run_maic("validate w.yaml", dir.path());
+  EXPECT_EQ(v.status, 0) << v.output;
+  EXPECT_TRUE(contains(v.output, "warning: export (io.write_csv): input 'table' will have no rows"))
+      << v.output;
+  const auto r = maic_test::run_maic("run w.yaml -o out -q", dir.path());
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_TRUE(contains(r.output, "input 'table' has no rows: its device node streamed them to"))
+      << r.output;
+  EXPECT_TRUE(fs::exists(dir.path() / "out/device.collisions.h5"));
+  EXPECT_FALSE(fs::exists(dir.path() / "out/c.csv"));
+  const auto shown = maic_test::run_maic("show out", dir.path());
+  EXPECT_TRUE(contains(shown.output, "device.collisions: table, 0 rows")) << shown.output;
+  // the counts are kept whole
+  EXPECT_TRUE(contains(shown.output, "device.collision_counts: table,")) << shown.output;
+  EXPECT_FALSE(contains(shown.output, "device.collision_counts: table, 0 rows")) << shown.output;
+}
+
+}  // namespace

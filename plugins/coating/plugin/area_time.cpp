@@ -11,6 +11,7 @@
 #include "engine/contact_area.hpp"
 #include "maic/contact/impact_forces.hpp"
 #include "maic/schemas/collisions.hpp"
+#include "maic/schemas/meta.hpp"
 #include "maic/table_rows.hpp"
 #include "plugin/collision_window.hpp"
 #include "plugin/common.hpp"
@@ -160,6 +161,9 @@ Component contact_area_time() {
                                                "one row per way of counting the patches"),
                            "Both counts and the random-overlap times")};
   c.run = run;
+  c.advise = [](const Params&, const std::map<std::string, Table>& declared) {
+    return schemas::meta::advise_rows(declared, "collisions");
+  };
   return c;
 }
 

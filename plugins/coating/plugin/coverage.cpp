@@ -24,6 +24,7 @@
 #include "maic/record.hpp"
 #include "maic/schemas/collisions.hpp"
 #include "maic/schemas/critical_velocity.hpp"
+#include "maic/schemas/meta.hpp"
 #include "maic/units.hpp"
 #include "maic/validity.hpp"
 #include "plugin/common.hpp"
@@ -319,7 +320,7 @@ void run(RunContext& ctx) {
 // guest's size is impact.guest_host's; its declaration is not available here, so the bonds'
 // guest radius is known only at run time; the advice uses the declared bonds meta when present.
 std::vector<std::string> advise(const Params&, const std::map<std::string, Table>& declared) {
-  std::vector<std::string> out;
+  std::vector<std::string> out = schemas::meta::advise_rows(declared, "collisions");
   auto vc = declared.find("critical_velocity");
   auto bonds = declared.find("bonds");
   if (vc == declared.end() || bonds == declared.end()) return out;

@@ -14,6 +14,7 @@
 #include "maic/contact/elastic.hpp"
 #include "maic/schemas/collisions.hpp"
 #include "maic/schemas/granular_state.hpp"
+#include "maic/schemas/meta.hpp"
 #include "maic/table_rows.hpp"
 #include "maic/validity.hpp"
 #include "plugin/collision_window.hpp"
@@ -211,6 +212,9 @@ Component kinetic_time() {
                Port::table("terms", terms_rows().schema("coating_kinetic_terms", "one row"),
                            "The rate, the patch and the DEM check")};
   c.run = run;
+  c.advise = [](const Params&, const std::map<std::string, Table>& declared) {
+    return schemas::meta::advise_rows(declared, "collisions");
+  };
   return c;
 }
 

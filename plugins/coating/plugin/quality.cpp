@@ -14,6 +14,7 @@
 #include "maic/record.hpp"
 #include "maic/schemas/collisions.hpp"
 #include "maic/schemas/critical_velocity.hpp"
+#include "maic/schemas/meta.hpp"
 #include "maic/table_rows.hpp"
 #include "maic/validity.hpp"
 #include "plugin/collision_window.hpp"
@@ -174,7 +175,7 @@ void run(RunContext& ctx) {
 
 // Before the run: a guest far outside the particle sizes behind the sticking criterion.
 std::vector<std::string> advise(const Params& p, const std::map<std::string, Table>& declared) {
-  std::vector<std::string> out;
+  std::vector<std::string> out = schemas::meta::advise_rows(declared, "collisions");
   auto it = declared.find("critical_velocity");
   if (it == declared.end() || p.string("transfer") != "model") return out;
   if (auto range = valid_range(it->second, "diameter")) {

@@ -7,6 +7,7 @@
 
 #include "maic/schemas/collisions.hpp"
 #include "maic/schemas/granular_state.hpp"
+#include "maic/schemas/meta.hpp"
 #include "plugin/device_run.hpp"
 #include "plugin/parse.hpp"
 #include "plugin/tables.hpp"
@@ -66,6 +67,13 @@ Component device_component() {
   };
   c.validate = validate_device;
   c.advise = advise_device;
+  // a streamed log: the consumers' advise hooks warn before the run (schemas::meta::advise_rows)
+  c.declare = [](const Params& p) {
+    std::map<std::string, Table> out;
+    if (p.boolean("collision_stream"))
+      out["collisions"].meta[schemas::meta::kStreamedTo] = "<output>/<node>.collisions.h5";
+    return out;
+  };
   // the particles_file's and field_map's contents join the cache key: editing a file reruns the
   // node (and so do the checkpoint's, when the run restarts from one)
   c.cache_extra = [](const Params& p, const std::filesystem::path& dir) -> std::string {

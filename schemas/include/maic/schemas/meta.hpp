@@ -6,7 +6,9 @@
 #pragma once
 
 #include <cmath>
+#include <map>
 #include <string>
+#include <vector>
 
 #include "maic/errors.hpp"
 #include "maic/format.hpp"
@@ -57,6 +59,19 @@ inline void require_rows(const Table& t, const std::string& input) {
   throw Error("input '" + input + "' has no rows: its device node streamed them to " + it->second +
               " (collision_stream: true), and this component needs them in the table; set "
               "collision_stream: false on that node, or read the file outside maic");
+}
+
+// Before the run (Component::advise): a warning when the table declared for input `port` will
+// arrive without its rows (the producer's declare hook set kStreamedTo), for a consumer that
+// calls require_rows at run time; empty otherwise.
+inline std::vector<std::string> advise_rows(const std::map<std::string, Table>& declared,
+                                            const std::string& port) {
+  const auto it = declared.find(port);
+  if (it == declared.end() || !it->second.meta.count(kStreamedTo)) return {};
+  return {"input '" + port + "' will have no rows: its device node streams them to " +
+          it->second.meta.at(kStreamedTo) +
+          " (collision_stream: true), and this node needs them: it will refuse to run; set "
+          "collision_stream: false on that node"};
 }
 
 }  // namespace maic::schemas::meta

@@ -3,6 +3,7 @@
 // sees how many ranks ran the instance and that they all took part. No physics.
 #include <mpi.h>
 
+#include <mutex>
 #include <stdexcept>
 #include <string>
 
@@ -20,6 +21,10 @@ void run_ranks(RunContext& ctx) {
   int size = 1, rank = 0;
   double sum = value;
   if (ctx.mpi_communicator() != RunContext::kNoCommunicator) {
+    // under mpirun -np 1 two instances may run at once on the executor's threads, and MPI is
+    // initialised MPI_THREAD_SERIALIZED
+    static std::mutex mpi;
+    std::lock_guard lock(mpi);
     MPI_Comm comm = MPI_Comm_f2c(ctx.mpi_communicator());
     MPI_Comm_size(comm, &size);
     MPI_Comm_rank(comm, &rank);

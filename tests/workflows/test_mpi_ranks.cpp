@@ -67,6 +67,23 @@ TEST(MpiRanks, AParallelNodeRunsOnItsRanksAndARerunGivesTheSameBytes) {
         << node;
 }
 
+// Two instances of a swept node, two ranks each, on four workers: two disjoint groups, which may
+// form at the same time (MPI_Comm_create_group over each group alone).
+TEST(MpiRanks, TheInstancesOfASweepRunOnGroupsOfTheirOwn) {
+  maic_test::TempDir dir("maic_mpi_ranks_sweep");
+  dir.write("w.yaml",
+            "maic: 1\nnodes:\n  s:\n    plugin: testmpi.ranks\n    ranks: 2\n"
+            "    sweep:\n      value: [1, 10]\n");
+  const auto r = run_mpi("run w.yaml -o out --no-cache -q" + kPlugins, dir.path(), 5);
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto s = maic::h5::read_node(dir.path() / "out/results.h5", "s");
+  const maic::Table& ranks = std::get<maic::Table>(s.at("ranks"));
+  const maic::Table& sum = std::get<maic::Table>(s.at("sum"));
+  EXPECT_EQ(ranks.f64("ranks"), (std::vector<double>{2, 2}));
+  EXPECT_EQ(sum.f64("sum"), (std::vector<double>{3, 30}));  // value * (1 + 2)
+  EXPECT_EQ(dataset_text(dir.path() / "out/results.h5", "/provenance/instances/mpi_ranks"), "2, 2");
+}
+
 // The rank count is part of the cache key: the same node on fewer ranks is computed again.
 TEST(MpiRanks, AnotherRankCountIsNotTakenFromTheCache) {
   maic_test::TempDir dir("maic_mpi_ranks_cache");
